@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(EuroSim VERSION 0.1.0 LANGUAGES CXX)
+
+# Options ------------------------------------------------------------------------------------------------------
+option(EUROSIM_GUI "Build the SDL2 + OpenGL3 + Dear ImGui workbench (render library and GUI tests)" ON)
+option(EUROSIM_TESTS "Build the GoogleTest suite" ON)
+option(EUROSIM_BENCH "Build the Google Benchmark programs" ON)
+set(EUROSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(cmake/EuroSimTargets.cmake)
+
+if(EUROSIM_SANITIZE)
+  add_compile_options(-fsanitize=${EUROSIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${EUROSIM_SANITIZE})
+endif()
+
+# Third-party packages, all from Debian -------------------------------------------------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(EUROSIM_MAPS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/maps")
+set(EUROSIM_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_subdirectory(core)
+if(EUROSIM_GUI)
+  add_subdirectory(render)
+endif()
+add_subdirectory(app)
+
+if(EUROSIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(EUROSIM_BENCH)
+  add_subdirectory(bench)
+endif()

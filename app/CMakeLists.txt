@@ -1,0 +1,15 @@
+# The `eurosim` executable: the GUI by default, subcommands for the headless jobs.
+add_executable(eurosim
+  main.cpp
+  Cli.cpp
+  MapCommands.cpp
+  GuiCommand.cpp
+)
+target_link_libraries(eurosim PRIVATE eurosim::core CLI11::CLI11)
+target_compile_definitions(eurosim PRIVATE
+  EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json")
+if(EUROSIM_GUI)
+  target_link_libraries(eurosim PRIVATE eurosim::render)
+  target_compile_definitions(eurosim PRIVATE EUROSIM_HAS_GUI=1)
+endif()
+eurosim_warnings(eurosim)

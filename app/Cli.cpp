@@ -1,0 +1,54 @@
+#include "Cli.h"
+
+#include <cstdlib>
+#include <iostream>
+
+#include "ExitCodes.h"
+#include "Version.h"
+
+namespace eurosim::app {
+namespace {
+
+constexpr const char* kDescription =
+    "EuroSim: simulator and strategy workbench for a Eurobot 2015 (RoboMovies) robot.\n"
+    "Without a subcommand it opens the GUI on the default map when a display is available.";
+
+constexpr const char* kFooter =
+    "\nExit codes: 0 success, 1 runtime failure, 2 bad input or usage.\n"
+    "Run 'eurosim SUBCOMMAND --help' for the options of a subcommand.";
+
+}  // namespace
+
+std::string default_map_path() {
+  if (const char* env = std::getenv("EUROSIM_MAP"); env != nullptr && *env != '\0') return env;
+  return EUROSIM_DEFAULT_MAP;
+}
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{kDescription, "eurosim"};
+  app.footer(kFooter);
+  app.set_version_flag("--version", std::string("eurosim ") + version_string());
+  app.require_subcommand(0, 1);
+  Action action;
+  add_map_commands(app, action);
+  add_gui_command(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  if (action) return action();
+  // No subcommand: the GUI when it can be shown, otherwise help.
+  if (gui_possible()) return open_default_gui();
+  std::cout << app.help();
+  return kExitOk;
+}
+
+}  // namespace eurosim::app

@@ -1,0 +1,29 @@
+#pragma once
+/// The `eurosim` command line: subcommands registered on one CLI11 app, each returning an exit code.
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace eurosim::app {
+
+/// Runs the program with argv and returns its exit code; everything it prints goes to `out` / `err`.
+int run_cli(int argc, char** argv);
+
+/// The action a parsed subcommand runs; returns an exit code (ExitCodes.h).
+using Action = std::function<int()>;
+
+/// Registered by each command family: adds its subcommands to `app` and stores the chosen action.
+void add_map_commands(CLI::App& app, Action& action);
+void add_gui_command(CLI::App& app, Action& action);
+
+/// Opens the GUI on the default map (used when `eurosim` runs without a subcommand and a display exists).
+int open_default_gui();
+
+/// True when this build has the GUI and a display is available.
+bool gui_possible();
+
+/// Path of the default map (maps/eurobot2015.json of the source tree, or $EUROSIM_MAP when set).
+std::string default_map_path();
+
+}  // namespace eurosim::app

@@ -1,0 +1,7 @@
+#pragma once
+/// Process exit codes of every `eurosim` command (documented in the README and `eurosim --help`).
+namespace eurosim::app {
+inline constexpr int kExitOk = 0;          ///< success
+inline constexpr int kExitFailure = 1;     ///< runtime failure (cannot write a file, no display, ...)
+inline constexpr int kExitBadInput = 2;    ///< bad input: invalid file, impossible command-line value, usage
+}  // namespace eurosim::app

@@ -1,0 +1,19 @@
+# eurosim::core — the engine. Eigen and a JSON library only: no SDL, ImGui, OpenGL or ZeroMQ.
+add_library(eurosim_core
+  Version.cpp
+  common/AtomicFile.cpp
+  common/JsonReader.cpp
+  world/BoardState.cpp
+  world/Geometry.cpp
+  world/Map.cpp
+  world/MapDrawing.cpp
+  world/MapFile.cpp
+  world/MapSummary.cpp
+  world/MapValidation.cpp
+  world/Scoring.cpp
+)
+add_library(eurosim::core ALIAS eurosim_core)
+target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eurosim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(eurosim_core PRIVATE EUROSIM_VERSION="${PROJECT_VERSION}")
+eurosim_warnings(eurosim_core)

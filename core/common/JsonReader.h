@@ -1,0 +1,70 @@
+#pragma once
+/// Validating access to parsed JSON: every read names its path, and every problem becomes a Diagnostic
+/// instead of an exception, so one pass over a file reports all of its problems.
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/Diagnostics.h"
+
+namespace eurosim {
+
+using Json = nlohmann::json;
+
+/// Parses `text` as JSON. Syntax errors and duplicate keys in one object are reported with their byte
+/// offset or path; returns nullopt when the text is not usable JSON.
+std::optional<Json> parse_json_strict(const std::string& text, Diagnostics& diag);
+
+/// `path.key` or `key` at the root.
+std::string join_path(const std::string& path, const std::string& key);
+/// `path[index]`.
+std::string index_path(const std::string& path, std::size_t index);
+
+/// A short rendering of a JSON value for messages: `"abc"`, `12`, `an object`, ...
+std::string describe_json(const Json& j);
+
+/// Compact number formatting for messages and tables: 3000, -12, 0.5.
+std::string format_number(double v);
+
+class JsonReader {
+ public:
+  explicit JsonReader(Diagnostics& diag) : diag_(diag) {}
+
+  Diagnostics& diagnostics() { return diag_; }
+  void error(const std::string& path, const std::string& what) { diag_.add(path, what); }
+
+  /// True when `j` is an object; reports keys of `j` that are not in `allowed`.
+  bool object(const Json& j, const std::string& path, std::initializer_list<const char*> allowed);
+  /// True when `j` is an array (with at least `min_size` items).
+  bool array(const Json& j, const std::string& path, std::size_t min_size = 0);
+
+  /// The member `key` of object `obj`; reports it missing when absent.
+  const Json* required(const Json& obj, const std::string& path, const char* key);
+  /// The member `key` of object `obj`, or nullptr when absent.
+  static const Json* optional(const Json& obj, const char* key);
+
+  /// A finite number in [lo, hi]; reports wrong types, non-finite values and range violations.
+  std::optional<double> number(const Json& j, const std::string& path, double lo, double hi);
+  /// An integer in [lo, hi].
+  std::optional<int> integer(const Json& j, const std::string& path, int lo, int hi);
+  std::optional<std::string> string(const Json& j, const std::string& path, bool allow_empty = false);
+  std::optional<bool> boolean(const Json& j, const std::string& path);
+
+  /// One of `names` (returns its index); reports the accepted names otherwise.
+  std::optional<std::size_t> choice(const Json& j, const std::string& path, const std::vector<std::string>& names);
+
+  /// Convenience: required member read as number/integer/string.
+  std::optional<double> required_number(const Json& obj, const std::string& path, const char* key, double lo,
+                                        double hi);
+  std::optional<int> required_integer(const Json& obj, const std::string& path, const char* key, int lo, int hi);
+  std::optional<std::string> required_string(const Json& obj, const std::string& path, const char* key);
+
+ private:
+  Diagnostics& diag_;
+};
+
+}  // namespace eurosim

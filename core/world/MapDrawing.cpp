@@ -1,0 +1,111 @@
+#include "world/DrawSink.h"
+
+#include <cmath>
+
+namespace eurosim {
+namespace {
+
+DrawRole element_role(ElementType t) {
+  switch (t) {
+    case ElementType::Stand: return DrawRole::Stand;
+    case ElementType::Cup: return DrawRole::Cup;
+    case ElementType::Bulb: return DrawRole::Bulb;
+    case ElementType::Popcorn: return DrawRole::Popcorn;
+    case ElementType::PopcornMachine: return DrawRole::PopcornMachine;
+    case ElementType::Clapperboard: return DrawRole::Clapperboard;
+    case ElementType::Carpet: return DrawRole::Carpet;
+  }
+  return DrawRole::Stand;
+}
+
+void draw_shape(const Shape& s, DrawRole role, Team team, bool filled, DrawSink& sink) {
+  if (const auto* d = std::get_if<Disc>(&s)) {
+    sink.circle(d->center, d->radius, role, team, filled);
+  } else {
+    sink.polygon(outline(s), role, team, filled);
+  }
+}
+
+void draw_robot(Vec2 c, double theta, double radius, DrawRole role, Team team, DrawSink& sink) {
+  sink.circle(c, radius, role, team, true);
+  sink.circle(c, radius, DrawRole::Border, team, false);
+  sink.segment(c, {c.x + radius * std::cos(theta), c.y + radius * std::sin(theta)}, DrawRole::Heading, team);
+}
+
+void draw_field(const Map& map, DrawSink& sink) {
+  sink.polygon(outline(Rect{{0, 0}, {map.field.width_mm, map.field.height_mm}}), DrawRole::Table, Team::Common, true);
+  // Zones that are forbidden to someone are drawn first so that the owner's colour stays visible on top.
+  for (const Zone& z : map.zones) {
+    const DrawRole role = z.has_role(ZoneRole::StartingArea) || z.has_role(ZoneRole::Cinema) ||
+                                  z.has_role(ZoneRole::BuildingArea)
+                              ? DrawRole::Zone
+                              : DrawRole::ForbiddenZone;
+    if (role == DrawRole::ForbiddenZone && !z.has_role(ZoneRole::Forbidden)) continue;
+    for (const Shape& s : z.shapes) draw_shape(s, role, z.team, true, sink);
+  }
+  for (const Obstacle& o : map.obstacles) draw_shape(o.shape, DrawRole::Obstacle, Team::Common, true, sink);
+  for (const Zone& z : map.zones) {
+    if (!z.has_role(ZoneRole::Stairway) && !z.has_role(ZoneRole::Basket)) continue;
+    for (const Shape& s : z.shapes) draw_shape(s, DrawRole::Border, z.team, false, sink);
+  }
+  sink.polygon(outline(Rect{{0, 0}, {map.field.width_mm, map.field.height_mm}}), DrawRole::Border, Team::Common, false);
+  for (const Element& e : map.elements) {
+    if (!e.held_by.empty()) continue;
+    draw_shape(footprint(e), element_role(e.type), e.team, true, sink);
+  }
+  for (const RobotSpec& r : map.robots) {
+    draw_robot(r.start.position_mm, r.start.theta_rad, r.radius_mm, DrawRole::Robot, r.team, sink);
+  }
+  if (map.opponent) {
+    const OpponentSpec& o = *map.opponent;
+    for (std::size_t i = 0; i + 1 < o.waypoints_mm.size(); ++i) {
+      sink.segment(o.waypoints_mm[i], o.waypoints_mm[i + 1], DrawRole::Waypoint, o.team);
+    }
+    for (const Vec2& w : o.waypoints_mm) sink.circle(w, 20.0, DrawRole::Waypoint, o.team, true);
+    draw_robot(o.start.position_mm, o.start.theta_rad, o.radius_mm, DrawRole::Opponent, o.team, sink);
+  }
+}
+
+Polygon cell_square(Cell c, double inset) {
+  return outline(Rect{{c.x + inset, c.y + inset}, {c.x + 1.0 - inset, c.y + 1.0 - inset}});
+}
+
+void draw_grid(const Map& map, DrawSink& sink) {
+  const GridSpec& g = map.grid;
+  sink.polygon(outline(Rect{{0, 0}, {double(g.width_cells), double(g.height_cells)}}), DrawRole::Table, Team::Common, true);
+  if (g.opponent) {
+    // The threat area: every cell within the threat distance (Manhattan), where picking a box is a crash.
+    const int d = g.opponent->threat_distance_cells;
+    for (int dy = -d; dy <= d; ++dy) {
+      for (int dx = -d; dx <= d; ++dx) {
+        const Cell c{g.opponent->cell.x + dx, g.opponent->cell.y + dy};
+        if (std::abs(dx) + std::abs(dy) > d || c.x < 0 || c.y < 0 || c.x >= g.width_cells || c.y >= g.height_cells) continue;
+        sink.polygon(cell_square(c, 0.0), DrawRole::ThreatArea, Team::Green, true);
+      }
+    }
+  }
+  for (Cell c : g.blocked) sink.polygon(cell_square(c, 0.0), DrawRole::GridBlocked, Team::Common, true);
+  for (int x = 0; x <= g.width_cells; ++x) sink.segment({double(x), 0}, {double(x), double(g.height_cells)}, DrawRole::GridCell, Team::Common);
+  for (int y = 0; y <= g.height_cells; ++y) sink.segment({0, double(y)}, {double(g.width_cells), double(y)}, DrawRole::GridCell, Team::Common);
+  for (Cell c : g.stands) sink.polygon(cell_square(c, 0.08), DrawRole::GridStand, Team::Yellow, true);
+  for (Cell c : g.boxes) sink.polygon(cell_square(c, 0.22), DrawRole::GridBox, Team::Yellow, true);
+  sink.circle({g.start.x + 0.5, g.start.y + 0.5}, 0.4, DrawRole::GridStart, Team::Yellow, true);
+  if (g.opponent) sink.circle({g.opponent->cell.x + 0.5, g.opponent->cell.y + 0.5}, 0.4, DrawRole::GridOpponent, Team::Green, true);
+}
+
+}  // namespace
+
+Rect map_extent(const Map& map) {
+  if (map.kind == MapKind::Grid) return {{0, 0}, {double(map.grid.width_cells), double(map.grid.height_cells)}};
+  return {{0, 0}, {map.field.width_mm, map.field.height_mm}};
+}
+
+void draw_map(const Map& map, DrawSink& sink) {
+  if (map.kind == MapKind::Grid) {
+    draw_grid(map, sink);
+  } else {
+    draw_field(map, sink);
+  }
+}
+
+}  // namespace eurosim

@@ -1,0 +1,17 @@
+#pragma once
+/// Semantic checks of a structurally valid map: geometry inside the field, nothing inside obstacles,
+/// unique ids, reachable starts. Shared by the loader, `eurosim map check` and the GUI editor's live
+/// validation, so that all three print the same messages.
+#include "common/Diagnostics.h"
+#include "world/Map.h"
+
+namespace eurosim {
+
+/// Appends every semantic problem of `map` to `out`, with the JSON path of the offending entry.
+void validate_map(const Map& map, Diagnostics& out);
+
+/// Grid maps: distance in moves from `from` to every cell (row-major, -1 = unreachable), 4-connected,
+/// avoiding blocked cells.
+std::vector<int> grid_distances(const GridSpec& grid, Cell from);
+
+}  // namespace eurosim

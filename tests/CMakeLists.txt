@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit and integration tests of the engine and the CLI; they need no GUI package.
+add_executable(eurosim_tests
+  core/GeometryTest.cpp
+  core/MapFileTest.cpp
+  core/BadMapsTest.cpp
+  core/MirrorTest.cpp
+  core/ScoringTest.cpp
+  core/AtomicFileTest.cpp
+  cli/CliTest.cpp
+)
+target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)
+# Test data is found through compile definitions, never through paths relative to the working directory.
+target_compile_definitions(eurosim_tests PRIVATE
+  EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
+  EUROSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  EUROSIM_BINARY="$<TARGET_FILE:eurosim>")
+add_dependencies(eurosim_tests eurosim)
+eurosim_warnings(eurosim_tests)
+gtest_discover_tests(eurosim_tests DISCOVERY_TIMEOUT 60)
+
+if(EUROSIM_GUI)
+  add_subdirectory(gui)
+endif()

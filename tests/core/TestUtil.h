@@ -1,0 +1,37 @@
+#pragma once
+// Helpers shared by the engine tests.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "common/AtomicFile.h"
+#include "world/MapFile.h"
+
+namespace eurosim::test {
+
+inline std::string maps_dir() { return EUROSIM_MAPS_DIR; }
+inline std::string data_dir() { return EUROSIM_TEST_DATA_DIR; }
+
+inline std::string read_text(const std::string& path) {
+  std::string text;
+  std::string error;
+  EXPECT_TRUE(read_whole_file(path, text, error)) << path << ": " << error;
+  return text;
+}
+
+/// Loads a map that must be valid; fails the test with every problem otherwise.
+inline Map load_valid(const std::string& path) {
+  MapLoadResult r = load_map_file(path);
+  std::string problems;
+  for (const auto& line : r.problems.format(path)) problems += line + "\n";
+  EXPECT_TRUE(r.ok()) << problems;
+  return r.ok() ? *r.map : Map{};
+}
+
+inline std::string all_problems(const MapLoadResult& r) {
+  std::string out;
+  for (const auto& line : r.problems.format("map")) out += line + "\n";
+  return out;
+}
+
+}  // namespace eurosim::test
