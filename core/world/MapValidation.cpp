@@ -39,12 +39,29 @@ class IdRegistry {
 /// Free space for a disc robot of one radius, rasterised at kRasterCellMm, with a flood fill from a start.
 class ReachabilityRaster {
  public:
-  ReachabilityRaster(const Map& map, double radius_mm, Team team) : map_(map) {
+  ReachabilityRaster(const Map& map, double radius_mm, Team team) : radius_(radius_mm) {
     nx_ = std::max(1, static_cast<int>(std::ceil(map.field.width_mm / kRasterCellMm)));
     ny_ = std::max(1, static_cast<int>(std::ceil(map.field.height_mm / kRasterCellMm)));
-    free_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
+    free_.assign(static_cast<std::size_t>(nx_) * ny_, 1);
+    // Step 1. The border: the robot's centre stays one radius away from every edge.
     for (int y = 0; y < ny_; ++y) {
-      for (int x = 0; x < nx_; ++x) free_[index(x, y)] = is_free(centre(x, y), radius_mm, team) ? 1 : 0;
+      for (int x = 0; x < nx_; ++x) {
+        const Vec2 c = centre(x, y);
+        if (c.x < radius_mm || c.y < radius_mm || c.x > map.field.width_mm - radius_mm ||
+            c.y > map.field.height_mm - radius_mm) {
+          free_[index(x, y)] = 0;
+        }
+      }
+    }
+    // Step 2. Obstacles and popcorn machines, inflated by the radius; only cells near each one are tested.
+    for (const Obstacle& o : map.obstacles) block_inflated(o.shape);
+    for (const Element& e : map.elements) {
+      if (e.type == ElementType::PopcornMachine) block_inflated(footprint(e));
+    }
+    // Step 3. Zones the team may not enter (the robot's centre must stay out).
+    for (const Zone& z : map.zones) {
+      if (z.forbidden_to != team) continue;
+      for (const Shape& s : z.shapes) block_cells(s, 0.0, [&](Vec2 c) { return z.contains(c); });
     }
   }
 
@@ -91,21 +108,27 @@ class ReachabilityRaster {
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
   Vec2 centre(int x, int y) const { return {(x + 0.5) * kRasterCellMm, (y + 0.5) * kRasterCellMm}; }
 
-  bool is_free(Vec2 c, double r, Team team) const {
-    if (c.x < r || c.y < r || c.x > map_.field.width_mm - r || c.y > map_.field.height_mm - r) return false;
-    for (const Obstacle& o : map_.obstacles) {
-      if (overlaps_disc(o.shape, c, r)) return false;
-    }
-    for (const Element& e : map_.elements) {
-      if (e.type == ElementType::PopcornMachine && overlaps_disc(footprint(e), c, r)) return false;
-    }
-    for (const Zone& z : map_.zones) {
-      if (z.forbidden_to == team && z.contains(c)) return false;
-    }
-    return true;
+  void block_inflated(const Shape& s) {
+    block_cells(s, radius_, [&](Vec2 c) { return overlaps_disc(s, c, radius_); });
   }
 
-  const Map& map_;
+  /// Marks blocked the cells within `margin` of the shape's bounds for which `blocked(centre)` holds.
+  template <typename Pred>
+  void block_cells(const Shape& s, double margin, Pred&& blocked) {
+    const Rect b = bounds(s);
+    const int x0 = std::clamp(static_cast<int>((b.min.x - margin) / kRasterCellMm) - 1, 0, nx_ - 1);
+    const int x1 = std::clamp(static_cast<int>((b.max.x + margin) / kRasterCellMm) + 1, 0, nx_ - 1);
+    const int y0 = std::clamp(static_cast<int>((b.min.y - margin) / kRasterCellMm) - 1, 0, ny_ - 1);
+    const int y1 = std::clamp(static_cast<int>((b.max.y + margin) / kRasterCellMm) + 1, 0, ny_ - 1);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        std::uint8_t& f = free_[index(x, y)];
+        if (f && blocked(centre(x, y))) f = 0;
+      }
+    }
+  }
+
+  double radius_ = 0.0;
   int nx_ = 0;
   int ny_ = 0;
   std::vector<std::uint8_t> free_;
