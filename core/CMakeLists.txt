@@ -11,6 +11,7 @@ add_library(eurosim_core
   world/MapSummary.cpp
   world/MapValidation.cpp
   world/Scoring.cpp
+  grid/GridEnv.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
 target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

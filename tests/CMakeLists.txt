@@ -9,6 +9,7 @@ add_executable(eurosim_tests
   core/MirrorTest.cpp
   core/ScoringTest.cpp
   core/AtomicFileTest.cpp
+  core/GridEnvTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)
