@@ -12,6 +12,8 @@ add_library(eurosim_core
   world/MapValidation.cpp
   world/Scoring.cpp
   grid/GridEnv.cpp
+  grid/GridSolver.cpp
+  grid/MapGenerator.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
 target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

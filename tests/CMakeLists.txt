@@ -10,6 +10,7 @@ add_executable(eurosim_tests
   core/ScoringTest.cpp
   core/AtomicFileTest.cpp
   core/GridEnvTest.cpp
+  core/GridSolverTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)

@@ -1,0 +1,56 @@
+#pragma once
+/// Exact and reference solutions of the grid experiment: the optimal score of a map and an action sequence
+/// that achieves it, plus baselines (nearest-box greedy, random) with the same output.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grid/GridEnv.h"
+
+namespace eurosim::grid {
+
+enum class Objective : std::uint8_t { Performance, GameScore };  ///< Pf (eq. 5.1) or Gs (eq. 5.2)
+
+enum class SolveStatus : std::uint8_t {
+  Optimal,      ///< proven optimum (exact dynamic programming)
+  BestKnown,    ///< best found by heuristic search; `upper_bound` bounds the optimum
+  Baseline,     ///< a baseline policy's result, no optimality claim
+  TooLarge,     ///< the exact solver's state space would exceed its memory budget
+};
+
+struct Solution {
+  SolveStatus status = SolveStatus::Optimal;
+  double score = 0.0;                ///< of `actions` replayed in GridEnv, under the chosen objective
+  double upper_bound = 0.0;          ///< proven upper bound of the optimum (== score when Optimal)
+  GridOutcome outcome;               ///< delivered, picked, updates of `actions`
+  std::vector<GridAction> actions;   ///< replaying them from the initial state reproduces `score`
+  std::uint64_t states = 0;          ///< states the solver evaluated
+};
+
+struct ExactSolverLimits {
+  std::uint64_t max_states = 400'000'000;  ///< table entries the exact DP may allocate (4 bytes each)
+};
+
+/// Exact optimum by dynamic programming over (picked boxes, closed stands, position, carried), valid for
+/// every variant: time limits, opponent crashes (never chosen when avoidable), carried boxes at the start.
+/// Returns TooLarge when the table would exceed `limits.max_states`.
+Solution solve_exact(const GridEnv& env, Objective objective, ExactSolverLimits limits = {});
+
+/// Number of DP table entries `solve_exact` would need for this map.
+std::uint64_t exact_state_count(const GridSpec& grid);
+
+/// Greedy baseline: deliver to the nearest open stand when full (or when no box is left), else pick the
+/// nearest box that is not threatened.
+Solution solve_greedy(const GridEnv& env, Objective objective);
+
+/// Random baseline: uniformly random legal actions, from a seeded generator.
+Solution solve_random(const GridEnv& env, Objective objective, std::uint64_t seed);
+
+/// Replays `actions` from the initial state; false if an action is illegal where it is applied.
+bool replay(const GridEnv& env, const std::vector<GridAction>& actions, GridState& final_state);
+
+double objective_value(const GridOutcome& o, Objective objective);
+
+const char* to_string(SolveStatus s);
+
+}  // namespace eurosim::grid
