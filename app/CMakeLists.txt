@@ -4,6 +4,7 @@ add_executable(eurosim
   Cli.cpp
   MapCommands.cpp
   GuiCommand.cpp
+  GridCommands.cpp
 )
 target_link_libraries(eurosim PRIVATE eurosim::core CLI11::CLI11)
 target_compile_definitions(eurosim PRIVATE

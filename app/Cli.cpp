@@ -31,6 +31,7 @@ int run_cli(int argc, char** argv) {
   app.require_subcommand(0, 1);
   Action action;
   add_map_commands(app, action);
+  add_grid_commands(app, action);
   add_gui_command(app, action);
   try {
     app.parse(argc, argv);

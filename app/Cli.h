@@ -16,6 +16,8 @@ using Action = std::function<int()>;
 /// Registered by each command family: adds its subcommands to `app` and stores the chosen action.
 void add_map_commands(CLI::App& app, Action& action);
 void add_gui_command(CLI::App& app, Action& action);
+/// Adds `map generate` (needs the `map` subcommand) and `solve`.
+void add_grid_commands(CLI::App& app, Action& action);
 
 /// Opens the GUI on the default map (used when `eurosim` runs without a subcommand and a display exists).
 int open_default_gui();

@@ -13,6 +13,7 @@ add_library(eurosim_core
   world/Scoring.cpp
   grid/GridEnv.cpp
   grid/GridSolver.cpp
+  grid/GridBeam.cpp
   grid/MapGenerator.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)

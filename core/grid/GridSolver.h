@@ -54,3 +54,20 @@ double objective_value(const GridOutcome& o, Objective objective);
 const char* to_string(SolveStatus s);
 
 }  // namespace eurosim::grid
+
+namespace eurosim::grid {
+
+/// Beam search over action sequences for maps too large for the exact solver: keeps the `width` best
+/// states (by objective so far) after each decision, merging states that are identical. Status BestKnown,
+/// with `upper_bound` from `upper_bound_of`.
+Solution solve_beam(const GridEnv& env, Objective objective, int width = 256);
+
+/// A proven upper bound of the optimum: every pick of box b costs at least 1 + the shortest distance to b
+/// from any other location, every delivery at least 1 + the shortest stand-to-box distance; the best
+/// number of picks is then chosen under the capacity of the stands.
+double upper_bound_of(const GridEnv& env, Objective objective);
+
+/// Exact when the state space fits the limits, beam search (with its bound) otherwise.
+Solution solve_best(const GridEnv& env, Objective objective, ExactSolverLimits limits = {});
+
+}  // namespace eurosim::grid

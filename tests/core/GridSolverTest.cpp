@@ -121,3 +121,21 @@ TEST(MapGenerator, SameSeedSameMapAndEveryPresetIsValid) {
     EXPECT_NE(a.grid.boxes, c.grid.boxes);
   }
 }
+
+TEST(GridSolver, UpperBoundHoldsAndBeamNeverExceedsTheOptimum) {
+  Rng rng(99);
+  for (int i = 0; i < 100; ++i) {
+    const GridSpec g = random_small_map(rng);
+    const GridEnv env(g);
+    for (Objective obj : {Objective::Performance, Objective::GameScore}) {
+      const double opt = solve_exact(env, obj).score;
+      EXPECT_GE(upper_bound_of(env, obj) + 1e-9, opt) << "map " << i;
+      const Solution beam = solve_beam(env, obj, 16);
+      GridState end;
+      ASSERT_TRUE(replay(env, beam.actions, end));
+      EXPECT_DOUBLE_EQ(objective_value(end.outcome, obj), beam.score);
+      EXPECT_LE(beam.score, opt + 1e-9);
+      EXPECT_GE(beam.upper_bound + 1e-9, opt);
+    }
+  }
+}

@@ -1,0 +1,165 @@
+// `eurosim map generate` and `eurosim solve`: grid maps of the thesis's presets and their exact optimum.
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "Cli.h"
+#include "ExitCodes.h"
+#include "grid/GridSolver.h"
+#include "grid/MapGenerator.h"
+#include "world/MapFile.h"
+
+namespace eurosim::app {
+namespace {
+
+struct GenerateArgs {
+  std::string preset;
+  std::uint64_t seed = 1;
+  int time_limit = 0;
+  bool opponent = false;
+  int blocked = 0;
+  std::string out;
+};
+
+int generate(const GenerateArgs& a) {
+  const auto preset = grid::find_preset(a.preset);
+  if (!preset) {
+    std::cerr << "eurosim map generate: --preset: expected small, medium or large, got \"" << a.preset << "\"\n";
+    return kExitBadInput;
+  }
+  if (!grid::preset_fits(*preset, a.blocked)) {
+    std::cerr << "eurosim map generate: --blocked: " << a.blocked << " blocked cells do not fit beside the "
+              << preset->boxes << " boxes and " << preset->stands << " stands of a " << preset->width_cells << "x"
+              << preset->height_cells << " grid\n";
+    return kExitBadInput;
+  }
+  grid::GenerateOptions o;
+  o.preset = *preset;
+  o.seed = a.seed;
+  if (a.time_limit > 0) o.time_limit_updates = a.time_limit;
+  o.opponent = a.opponent;
+  o.blocked_cells = a.blocked;
+  const Map map = grid::generate_grid_map(o);
+  const WriteResult w = save_map_file(a.out, map);
+  if (!w.ok) {
+    std::cerr << w.error << "\n";
+    return kExitFailure;
+  }
+  std::cout << "wrote " << a.out << " (" << map.name << ")\n";
+  return kExitOk;
+}
+
+struct SolveArgs {
+  std::string map;
+  std::string objective = "pf";
+  std::string method = "auto";
+  bool json = false;
+};
+
+std::string action_text(const GridSpec& g, grid::GridAction a) {
+  const Cell c = a.kind == grid::GridAction::Kind::PickBox ? g.boxes[static_cast<std::size_t>(a.target)]
+                                                           : g.stands[static_cast<std::size_t>(a.target)];
+  const std::string what = a.kind == grid::GridAction::Kind::PickBox ? "PickBox" : "Deliver";
+  return what + "(" + std::to_string(a.target) + ") at (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+}
+
+void print_table(const Map& map, const grid::Solution& s, const std::string& objective, double seconds) {
+  std::cout << "Map " << map.name << ": " << objective << " = " << s.score << " (" << grid::to_string(s.status);
+  if (s.status == grid::SolveStatus::BestKnown) {
+    std::cout << ", upper bound " << s.upper_bound << ", gap at most "
+              << std::setprecision(3) << 100.0 * (s.upper_bound - s.score) / std::max(1.0, std::abs(s.upper_bound)) << "%";
+  }
+  std::cout << std::setprecision(6) << ")\n";
+  std::cout << "  delivered " << s.outcome.delivered << ", picked " << s.outcome.picked << ", updates "
+            << s.outcome.updates << "; " << s.states << " states in " << std::fixed << std::setprecision(3) << seconds
+            << " s\n" << std::defaultfloat;
+  std::cout << "\n  step  action                          updates\n";
+  grid::GridEnv env(map.grid);
+  grid::GridState st = env.initial_state();
+  for (std::size_t i = 0; i < s.actions.size(); ++i) {
+    const grid::StepResult r = env.step(st, s.actions[i]);
+    std::cout << "  " << std::setw(4) << i + 1 << "  " << std::left << std::setw(32) << action_text(map.grid, s.actions[i])
+              << std::right << std::setw(7) << r.duration << "\n";
+  }
+}
+
+int solve(const SolveArgs& a) {
+  MapLoadResult r = load_map_file(a.map);
+  if (!r.ok()) {
+    for (const std::string& line : r.problems.format(a.map)) std::cerr << line << "\n";
+    return kExitBadInput;
+  }
+  if (r.map->kind != MapKind::Grid) {
+    std::cerr << a.map << ": kind: solve needs a grid map, got a field map\n";
+    return kExitBadInput;
+  }
+  const grid::Objective obj = a.objective == "gs" ? grid::Objective::GameScore : grid::Objective::Performance;
+  const grid::GridEnv env(r.map->grid);
+  const auto start = std::chrono::steady_clock::now();
+  grid::Solution s;
+  if (a.method == "exact") {
+    s = grid::solve_exact(env, obj);
+    if (s.status == grid::SolveStatus::TooLarge) {
+      std::cerr << a.map << ": the exact solver would need " << grid::exact_state_count(r.map->grid)
+                << " states; use --method auto or beam\n";
+      return kExitBadInput;
+    }
+  } else if (a.method == "beam") {
+    s = grid::solve_beam(env, obj);
+  } else if (a.method == "greedy") {
+    s = grid::solve_greedy(env, obj);
+  } else if (a.method == "random") {
+    s = grid::solve_random(env, obj, 1);
+  } else {
+    s = grid::solve_best(env, obj);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!a.json) {
+    print_table(*r.map, s, a.objective == "gs" ? "Gs" : "Pf", seconds);
+    return kExitOk;
+  }
+  nlohmann::ordered_json j{{"map", r.map->name}, {"objective", a.objective}, {"method", a.method},
+                           {"status", grid::to_string(s.status)}, {"score", s.score}, {"upper_bound", s.upper_bound},
+                           {"delivered", s.outcome.delivered}, {"picked", s.outcome.picked},
+                           {"updates", s.outcome.updates}, {"states", s.states}, {"actions", nlohmann::json::array()}};
+  for (grid::GridAction act : s.actions) {
+    j["actions"].push_back({{"kind", act.kind == grid::GridAction::Kind::PickBox ? "pick_box" : "deliver"},
+                            {"target", act.target}});
+  }
+  std::cout << j.dump(2) << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_grid_commands(CLI::App& app, Action& action) {
+  CLI::App* map = app.get_subcommand("map");
+  auto g = std::make_shared<GenerateArgs>();
+  CLI::App* gen = map->add_subcommand("generate", "Generate a random grid map of a thesis preset (table 5.1)");
+  gen->add_option("--preset", g->preset, "small (10x10, 6 boxes, 1 stand), medium (30x20, 14, 2) or large (60x40, 50, 7)")
+      ->required()
+      ->check(CLI::IsMember({"small", "medium", "large"}));
+  gen->add_option("--seed", g->seed, "Seed of the placement")->capture_default_str();
+  gen->add_option("--time-limit", g->time_limit, "Episode limit in updates (0: none)")->check(CLI::Range(0, 1000000));
+  gen->add_flag("--opponent", g->opponent, "Place an opponent next to one box (threat distance 1)");
+  gen->add_option("--blocked", g->blocked, "Random blocked cells (everything stays reachable)")->check(CLI::Range(0, 100000));
+  gen->add_option("-o,--output", g->out, "Map file to write")->required();
+  gen->callback([&action, g] { action = [g] { return generate(*g); }; });
+
+  auto s = std::make_shared<SolveArgs>();
+  CLI::App* solve_cmd = app.add_subcommand("solve", "Optimal score and action sequence of a grid map");
+  solve_cmd->add_option("--map", s->map, "Grid map file")->required();
+  solve_cmd->add_option("--objective", s->objective, "pf (performance, eq. 5.1) or gs (game score, eq. 5.2)")
+      ->check(CLI::IsMember({"pf", "gs"}))
+      ->capture_default_str();
+  solve_cmd->add_option("--method", s->method,
+                        "auto (exact when it fits, else beam search with an upper bound), exact, beam, greedy, random")
+      ->check(CLI::IsMember({"auto", "exact", "beam", "greedy", "random"}))
+      ->capture_default_str();
+  solve_cmd->add_flag("--json", s->json, "Print the result as JSON");
+  solve_cmd->callback([&action, s] { action = [s] { return solve(*s); }; });
+}
+
+}  // namespace eurosim::app
