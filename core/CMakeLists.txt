@@ -15,6 +15,9 @@ add_library(eurosim_core
   grid/GridSolver.cpp
   grid/GridBeam.cpp
   grid/MapGenerator.cpp
+  learn/Features.cpp
+  learn/LinearQ.cpp
+  learn/SarsaTrainer.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
 target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

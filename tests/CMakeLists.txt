@@ -11,6 +11,8 @@ add_executable(eurosim_tests
   core/AtomicFileTest.cpp
   core/GridEnvTest.cpp
   core/GridSolverTest.cpp
+  core/FeaturesTest.cpp
+  core/SarsaTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)

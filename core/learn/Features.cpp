@@ -1,0 +1,167 @@
+#include "learn/Features.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+namespace eurosim::learn {
+namespace {
+
+constexpr double kDynamicThreatRangeCells = 5.0;
+
+const std::vector<FeatureInfo>& table() {
+  static const std::vector<FeatureInfo> kTable = {
+      {Feature::PosNorth, "PosNorth", "y / (H - 1) of the action's target cell"},
+      {Feature::PosWest, "PosWest", "x / (W - 1) of the target"},
+      {Feature::PosEast, "PosEast", "(W - 1 - x) / (W - 1) of the target"},
+      {Feature::PosSouth, "PosSouth", "(H - 1 - y) / (H - 1) of the target"},
+      {Feature::BoxesCarrying, "BoxesCarrying", "boxes carried after the action / capacity"},
+      {Feature::AvailableBoxes, "AvailableBoxes", "boxes on the board after the action / boxes of the map"},
+      {Feature::TowersBuilt, "TowersBuilt", "stands delivered to after the action / stands of the map"},
+      {Feature::TimeActionComplete, "TimeActionComplete", "min(1, (path length + 1) / (W + H))"},
+      {Feature::DistanceToBox1, "DistanceToBox1", "min(1, distance target -> nearest other available box / (W + H))"},
+      {Feature::DistanceToBox2, "DistanceToBox2", "same for the second nearest box"},
+      {Feature::DistanceToBox3, "DistanceToBox3", "same for the third nearest box"},
+      {Feature::TimeLeft, "TimeLeft", "(limit - updates after the action) / limit, 1 without a limit"},
+      {Feature::TimeFromBeginning, "TimeFromBeginning", "updates after the action / limit, 0 without a limit"},
+      {Feature::DistanceToOpponent, "DistanceToOpponent", "min(1, Manhattan distance robot -> opponent / (W + H))"},
+      {Feature::OpponentToTarget, "OpponentToTarget", "min(1, Manhattan distance opponent -> target / (W + H))"},
+      {Feature::StaticThreat, "StaticThreat", "1 when the target box is within the threat distance of the opponent"},
+      {Feature::DynamicThreat, "DynamicThreat", "min(distance target -> opponent, 5) / 5"},
+  };
+  return kTable;
+}
+
+std::vector<Feature> base_features(const std::string& base) {
+  const std::vector<Feature> pos = {Feature::PosNorth, Feature::PosWest, Feature::PosEast, Feature::PosSouth};
+  const std::vector<Feature> board = {Feature::BoxesCarrying, Feature::AvailableBoxes, Feature::TowersBuilt,
+                                      Feature::TimeActionComplete};
+  const std::vector<Feature> action = {Feature::DistanceToBox1, Feature::DistanceToBox2, Feature::DistanceToBox3};
+  std::vector<Feature> out;
+  if (base == "PosBoard" || base == "ActionStates") out.insert(out.end(), pos.begin(), pos.end());
+  out.insert(out.end(), board.begin(), board.end());
+  if (base != "PosBoard") out.insert(out.end(), action.begin(), action.end());
+  return out;
+}
+
+int manhattan(Cell a, Cell b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); }
+
+}  // namespace
+
+const char* to_string(Feature f) { return table()[static_cast<std::size_t>(f)].name; }
+
+std::vector<FeatureInfo> describe_features() { return table(); }
+
+std::optional<FeatureSet> parse_feature_set(const std::string& spec, std::string& error) {
+  std::vector<std::string> parts;
+  std::stringstream in(spec);
+  for (std::string part; std::getline(in, part, '+');) parts.push_back(part);
+  if (parts.empty() || (parts[0] != "PosBoard" && parts[0] != "ActionStates" && parts[0] != "NoPosition")) {
+    error = "expected a base extractor PosBoard, ActionStates or NoPosition first, got \"" +
+            (parts.empty() ? std::string() : parts[0]) + "\"";
+    return std::nullopt;
+  }
+  FeatureSet set{spec, base_features(parts[0])};
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    const std::string& p = parts[i];
+    if (p == "Time") {
+      set.features.push_back(Feature::TimeLeft);
+      set.features.push_back(Feature::TimeFromBeginning);
+    } else if (p == "StaticThreat") {
+      set.features.push_back(Feature::StaticThreat);
+    } else if (p == "DynamicThreat") {
+      set.features.push_back(Feature::DynamicThreat);
+    } else if (p == "Opponent") {
+      set.features.push_back(Feature::DistanceToOpponent);
+      set.features.push_back(Feature::OpponentToTarget);
+    } else if (p != "NoDetect") {
+      error = "unknown feature add-on \"" + p + "\" (expected Time, NoDetect, StaticThreat, DynamicThreat or Opponent)";
+      return std::nullopt;
+    }
+  }
+  std::vector<Feature> unique;
+  for (Feature f : set.features) {
+    if (std::find(unique.begin(), unique.end(), f) == unique.end()) unique.push_back(f);
+  }
+  set.features = unique;
+  return set;
+}
+
+FeatureExtractor::FeatureExtractor(const grid::GridEnv& env, FeatureSet set) : env_(env), set_(std::move(set)) {
+  const GridSpec& g = env.spec();
+  scale_ = 1.0 / std::max(1, g.width_cells + g.height_cells);
+  n_ = static_cast<int>(g.boxes.size());
+  const auto sorted_from = [&](Cell from) {
+    std::vector<std::pair<int, int>> list;
+    for (int b = 0; b < n_; ++b) list.emplace_back(env.box_distance(b, from), b);
+    std::sort(list.begin(), list.end());
+    return list;
+  };
+  for (const Cell& b : g.boxes) nearest_.push_back(sorted_from(b));
+  for (const Cell& s : g.stands) nearest_.push_back(sorted_from(s));
+}
+
+void FeatureExtractor::extract(const grid::GridState& s, grid::GridAction a, double* out) const {
+  const GridSpec& g = env_.spec();
+  const bool pick = a.kind == grid::GridAction::Kind::PickBox;
+  const Cell target = pick ? g.boxes[static_cast<std::size_t>(a.target)] : g.stands[static_cast<std::size_t>(a.target)];
+  const int duration = env_.duration(s, a);
+  for (int i = 0; i < set_.size(); ++i) out[i] = value(set_.features[static_cast<std::size_t>(i)], s, a, target, duration);
+}
+
+double FeatureExtractor::nearest_box(const grid::GridState& s, grid::GridAction a, int rank) const {
+  const bool pick = a.kind == grid::GridAction::Kind::PickBox;
+  const auto& list = nearest_[static_cast<std::size_t>(pick ? a.target : n_ + a.target)];
+  int seen = 0;
+  for (const auto& [d, b] : list) {
+    if ((pick && b == a.target) || !s.box_available[static_cast<std::size_t>(b)]) continue;
+    if (++seen == rank) return std::min(1.0, d * scale_);
+  }
+  return 1.0;
+}
+
+double FeatureExtractor::value(Feature f, const grid::GridState& s, grid::GridAction a, Cell target,
+                               int duration) const {
+  const GridSpec& g = env_.spec();
+  const auto ratio = [](double num, double den) { return den > 0 ? std::clamp(num / den, 0.0, 1.0) : 0.0; };
+  const auto count = [](const std::vector<std::uint8_t>& v) {
+    return static_cast<double>(std::count(v.begin(), v.end(), std::uint8_t{1}));
+  };
+  // Board and time features describe the situation right after the action (its afterstate), which is
+  // what makes them differ between the candidates of one decision.
+  const bool pick = a.kind == grid::GridAction::Kind::PickBox;
+  const int carried_after = pick ? s.carried + 1 : 0;
+  const double available_after = count(s.box_available) - (pick ? 1.0 : 0.0);
+  const double closed_after = static_cast<double>(g.stands.size()) - count(s.stand_open) + (pick ? 0.0 : 1.0);
+  const int updates_after = s.updates + duration;
+  switch (f) {
+    case Feature::PosNorth: return ratio(target.y, g.height_cells - 1);
+    case Feature::PosWest: return ratio(target.x, g.width_cells - 1);
+    case Feature::PosEast: return ratio(g.width_cells - 1 - target.x, g.width_cells - 1);
+    case Feature::PosSouth: return ratio(g.height_cells - 1 - target.y, g.height_cells - 1);
+    case Feature::BoxesCarrying: return ratio(carried_after, g.capacity);
+    case Feature::AvailableBoxes: return ratio(available_after, static_cast<double>(g.boxes.size()));
+    case Feature::TowersBuilt: return ratio(closed_after, static_cast<double>(g.stands.size()));
+    case Feature::TimeActionComplete: return std::min(1.0, duration * scale_);
+    case Feature::DistanceToBox1: return nearest_box(s, a, 1);
+    case Feature::DistanceToBox2: return nearest_box(s, a, 2);
+    case Feature::DistanceToBox3: return nearest_box(s, a, 3);
+    case Feature::TimeLeft:
+      return g.time_limit_updates ? ratio(*g.time_limit_updates - updates_after, *g.time_limit_updates) : 1.0;
+    case Feature::TimeFromBeginning:
+      return g.time_limit_updates ? ratio(updates_after, *g.time_limit_updates) : 0.0;
+    case Feature::DistanceToOpponent:
+      return g.opponent ? std::min(1.0, manhattan(s.robot, g.opponent->cell) * scale_) : 1.0;
+    case Feature::OpponentToTarget:
+      return g.opponent ? std::min(1.0, manhattan(target, g.opponent->cell) * scale_) : 1.0;
+    case Feature::StaticThreat:
+      return a.kind == grid::GridAction::Kind::PickBox && env_.is_threatened(a.target) ? 1.0 : 0.0;
+    case Feature::DynamicThreat:
+      return g.opponent ? std::min(manhattan(target, g.opponent->cell), static_cast<int>(kDynamicThreatRangeCells)) /
+                              kDynamicThreatRangeCells
+                        : 1.0;
+  }
+  return 0.0;
+}
+
+}  // namespace eurosim::learn

@@ -1,0 +1,88 @@
+#pragma once
+/// Named feature extractors F(s, a): position, board and time features describe the afterstate (the
+/// situation right after action a), the others the action's target and the opponent.
+/// Named feature extractors F(s, a) of the thesis (sections 4.3.2, 5.3.1, 5.4.2), on the grid experiment's
+/// decision state. Every feature is scaled to [0, 1]; `describe_features` documents name, formula and range.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grid/GridEnv.h"
+
+namespace eurosim::learn {
+
+/// Every feature EuroSim knows. Distances are shortest-path lengths in cells, divided by D = W + H (the
+/// longest Manhattan distance on the grid) and clipped to 1.
+enum class Feature : std::uint8_t {
+  PosNorth,            ///< target cell's distance to the north border: y / (H − 1)
+  PosWest,             ///< x / (W − 1)
+  PosEast,             ///< (W − 1 − x) / (W − 1)
+  PosSouth,            ///< (H − 1 − y) / (H − 1)
+  BoxesCarrying,       ///< carried after the action / capacity
+  AvailableBoxes,      ///< boxes on the board after the action / boxes of the map
+  TowersBuilt,         ///< stands delivered to after the action / stands of the map
+  TimeActionComplete,  ///< the action's duration (path + 1) / D
+  DistanceToBox1,      ///< target to the nearest other available box / D (1 when there is none)
+  DistanceToBox2,      ///< ... second nearest
+  DistanceToBox3,      ///< ... third nearest
+  TimeLeft,            ///< (limit − updates after the action) / limit; 1 without a time limit
+  TimeFromBeginning,   ///< updates after the action / limit; 0 without a time limit
+  DistanceToOpponent,  ///< robot to the opponent's cell / D (1 without an opponent)
+  OpponentToTarget,    ///< opponent's cell to the action's target / D (1 without an opponent)
+  StaticThreat,        ///< 1 when the target is a box within the opponent's threat distance, else 0
+  DynamicThreat,       ///< min(distance target–opponent, L) / L with L = 5 cells (1 without an opponent)
+};
+inline constexpr int kFeatureCount = 17;
+inline constexpr int kMaxFeatures = kFeatureCount;
+
+const char* to_string(Feature f);
+
+struct FeatureInfo {
+  Feature feature;
+  const char* name;
+  const char* formula;
+};
+/// Name and formula of every feature (all ranges are [0, 1]).
+std::vector<FeatureInfo> describe_features();
+
+/// An ordered selection of features, parsed from a name such as "ActionStates+StaticThreat+Time".
+/// Bases: PosBoard (position + board), ActionStates (PosBoard + distances to nearby boxes), NoPosition
+/// (ActionStates without position). Add-ons: Time (time left, time from the beginning), NoDetect (nothing
+/// about the opponent; the default), StaticThreat, DynamicThreat, Opponent (distance to the opponent and
+/// its distance to the target).
+struct FeatureSet {
+  std::string name;
+  std::vector<Feature> features;
+  int size() const { return static_cast<int>(features.size()); }
+};
+
+/// The set for `spec`, or nullopt with `error` naming the unknown part and the accepted names.
+std::optional<FeatureSet> parse_feature_set(const std::string& spec, std::string& error);
+
+/// Computes feature vectors for one map. Holds pairwise distances between the map's boxes and stands so
+/// that extraction is a few table look-ups per feature.
+class FeatureExtractor {
+ public:
+  FeatureExtractor(const grid::GridEnv& env, FeatureSet set);
+
+  /// Writes F(s, a) into `out` (size() values, each in [0, 1]).
+  void extract(const grid::GridState& s, grid::GridAction a, double* out) const;
+
+  const FeatureSet& set() const { return set_; }
+  int size() const { return set_.size(); }
+
+ private:
+  double value(Feature f, const grid::GridState& s, grid::GridAction a, Cell target, int duration) const;
+  double nearest_box(const grid::GridState& s, grid::GridAction a, int rank) const;
+
+  const grid::GridEnv& env_;
+  FeatureSet set_;
+  double scale_ = 1.0;  // 1 / D
+  int n_ = 0;
+  /// Per target (boxes 0..n-1, stands n..n+m-1): the boxes sorted by distance from it, with distances.
+  std::vector<std::vector<std::pair<int, int>>> nearest_;
+};
+
+}  // namespace eurosim::learn

@@ -1,0 +1,29 @@
+#include "learn/LinearQ.h"
+
+namespace eurosim::learn {
+
+LinearQ::LinearQ(int features, WeightsMode mode) : mode_(mode), features_(features) {
+  w_.assign(mode == WeightsMode::Single ? 1 : 2, Eigen::VectorXd::Zero(features + 1));
+}
+
+double LinearQ::value(grid::GridAction a, const double* f) const {
+  const Eigen::VectorXd& w = w_[mode_ == WeightsMode::Single ? 0 : static_cast<std::size_t>(type_index(a))];
+  return w[0] + w.tail(features_).dot(Eigen::Map<const Eigen::VectorXd>(f, features_));
+}
+
+void LinearQ::update(grid::GridAction a, const double* f, double alpha_delta) {
+  Eigen::VectorXd& w = w_[mode_ == WeightsMode::Single ? 0 : static_cast<std::size_t>(type_index(a))];
+  w[0] += alpha_delta;
+  w.tail(features_) += alpha_delta * Eigen::Map<const Eigen::VectorXd>(f, features_);
+}
+
+bool LinearQ::finite() const {
+  for (const Eigen::VectorXd& w : w_) {
+    if (!w.allFinite()) return false;
+  }
+  return true;
+}
+
+const char* to_string(WeightsMode m) { return m == WeightsMode::Single ? "single" : "per-action"; }
+
+}  // namespace eurosim::learn

@@ -1,0 +1,138 @@
+#include "learn/SarsaTrainer.h"
+
+#include <cmath>
+#include <memory>
+
+#include "common/Random.h"
+#include "world/Scoring.h"
+
+namespace eurosim::learn {
+namespace {
+
+/// Per-map state of a training run: environment and extractor built once, reused every episode.
+struct MapContext {
+  explicit MapContext(const TrainMap& m, const TrainConfig& c) : env(m.grid, c.rewards), fx(env, c.features) {}
+  grid::GridEnv env;
+  FeatureExtractor fx;
+};
+
+/// ε-greedy choice; writes the chosen action's features into `f`.
+grid::GridAction choose(const LinearQ& q, const FeatureExtractor& fx, const grid::GridState& s,
+                        const std::vector<grid::GridAction>& legal, double rho, Rng& rng, std::vector<double>& f) {
+  grid::GridAction a;
+  if (rng.uniform() < rho) {
+    a = legal[rng.below(legal.size())];
+  } else {
+    a = greedy_action(q, fx, s, legal);
+  }
+  fx.extract(s, a, f.data());
+  return a;
+}
+
+}  // namespace
+
+std::optional<SarsaParams> find_params_preset(const std::string& name) {
+  if (name == "normal") return SarsaParams{0.1, 0.6, 0.05, 0.0};
+  if (name == "multi") return SarsaParams{0.3, 0.6, 0.05, 0.0};
+  if (name == "initial") return SarsaParams{0.7, 0.3, 0.2, 0.0};
+  // Not from the thesis: a far-sighted discount and a small step, which per-action weights need to learn
+  // to fill the robot before delivering (see the note of the decision-policy issue for the measurements).
+  if (name == "tuned") return SarsaParams{0.01, 0.99, 0.05, 0.0};
+  return std::nullopt;
+}
+
+grid::GridAction greedy_action(const LinearQ& q, const FeatureExtractor& fx, const grid::GridState& s,
+                               const std::vector<grid::GridAction>& legal, std::vector<double>* q_values) {
+  double f[kMaxFeatures];
+  grid::GridAction best = legal.front();
+  double best_q = -INFINITY;
+  if (q_values) q_values->clear();
+  for (grid::GridAction a : legal) {
+    fx.extract(s, a, f);
+    const double v = q.value(a, f);
+    if (q_values) q_values->push_back(v);
+    if (v > best_q) {
+      best_q = v;
+      best = a;
+    }
+  }
+  return best;
+}
+
+grid::GridState play_greedy(const LinearQ& q, const grid::GridEnv& env, const FeatureSet& features,
+                            std::vector<grid::GridAction>* actions) {
+  const FeatureExtractor fx(env, features);
+  grid::GridState s = env.initial_state();
+  std::vector<grid::GridAction> legal;
+  while (!env.is_terminal(s)) {
+    env.legal_actions(s, legal);
+    const grid::GridAction a = greedy_action(q, fx, s, legal);
+    if (actions) actions->push_back(a);
+    env.step(s, a);
+  }
+  return s;
+}
+
+TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& config, TrainProgress progress) {
+  TrainResult result;
+  result.q = LinearQ(config.features.size(), config.weights);
+  std::vector<std::unique_ptr<MapContext>> contexts;
+  for (const TrainMap& m : maps) contexts.push_back(std::make_unique<MapContext>(m, config));
+  Rng rng(config.seed);
+  const int bucket = std::max(1, config.episodes / std::max(1, config.curve_points));
+  double bucket_sum = 0.0;
+  int bucket_count = 0;
+  std::vector<double> f(static_cast<std::size_t>(config.features.size()));
+  std::vector<double> f_next(f.size());
+  std::vector<grid::GridAction> legal;
+  for (int e = 0; e < config.episodes; ++e) {
+    // Step 1. The episode's map: the only one, or a uniformly random one of several.
+    const MapContext& ctx = *contexts[maps.size() == 1 ? 0 : rng.below(maps.size())];
+    const double alpha = config.params.alpha / (1.0 + config.params.alpha_decay * e);
+    grid::GridState s = ctx.env.initial_state();
+    if (ctx.env.is_terminal(s)) continue;
+    ctx.env.legal_actions(s, legal);
+    grid::GridAction a = choose(result.q, ctx.fx, s, legal, config.params.rho, rng, f);
+    for (;;) {
+      // Step 2. Act, observe the reward and the next state.
+      const double q_sa = result.q.value(a, f.data());
+      const grid::StepResult r = ctx.env.step(s, a);
+      ++result.decisions;
+      // Step 3. δ = r + γ Q(s', a') − Q(s, a), or r − Q(s, a) at a terminal state; w += α δ F(s, a).
+      double delta = r.reward - q_sa;
+      grid::GridAction next{};
+      if (!r.done) {
+        ctx.env.legal_actions(s, legal);
+        next = choose(result.q, ctx.fx, s, legal, config.params.rho, rng, f_next);
+        delta += config.params.gamma * result.q.value(next, f_next.data());
+      }
+      result.q.update(a, f.data(), alpha * delta);
+      if (!std::isfinite(delta) || !result.q.finite()) {
+        result.diverged = true;
+        result.message = "weights became non-finite at episode " + std::to_string(e + 1) + " of " +
+                         std::to_string(config.episodes) + " (alpha " + std::to_string(alpha) +
+                         " is too high for these features)";
+        result.episodes_run = e + 1;
+        return result;
+      }
+      if (r.done) break;
+      a = next;
+      f.swap(f_next);
+    }
+    // Step 4. Learning curve and progress.
+    bucket_sum += performance(s.outcome);
+    if (++bucket_count == bucket) {
+      result.curve.push_back(bucket_sum / bucket_count);
+      bucket_sum = 0.0;
+      bucket_count = 0;
+    }
+    result.episodes_run = e + 1;
+    if (progress.callback && progress.every > 0 && (e + 1) % progress.every == 0) {
+      progress.callback(progress.user, e + 1, config.episodes, result.curve.empty() ? 0.0 : result.curve.back());
+    }
+  }
+  if (bucket_count > 0) result.curve.push_back(bucket_sum / bucket_count);
+  return result;
+}
+
+}  // namespace eurosim::learn

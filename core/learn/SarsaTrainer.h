@@ -1,0 +1,71 @@
+#pragma once
+/// SARSA(0) with ε-greedy exploration and linear value-function approximation (thesis sections 2.2.4,
+/// 4.3, 5.2.5), on one map or a random map per episode from several.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grid/GridEnv.h"
+#include "learn/Features.h"
+#include "learn/LinearQ.h"
+
+namespace eurosim::learn {
+
+/// Learning parameters. Presets from table 5.2 and section 5.3.1.
+struct SarsaParams {
+  double alpha = 0.1;        ///< learning rate α [Limit: (0, 1]]
+  double gamma = 0.6;        ///< discount per decision γ [Limit: [0, 1]]
+  double rho = 0.05;         ///< exploration rate ρ: probability of a random action [Limit: [0, 1]]
+  double alpha_decay = 0.0;  ///< α_e = α / (1 + alpha_decay · e) at episode e [Limit: >= 0]
+};
+
+/// "normal" (0.1, 0.6, 0.05), "multi" (0.3, 0.6, 0.05), "initial" (0.7, 0.3, 0.2) from the thesis, and
+/// "tuned" (0.01, 0.99, 0.05), EuroSim's own.
+std::optional<SarsaParams> find_params_preset(const std::string& name);
+
+struct TrainMap {
+  std::string name;
+  std::string hash;   ///< content hash of the canonical map text
+  GridSpec grid;
+};
+
+struct TrainConfig {
+  FeatureSet features;
+  WeightsMode weights = WeightsMode::Single;
+  SarsaParams params;
+  std::string params_name = "normal";
+  grid::GridRewardConfig rewards;
+  int episodes = 30000;                ///< [Limit: >= 1]
+  std::uint64_t seed = 1;
+  int curve_points = 100;              ///< learning-curve resolution: averages over episodes / curve_points
+};
+
+struct TrainResult {
+  LinearQ q{0, WeightsMode::Single};
+  std::vector<double> curve;           ///< mean Pf of the episodes in each learning-curve bucket
+  int episodes_run = 0;
+  std::uint64_t decisions = 0;
+  bool diverged = false;
+  std::string message;                 ///< why training stopped early (non-finite weights), else empty
+};
+
+/// Called after every `every` episodes with (episodes done, mean Pf of the last ones); for progress bars.
+struct TrainProgress {
+  int every = 0;
+  void (*callback)(void* user, int done, int total, double recent_pf) = nullptr;
+  void* user = nullptr;
+};
+
+/// Trains one policy. Deterministic: the same config and seed give the same weights bit for bit.
+TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& config, TrainProgress progress = {});
+
+/// The greedy policy's choice (highest Q, first on ties) among `legal` in state `s`.
+grid::GridAction greedy_action(const LinearQ& q, const FeatureExtractor& fx, const grid::GridState& s,
+                               const std::vector<grid::GridAction>& legal, std::vector<double>* q_values = nullptr);
+
+/// Plays one episode greedily; returns the final state (outcome, crash, time-out).
+grid::GridState play_greedy(const LinearQ& q, const grid::GridEnv& env, const FeatureSet& features,
+                            std::vector<grid::GridAction>* actions = nullptr);
+
+}  // namespace eurosim::learn

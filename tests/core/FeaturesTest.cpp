@@ -1,0 +1,127 @@
+// Feature extractors: names, ranges over many random states, and hand-computed values.
+#include <gtest/gtest.h>
+
+#include "common/Random.h"
+#include "grid/MapGenerator.h"
+#include "learn/Features.h"
+
+using namespace eurosim;
+using namespace eurosim::learn;
+using grid::GridAction;
+
+TEST(Features, NamedSetsHaveTheThesisFeatures) {
+  std::string error;
+  const auto pos_board = parse_feature_set("PosBoard", error);
+  ASSERT_TRUE(pos_board);
+  EXPECT_EQ(pos_board->size(), 8);
+  const auto action_states = parse_feature_set("ActionStates", error);
+  EXPECT_EQ(action_states->size(), 11);
+  const auto no_position = parse_feature_set("NoPosition", error);
+  EXPECT_EQ(no_position->size(), 7);
+  EXPECT_EQ(no_position->features.front(), Feature::BoxesCarrying);
+  const auto threat = parse_feature_set("ActionStates+StaticThreat+Time", error);
+  ASSERT_TRUE(threat);
+  EXPECT_EQ(threat->size(), 14);
+  EXPECT_EQ(threat->features[11], Feature::StaticThreat);  // add-ons follow in the order given
+  EXPECT_EQ(threat->features.back(), Feature::TimeFromBeginning);
+  EXPECT_EQ(parse_feature_set("ActionStates+NoDetect", error)->size(), 11);
+}
+
+TEST(Features, UnknownNamesAreRejectedWithTheAcceptedOnes) {
+  std::string error;
+  EXPECT_FALSE(parse_feature_set("Everything", error));
+  EXPECT_NE(error.find("PosBoard, ActionStates or NoPosition"), std::string::npos) << error;
+  EXPECT_FALSE(parse_feature_set("ActionStates+Radar", error));
+  EXPECT_NE(error.find("\"Radar\""), std::string::npos) << error;
+}
+
+TEST(Features, EveryFeatureStaysInZeroOneOverThousandsOfRandomStates) {
+  std::string error;
+  const FeatureSet all = *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent", error);
+  ASSERT_EQ(all.size(), kFeatureCount);
+  Rng rng(3);
+  long checked = 0;
+  for (int m = 0; m < 80; ++m) {
+    grid::GenerateOptions o{*grid::find_preset(m % 2 ? "medium" : "small"), rng.next(), std::nullopt, m % 3 == 0, m % 4};
+    if (m % 5 == 0) o.time_limit_updates = 30 + static_cast<int>(rng.below(100));
+    const Map map = grid::generate_grid_map(o);
+    const grid::GridEnv env(map.grid);
+    const FeatureExtractor fx(env, all);
+    grid::GridState s = env.initial_state();
+    std::vector<GridAction> legal;
+    double f[kMaxFeatures];
+    while (!env.is_terminal(s)) {
+      env.legal_actions(s, legal);
+      for (GridAction a : legal) {
+        fx.extract(s, a, f);
+        for (int i = 0; i < all.size(); ++i) {
+          ASSERT_GE(f[i], 0.0) << to_string(all.features[static_cast<std::size_t>(i)]);
+          ASSERT_LE(f[i], 1.0) << to_string(all.features[static_cast<std::size_t>(i)]);
+          ++checked;
+        }
+      }
+      env.step(s, legal[rng.below(legal.size())]);
+    }
+  }
+  EXPECT_GT(checked, 50000);
+}
+
+TEST(Features, HandComputedValuesOnAFixedState) {
+  // 10 x 6 grid, D = 16. Start (0,0); boxes (4,2), (6,2), (4,5), (9,0); stand (0,5); opponent (7,2), threat 1.
+  GridSpec g;
+  g.width_cells = 10;
+  g.height_cells = 6;
+  g.start = {0, 0};
+  g.boxes = {{4, 2}, {6, 2}, {4, 5}, {9, 0}};
+  g.stands = {{0, 5}};
+  g.opponent = GridOpponent{{7, 2}, 1};
+  g.time_limit_updates = 100;
+  const grid::GridEnv env(g);
+  std::string error;
+  const FeatureSet all = *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent", error);
+  const FeatureExtractor fx(env, all);
+  grid::GridState s = env.initial_state();
+  env.step(s, {GridAction::Kind::PickBox, 3});  // to (9,0): 9 moves + 1 = 10 updates, carrying 1
+  double f[kMaxFeatures];
+  fx.extract(s, {GridAction::Kind::PickBox, 0}, f);  // the box at (4,2), from (9,0): 7 moves
+  const auto at = [&](Feature x) {
+    for (int i = 0; i < all.size(); ++i) {
+      if (all.features[static_cast<std::size_t>(i)] == x) return f[i];
+    }
+    return -1.0;
+  };
+  EXPECT_DOUBLE_EQ(at(Feature::PosNorth), 2.0 / 5);
+  EXPECT_DOUBLE_EQ(at(Feature::PosWest), 4.0 / 9);
+  EXPECT_DOUBLE_EQ(at(Feature::PosEast), 5.0 / 9);
+  EXPECT_DOUBLE_EQ(at(Feature::PosSouth), 3.0 / 5);
+  EXPECT_DOUBLE_EQ(at(Feature::BoxesCarrying), 2.0 / 5);   // afterstate: carrying 2
+  EXPECT_DOUBLE_EQ(at(Feature::AvailableBoxes), 2.0 / 4);  // afterstate: 2 boxes left
+  EXPECT_DOUBLE_EQ(at(Feature::TowersBuilt), 0.0);
+  EXPECT_DOUBLE_EQ(at(Feature::TimeActionComplete), 8.0 / 16);
+  EXPECT_DOUBLE_EQ(at(Feature::DistanceToBox1), 2.0 / 16);  // (6,2)
+  EXPECT_DOUBLE_EQ(at(Feature::DistanceToBox2), 3.0 / 16);  // (4,5)
+  EXPECT_DOUBLE_EQ(at(Feature::DistanceToBox3), 1.0);       // no third other box left
+  EXPECT_DOUBLE_EQ(at(Feature::TimeLeft), 0.82);  // 10 updates so far + 8 for the action, limit 100
+  EXPECT_DOUBLE_EQ(at(Feature::TimeFromBeginning), 0.18);
+  EXPECT_DOUBLE_EQ(at(Feature::DistanceToOpponent), 4.0 / 16);  // robot (9,0) to (7,2)
+  EXPECT_DOUBLE_EQ(at(Feature::OpponentToTarget), 3.0 / 16);
+  EXPECT_DOUBLE_EQ(at(Feature::StaticThreat), 0.0);
+  EXPECT_DOUBLE_EQ(at(Feature::DynamicThreat), 3.0 / 5);
+  fx.extract(s, {GridAction::Kind::Deliver, 0}, f);  // to the stand (0,5): 14 moves
+  EXPECT_DOUBLE_EQ(at(Feature::BoxesCarrying), 0.0);
+  EXPECT_DOUBLE_EQ(at(Feature::AvailableBoxes), 3.0 / 4);
+  EXPECT_DOUBLE_EQ(at(Feature::TowersBuilt), 1.0);
+  EXPECT_DOUBLE_EQ(at(Feature::DistanceToBox1), 4.0 / 16);  // stand (0,5) to box (4,5)
+  fx.extract(s, {GridAction::Kind::PickBox, 1}, f);  // (6,2) is next to the opponent
+  EXPECT_DOUBLE_EQ(at(Feature::StaticThreat), 1.0);
+  EXPECT_DOUBLE_EQ(at(Feature::DynamicThreat), 1.0 / 5);
+}
+
+TEST(Features, EveryFeatureIsDocumented) {
+  const auto info = describe_features();
+  ASSERT_EQ(static_cast<int>(info.size()), kFeatureCount);
+  for (int i = 0; i < kFeatureCount; ++i) {
+    EXPECT_EQ(static_cast<int>(info[static_cast<std::size_t>(i)].feature), i);
+    EXPECT_GT(std::string(info[static_cast<std::size_t>(i)].formula).size(), 5u);
+  }
+}

@@ -1,0 +1,121 @@
+// SARSA(0): one episode checked against hand-computed δ and weights; determinism of training.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "grid/MapGenerator.h"
+#include "grid/GridSolver.h"
+#include "learn/SarsaTrainer.h"
+
+using namespace eurosim;
+using namespace eurosim::learn;
+
+namespace {
+
+TrainMap corridor() {
+  TrainMap m;
+  m.name = "corridor";
+  m.grid.width_cells = 5;
+  m.grid.height_cells = 1;
+  m.grid.start = {0, 0};
+  m.grid.boxes = {{3, 0}};
+  m.grid.stands = {{4, 0}};
+  return m;
+}
+
+std::uint64_t hash_weights(const LinearQ& q) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const auto& w : q.weights()) {
+    for (int i = 0; i < w.size(); ++i) {
+      std::uint64_t bits;
+      const double v = w[i];
+      std::memcpy(&bits, &v, sizeof bits);
+      for (int b = 0; b < 8; ++b) h = (h ^ ((bits >> (8 * b)) & 0xFF)) * 1099511628211ULL;
+    }
+  }
+  return h;
+}
+
+TrainConfig config(const std::string& features, int episodes, std::uint64_t seed) {
+  std::string error;
+  TrainConfig c;
+  c.features = *parse_feature_set(features, error);
+  c.params = *find_params_preset("normal");
+  c.episodes = episodes;
+  c.seed = seed;
+  return c;
+}
+
+}  // namespace
+
+TEST(Sarsa, OneEpisodeMatchesTheHandComputedUpdates) {
+  TrainConfig c = config("PosBoard", 1, 1);
+  c.params = {0.5, 0.6, 0.0, 0.0};
+  const TrainResult r = train_sarsa({corridor()}, c);
+  ASSERT_FALSE(r.diverged);
+  // Features: PosNorth, PosWest, PosEast, PosSouth, BoxesCarrying, AvailableBoxes, TowersBuilt, TimeActionComplete.
+  // Board features describe the afterstate.
+  // Step 1, PickBox to (3,0): F1 = [1 | 0, 3/4, 1/4, 0, 1/5, 0, 0, 4/6], r1 = 10 - 0.5·4 = 8, Q = 0, Q(s',a') = 0:
+  //   δ1 = 8, w = 0.5 · 8 · F1 = [4 | 0, 3, 1, 0, 0.8, 0, 0, 8/3].
+  // Step 2, Deliver to (4,0): F2 = [1 | 0, 1, 0, 0, 0, 0, 1, 2/6], r2 = 30 - 0.5·2 = 29, terminal:
+  //   Q = w·F2 = 4 + 3 + (8/3)(1/3) = 7 + 8/9, δ2 = 29 - Q, w += 0.5 · δ2 · F2.
+  const double d2 = 29.0 - (7.0 + 8.0 / 9.0);
+  const Eigen::VectorXd& w = r.q.weights()[0];
+  ASSERT_EQ(w.size(), 9);
+  EXPECT_DOUBLE_EQ(w[0], 4.0 + 0.5 * d2);
+  EXPECT_DOUBLE_EQ(w[1], 0.0);
+  EXPECT_DOUBLE_EQ(w[2], 3.0 + 0.5 * d2);
+  EXPECT_DOUBLE_EQ(w[3], 1.0);
+  EXPECT_DOUBLE_EQ(w[4], 0.0);
+  EXPECT_DOUBLE_EQ(w[5], 0.8);
+  EXPECT_DOUBLE_EQ(w[6], 0.0);
+  EXPECT_DOUBLE_EQ(w[7], 0.5 * d2);
+  EXPECT_NEAR(w[8], 8.0 / 3.0 + 0.5 * d2 / 3.0, 1e-12);
+  EXPECT_EQ(r.decisions, 2u);
+}
+
+TEST(Sarsa, PerActionWeightsUpdateOnlyTheActingType) {
+  TrainConfig c = config("PosBoard", 1, 1);
+  c.params = {0.5, 0.6, 0.0, 0.0};
+  c.weights = WeightsMode::PerAction;
+  const TrainResult r = train_sarsa({corridor()}, c);
+  ASSERT_EQ(r.q.weights().size(), 2u);
+  EXPECT_DOUBLE_EQ(r.q.weights()[0][0], 4.0);          // PickBox: δ1 = 8 only
+  EXPECT_DOUBLE_EQ(r.q.weights()[1][0], 0.5 * 29.0);   // Deliver: Q was 0, δ2 = 29
+}
+
+TEST(Sarsa, DivergenceStopsTheRunWithAMessage) {
+  TrainConfig c = config("ActionStates", 2000, 1);
+  c.params = {50.0, 1.0, 0.2, 0.0};
+  const Map m = grid::generate_grid_map({*grid::find_preset("medium"), 1, std::nullopt, false, 0});
+  const TrainResult r = train_sarsa({{"m", "", m.grid}}, c);
+  EXPECT_TRUE(r.diverged);
+  EXPECT_NE(r.message.find("non-finite"), std::string::npos) << r.message;
+  EXPECT_LT(r.episodes_run, 2000);
+}
+
+TEST(Sarsa, SameSeedSameWeightsAndAGoldenHash) {
+  const Map m = grid::generate_grid_map({*grid::find_preset("medium"), 1, std::nullopt, false, 0});
+  const TrainConfig c = config("ActionStates", 3000, 7);
+  const TrainResult a = train_sarsa({{"m", "", m.grid}}, c);
+  const TrainResult b = train_sarsa({{"m", "", m.grid}}, c);
+  EXPECT_EQ(hash_weights(a.q), hash_weights(b.q));
+  EXPECT_EQ(a.curve, b.curve);
+  TrainConfig other = c;
+  other.seed = 8;
+  EXPECT_NE(hash_weights(train_sarsa({{"m", "", m.grid}}, other).q), hash_weights(a.q));
+  // Pinned: any change of the environment, features, SARSA or the generator shows up here.
+  EXPECT_EQ(hash_weights(a.q), 15820414767744180085ULL) << hash_weights(a.q);
+}
+
+TEST(Sarsa, TrainedPolicyBeatsRandomOnAMediumMap) {
+  const Map m = grid::generate_grid_map({*grid::find_preset("medium"), 2, std::nullopt, false, 0});
+  TrainConfig c = config("ActionStates", 20000, 1);
+  c.params = *find_params_preset("tuned");
+  c.weights = WeightsMode::PerAction;
+  const TrainResult r = train_sarsa({{"m", "", m.grid}}, c);
+  const grid::GridEnv env(m.grid);
+  const double learned = performance(play_greedy(r.q, env, config("ActionStates", 1, 1).features).outcome);
+  const double random = performance(grid::solve_random(env, grid::Objective::Performance, 3).outcome);
+  EXPECT_GT(learned, random);
+}
