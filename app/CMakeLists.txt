@@ -5,8 +5,10 @@ add_executable(eurosim
   MapCommands.cpp
   GuiCommand.cpp
   GridCommands.cpp
+  TrainCommands.cpp
 )
-target_link_libraries(eurosim PRIVATE eurosim::core CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(eurosim PRIVATE eurosim::core CLI11::CLI11 Threads::Threads)
 target_compile_definitions(eurosim PRIVATE
   EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json")
 if(EUROSIM_GUI)

@@ -18,6 +18,7 @@ add_library(eurosim_core
   learn/Features.cpp
   learn/LinearQ.cpp
   learn/SarsaTrainer.cpp
+  learn/PolicyFile.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
 target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

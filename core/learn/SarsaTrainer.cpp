@@ -91,6 +91,7 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
     const double alpha = config.params.alpha / (1.0 + config.params.alpha_decay * e);
     grid::GridState s = ctx.env.initial_state();
     if (ctx.env.is_terminal(s)) continue;
+    const std::vector<Eigen::VectorXd> episode_start = result.q.weights();
     ctx.env.legal_actions(s, legal);
     grid::GridAction a = choose(result.q, ctx.fx, s, legal, config.params.rho, rng, f);
     for (;;) {
@@ -108,6 +109,7 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
       }
       result.q.update(a, f.data(), alpha * delta);
       if (!std::isfinite(delta) || !result.q.finite()) {
+        result.q.weights() = episode_start;  // keep the last finite weights, from before this episode
         result.diverged = true;
         result.message = "weights became non-finite at episode " + std::to_string(e + 1) + " of " +
                          std::to_string(config.episodes) + " (alpha " + std::to_string(alpha) +

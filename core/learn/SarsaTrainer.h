@@ -46,7 +46,8 @@ struct TrainResult {
   std::vector<double> curve;           ///< mean Pf of the episodes in each learning-curve bucket
   int episodes_run = 0;
   std::uint64_t decisions = 0;
-  bool diverged = false;
+  bool diverged = false;               ///< non-finite weights stopped the run; `q` then holds the weights
+                                       ///< from the start of the episode in which it happened
   std::string message;                 ///< why training stopped early (non-finite weights), else empty
 };
 

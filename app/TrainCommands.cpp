@@ -1,0 +1,269 @@
+// `eurosim train` and `eurosim eval`: SARSA policies on grid maps, and how close they come to the optimum.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "Cli.h"
+#include "ExitCodes.h"
+#include "Version.h"
+#include "common/Random.h"
+#include "grid/GridSolver.h"
+#include "learn/PolicyFile.h"
+#include "world/MapFile.h"
+
+namespace eurosim::app {
+namespace {
+
+struct TrainArgs {
+  std::vector<std::string> maps;
+  std::string features = "ActionStates";
+  std::string weights = "single";
+  std::string params = "normal";
+  double alpha = -1, gamma = -1, rho = -1, alpha_decay = -1;
+  int episodes = 30000;
+  std::uint64_t seed = 1;
+  int runs = 1;
+  int jobs = 0;
+  std::string out;
+};
+
+bool load_grid_maps(const std::vector<std::string>& paths, std::vector<learn::TrainMap>& out) {
+  for (const std::string& path : paths) {
+    MapLoadResult r = load_map_file(path);
+    if (!r.ok()) {
+      for (const std::string& line : r.problems.format(path)) std::cerr << line << "\n";
+      return false;
+    }
+    if (r.map->kind != MapKind::Grid) {
+      std::cerr << path << ": kind: training and evaluation need grid maps, got a field map\n";
+      return false;
+    }
+    out.push_back({r.map->name, learn::content_hash(serialize_map(*r.map)), r.map->grid});
+  }
+  return true;
+}
+
+/// A one-line progress bar on stderr, redrawn in place.
+class ProgressBar {
+ public:
+  explicit ProgressBar(int total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  void update(int done, double recent_pf, std::uint64_t episodes_done) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const int width = 30;
+    const int filled = total_ > 0 ? width * done / total_ : width;
+    std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+              << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << done << "/" << total_ << "  "
+              << std::fixed << std::setprecision(0) << (secs > 0 ? static_cast<double>(episodes_done) / secs : 0.0) << " episodes/s  avg Pf "
+              << std::setprecision(1) << recent_pf << std::defaultfloat << "   " << std::flush;
+  }
+  void finish() { std::cerr << "\n"; }
+
+ private:
+  int total_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+};
+
+struct RunOutcome {
+  learn::TrainResult result;
+  std::uint64_t seed = 0;
+  double mean_pf = 0.0;  // greedy policy on the training maps
+};
+
+int train(const TrainArgs& a) {
+  std::vector<learn::TrainMap> maps;
+  if (!load_grid_maps(a.maps, maps)) return kExitBadInput;
+  std::string error;
+  auto features = learn::parse_feature_set(a.features, error);
+  if (!features) {
+    std::cerr << "eurosim train: --features: " << error << "\n";
+    return kExitBadInput;
+  }
+  learn::TrainConfig config;
+  config.features = *features;
+  config.weights = a.weights == "per-action" ? learn::WeightsMode::PerAction : learn::WeightsMode::Single;
+  config.params = *learn::find_params_preset(a.params);
+  config.params_name = a.params;
+  if (a.alpha >= 0) config.params.alpha = a.alpha;
+  if (a.gamma >= 0) config.params.gamma = a.gamma;
+  if (a.rho >= 0) config.params.rho = a.rho;
+  if (a.alpha_decay >= 0) config.params.alpha_decay = a.alpha_decay;
+  config.episodes = a.episodes;
+
+  // Each run is an independent job with its own seed derived from --seed, so results do not depend on --jobs.
+  const int jobs = std::max(1, std::min(a.runs, a.jobs > 0 ? a.jobs : static_cast<int>(std::thread::hardware_concurrency())));
+  std::vector<RunOutcome> outcomes(static_cast<std::size_t>(a.runs));
+  std::atomic<int> next{0};
+  ProgressBar bar(a.runs * a.episodes);
+  // The trainer reports every `every` episodes; the bar counts episodes over all runs.
+  struct Shared {
+    ProgressBar* bar;
+    std::atomic<std::uint64_t> done{0};
+    int every = 1;
+  } shared{&bar, {}, std::max(1, a.episodes / 50)};
+  const auto start = std::chrono::steady_clock::now();
+  const auto worker = [&] {
+    for (int r = next++; r < a.runs; r = next++) {
+      learn::TrainConfig c = config;
+      c.seed = Rng::derive(a.seed, static_cast<std::uint64_t>(r));
+      learn::TrainProgress p;
+      p.every = shared.every;
+      p.user = &shared;
+      p.callback = [](void* user, int, int, double recent_pf) {
+        auto* sh = static_cast<Shared*>(user);
+        const std::uint64_t done = sh->done += static_cast<std::uint64_t>(sh->every);
+        sh->bar->update(static_cast<int>(done), recent_pf, done);
+      };
+      RunOutcome& o = outcomes[static_cast<std::size_t>(r)];
+      o.seed = c.seed;
+      o.result = learn::train_sarsa(maps, c, p);
+      shared.done += static_cast<std::uint64_t>(o.result.episodes_run % shared.every);
+      double sum = 0.0;
+      for (const learn::TrainMap& m : maps) {
+        const grid::GridEnv env(m.grid);
+        sum += performance(learn::play_greedy(o.result.q, env, config.features).outcome);
+      }
+      o.mean_pf = sum / static_cast<double>(maps.size());
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  bar.update(static_cast<int>(shared.done.load()), outcomes.empty() ? 0.0 : outcomes[0].mean_pf, shared.done.load());
+  bar.finish();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::cout << "run  seed                   episodes  greedy Pf  status\n";
+  std::size_t best = 0;
+  for (std::size_t r = 0; r < outcomes.size(); ++r) {
+    const RunOutcome& o = outcomes[r];
+    std::cout << std::setw(3) << r << "  " << std::setw(20) << o.seed << "  " << std::setw(9) << o.result.episodes_run
+              << "  " << std::setw(9) << std::fixed << std::setprecision(1) << o.mean_pf << std::defaultfloat << "  "
+              << (o.result.diverged ? "diverged: " + o.result.message : std::string("ok")) << "\n";
+    if (o.mean_pf > outcomes[best].mean_pf) best = r;
+  }
+  std::cout << "trained " << a.runs << " run(s) x " << a.episodes << " episodes in " << std::fixed
+            << std::setprecision(2) << secs << " s with " << jobs << " job(s)\n" << std::defaultfloat;
+
+  const auto to_policy = [&](const RunOutcome& o) {
+    learn::Policy p;
+    p.features = config.features;
+    p.q = o.result.q;
+    p.params_name = config.params_name;
+    p.params = config.params;
+    p.rewards = config.rewards;
+    p.seed = o.seed;
+    p.episodes = o.result.episodes_run;
+    for (const learn::TrainMap& m : maps) p.maps.push_back({m.name, m.hash});
+    p.curve = o.result.curve;
+    p.program_version = version_string();
+    p.status = o.result.diverged ? "diverged" : "ok";
+    p.message = o.result.message;
+    return p;
+  };
+  const auto save = [](const std::string& path, const learn::Policy& p) {
+    const WriteResult w = learn::save_policy_file(path, p);
+    if (!w.ok) std::cerr << w.error << "\n";
+    return w.ok;
+  };
+  bool ok = save(a.out, to_policy(outcomes[best]));
+  if (a.runs > 1) {
+    const std::string stem = a.out.size() > 5 && a.out.substr(a.out.size() - 5) == ".json" ? a.out.substr(0, a.out.size() - 5) : a.out;
+    for (std::size_t r = 0; r < outcomes.size(); ++r) ok = save(stem + ".run" + std::to_string(r) + ".json", to_policy(outcomes[r])) && ok;
+    std::cout << "wrote " << a.out << " (best: run " << best << ") and " << stem << ".runN.json for every run\n";
+  } else {
+    std::cout << "wrote " << a.out << "\n";
+  }
+  if (!ok) return kExitFailure;
+  return outcomes[best].result.diverged ? kExitFailure : kExitOk;
+}
+
+struct EvalArgs {
+  std::string policy;
+  std::vector<std::string> maps;
+  bool json = false;
+};
+
+int eval(const EvalArgs& a) {
+  learn::PolicyLoadResult pr = learn::load_policy_file(a.policy);
+  if (!pr.ok()) {
+    for (const std::string& line : pr.problems.format(a.policy)) std::cerr << line << "\n";
+    return kExitBadInput;
+  }
+  std::vector<learn::TrainMap> maps;
+  if (!load_grid_maps(a.maps, maps)) return kExitBadInput;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  if (!a.json) {
+    std::cout << std::left << std::setw(22) << "map" << std::right << std::setw(7) << "Gs" << std::setw(9) << "Pf"
+              << std::setw(9) << "updates" << std::setw(8) << "picked" << std::setw(11) << "delivered" << std::setw(7)
+              << "crash" << std::setw(12) << "optimum Pf" << std::setw(9) << "ratio" << "\n";
+  }
+  for (const learn::TrainMap& m : maps) {
+    const grid::GridEnv env(m.grid, pr.policy->rewards);
+    const grid::GridState s = learn::play_greedy(pr.policy->q, env, pr.policy->features);
+    const grid::Solution best = grid::solve_best(env, grid::Objective::Performance);
+    const double pf = performance(s.outcome);
+    const double ratio = best.score != 0 ? pf / best.score : 0.0;
+    if (a.json) {
+      rows.push_back({{"map", m.name}, {"gs", game_score(s.outcome)}, {"pf", pf}, {"updates", s.outcome.updates},
+                      {"picked", s.outcome.picked}, {"delivered", s.outcome.delivered}, {"crash", s.crashed},
+                      {"optimum_pf", best.score}, {"optimum_status", grid::to_string(best.status)},
+                      {"upper_bound_pf", best.upper_bound}, {"ratio", ratio}});
+      continue;
+    }
+    std::cout << std::left << std::setw(22) << m.name << std::right << std::fixed << std::setprecision(1) << std::setw(7)
+              << game_score(s.outcome) << std::setw(9) << pf << std::setw(9) << s.outcome.updates << std::setw(8)
+              << s.outcome.picked << std::setw(11) << s.outcome.delivered << std::setw(7) << (s.crashed ? "yes" : "no")
+              << std::setw(12) << best.score << (best.status == grid::SolveStatus::Optimal ? " " : "*") << std::setw(8)
+              << std::setprecision(3) << ratio << std::defaultfloat << "\n";
+  }
+  if (a.json) {
+    std::cout << rows.dump(2) << "\n";
+  } else {
+    std::cout << "(* best known by beam search, not proven optimal)\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_train_commands(CLI::App& app, Action& action) {
+  auto t = std::make_shared<TrainArgs>();
+  CLI::App* train_cmd = app.add_subcommand("train", "Train a SARSA policy with linear value-function approximation");
+  train_cmd->add_option("--map", t->maps, "Grid maps; several: a random one per episode")->required();
+  train_cmd->add_option("--features", t->features,
+                        "Extractor: PosBoard|ActionStates|NoPosition[+Time][+NoDetect|+StaticThreat|+DynamicThreat][+Opponent]")
+      ->capture_default_str();
+  train_cmd->add_option("--weights", t->weights, "single (one weight vector) or per-action (one per action type)")
+      ->check(CLI::IsMember({"single", "per-action"}))
+      ->capture_default_str();
+  train_cmd->add_option("--params", t->params, "Preset: normal (0.1/0.6/0.05), multi (0.3/0.6/0.05), initial (0.7/0.3/0.2), tuned (0.01/0.99/0.05)")
+      ->check(CLI::IsMember({"normal", "multi", "initial", "tuned"}))
+      ->capture_default_str();
+  train_cmd->add_option("--alpha", t->alpha, "Override the learning rate")->check(CLI::Range(1e-9, 1e6));
+  train_cmd->add_option("--gamma", t->gamma, "Override the discount rate")->check(CLI::Range(0.0, 1.0));
+  train_cmd->add_option("--rho", t->rho, "Override the exploration rate")->check(CLI::Range(0.0, 1.0));
+  train_cmd->add_option("--alpha-decay", t->alpha_decay, "alpha_e = alpha / (1 + decay * e)")->check(CLI::Range(0.0, 1e6));
+  train_cmd->add_option("--episodes", t->episodes, "Episodes per run")->check(CLI::Range(1, 100000000))->capture_default_str();
+  train_cmd->add_option("--seed", t->seed, "Seed; run r uses a seed derived from it")->capture_default_str();
+  train_cmd->add_option("--runs", t->runs, "Independent runs")->check(CLI::Range(1, 10000))->capture_default_str();
+  train_cmd->add_option("--jobs", t->jobs, "Parallel runs (0: every core)")->check(CLI::Range(0, 256));
+  train_cmd->add_option("-o,--output", t->out, "Policy file to write (the best run when --runs > 1)")->required();
+  train_cmd->callback([&action, t] { action = [t] { return train(*t); }; });
+
+  auto e = std::make_shared<EvalArgs>();
+  CLI::App* eval_cmd = app.add_subcommand("eval", "Evaluate a policy greedily on grid maps, beside the optimum");
+  eval_cmd->add_option("--policy", e->policy, "Policy file")->required();
+  eval_cmd->add_option("--map", e->maps, "Grid maps")->required();
+  eval_cmd->add_flag("--json", e->json, "Print JSON");
+  eval_cmd->callback([&action, e] { action = [e] { return eval(*e); }; });
+}
+
+}  // namespace eurosim::app

@@ -1,0 +1,218 @@
+#include "learn/PolicyFile.h"
+
+#include <cstdio>
+
+#include "common/JsonReader.h"
+
+namespace eurosim::learn {
+namespace {
+
+Json weights_json(const Eigen::VectorXd& w) {
+  Json a = Json::array();
+  for (int i = 0; i < w.size(); ++i) a.push_back(w[i]);
+  return a;
+}
+
+class PolicyParser {
+ public:
+  explicit PolicyParser(JsonReader& r) : r_(r) {}
+
+  std::optional<Policy> parse(const Json& root) {
+    if (!r_.object(root, "", {"format", "version", "program_version", "features", "feature_names", "weights_mode",
+                              "weights", "params", "rewards", "seed", "episodes", "maps", "learning_curve",
+                              "status", "message"})) {
+      return std::nullopt;
+    }
+    const Json* format = r_.required(root, "", "format");
+    const Json* version = r_.required(root, "", "version");
+    if (!format || !version) return std::nullopt;
+    if (!format->is_string() || format->get<std::string>() != kPolicyFormat) {
+      r_.error("format", std::string("expected \"") + kPolicyFormat + "\", got " + describe_json(*format));
+      return std::nullopt;
+    }
+    if (!version->is_number_integer() || version->get<long long>() != kPolicyVersion) {
+      r_.error("version", "unsupported policy version " + describe_json(*version) + " (this EuroSim reads version " +
+                              std::to_string(kPolicyVersion) + ")");
+      return std::nullopt;
+    }
+    Policy p;
+    if (!features(root, p)) return std::nullopt;
+    weights(root, p);
+    params(root, p);
+    metadata(root, p);
+    return p;
+  }
+
+ private:
+  bool features(const Json& root, Policy& p) {
+    auto spec = r_.required_string(root, "", "features");
+    if (!spec) return false;
+    std::string error;
+    auto set = parse_feature_set(*spec, error);
+    if (!set) {
+      r_.error("features", error);
+      return false;
+    }
+    p.features = *set;
+    const Json* names = r_.required(root, "", "feature_names");
+    if (names && r_.array(*names, "feature_names")) {
+      if (static_cast<int>(names->size()) != set->size()) {
+        r_.error("feature_names", "expected " + std::to_string(set->size()) + " names for \"" + *spec + "\", got " +
+                                      std::to_string(names->size()));
+        return false;
+      }
+      for (std::size_t i = 0; i < names->size(); ++i) {
+        const std::string want = to_string(set->features[i]);
+        if (!(*names)[i].is_string() || (*names)[i].get<std::string>() != want) {
+          r_.error(index_path("feature_names", i), "expected \"" + want + "\", got " + describe_json((*names)[i]));
+        }
+      }
+    }
+    return true;
+  }
+
+  void weights(const Json& root, Policy& p) {
+    const Json* mode = r_.required(root, "", "weights_mode");
+    WeightsMode wm = WeightsMode::Single;
+    if (mode) {
+      if (auto m = r_.choice(*mode, "weights_mode", {"single", "per-action"})) wm = static_cast<WeightsMode>(*m);
+    }
+    p.q = LinearQ(p.features.size(), wm);
+    const Json* w = r_.required(root, "", "weights");
+    const std::vector<std::string> keys = wm == WeightsMode::Single ? std::vector<std::string>{"all"}
+                                                                     : std::vector<std::string>{"pick_box", "deliver"};
+    if (!w || !r_.object(*w, "weights", {"all", "pick_box", "deliver"})) return;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      const std::string path = join_path("weights", keys[k]);
+      const Json* v = r_.required(*w, "weights", keys[k].c_str());
+      if (!v || !r_.array(*v, path)) continue;
+      const std::size_t want = static_cast<std::size_t>(p.features.size()) + 1;
+      if (v->size() != want) {
+        r_.error(path, "expected " + std::to_string(want) + " weights (bias + " + std::to_string(want - 1) +
+                           " features), got " + std::to_string(v->size()));
+        continue;
+      }
+      for (std::size_t i = 0; i < v->size(); ++i) {
+        if (auto x = r_.number((*v)[i], index_path(path, i), -1e12, 1e12)) p.q.weights()[k][static_cast<int>(i)] = *x;
+      }
+    }
+    for (const auto& item : w->items()) {
+      if (std::find(keys.begin(), keys.end(), item.key()) == keys.end()) {
+        r_.error(join_path("weights", item.key()), std::string("not used with weights_mode \"") + to_string(wm) + "\"");
+      }
+    }
+  }
+
+  void params(const Json& root, Policy& p) {
+    const Json* pj = r_.required(root, "", "params");
+    if (pj && r_.object(*pj, "params", {"preset", "alpha", "gamma", "rho", "alpha_decay"})) {
+      p.params_name = r_.required_string(*pj, "params", "preset").value_or("");
+      p.params.alpha = r_.required_number(*pj, "params", "alpha", 0.0, 1e6).value_or(0.0);
+      p.params.gamma = r_.required_number(*pj, "params", "gamma", 0.0, 1.0).value_or(0.0);
+      p.params.rho = r_.required_number(*pj, "params", "rho", 0.0, 1.0).value_or(0.0);
+      p.params.alpha_decay = r_.required_number(*pj, "params", "alpha_decay", 0.0, 1e6).value_or(0.0);
+    }
+    if (const Json* rw = JsonReader::optional(root, "rewards")) {
+      if (r_.object(*rw, "rewards", {"crash_penalty", "full_stand_bonus"})) {
+        p.rewards.crash_penalty = r_.required_number(*rw, "rewards", "crash_penalty", -1e9, 0.0).value_or(0.0);
+        p.rewards.full_stand_bonus = r_.required_number(*rw, "rewards", "full_stand_bonus", 0.0, 1e9).value_or(0.0);
+      }
+    }
+  }
+
+  void metadata(const Json& root, Policy& p) {
+    if (const Json* s = r_.required(root, "", "seed")) {
+      if (s->is_number_unsigned() || (s->is_number_integer() && s->get<long long>() >= 0)) {
+        p.seed = s->get<std::uint64_t>();
+      } else {
+        r_.error("seed", "expected a non-negative integer, got " + describe_json(*s));
+      }
+    }
+    p.episodes = r_.required_integer(root, "", "episodes", 0, 1000000000).value_or(0);
+    p.program_version = r_.required_string(root, "", "program_version").value_or("");
+    if (const Json* maps = r_.required(root, "", "maps"); maps && r_.array(*maps, "maps")) {
+      for (std::size_t i = 0; i < maps->size(); ++i) {
+        const std::string path = index_path("maps", i);
+        if (!r_.object((*maps)[i], path, {"name", "hash"})) continue;
+        p.maps.push_back({r_.required_string((*maps)[i], path, "name").value_or(""),
+                          r_.required_string((*maps)[i], path, "hash").value_or("")});
+      }
+    }
+    if (const Json* c = JsonReader::optional(root, "learning_curve"); c && r_.array(*c, "learning_curve")) {
+      for (std::size_t i = 0; i < c->size(); ++i) {
+        if (auto v = r_.number((*c)[i], index_path("learning_curve", i), -1e12, 1e12)) p.curve.push_back(*v);
+      }
+    }
+    if (const Json* s = JsonReader::optional(root, "status")) {
+      if (auto st = r_.choice(*s, "status", {"ok", "diverged"})) p.status = *st == 0 ? "ok" : "diverged";
+    }
+    if (const Json* m = JsonReader::optional(root, "message")) p.message = r_.string(*m, "message", true).value_or("");
+  }
+
+  JsonReader& r_;
+};
+
+}  // namespace
+
+PolicyLoadResult parse_policy(const std::string& text) {
+  PolicyLoadResult result;
+  std::optional<Json> root = parse_json_strict(text, result.problems);
+  if (!root) return result;
+  JsonReader reader(result.problems);
+  std::optional<Policy> p = PolicyParser(reader).parse(*root);
+  if (p && result.problems.empty()) result.policy = std::move(p);
+  return result;
+}
+
+PolicyLoadResult load_policy_file(const std::string& path) {
+  std::string text;
+  std::string error;
+  if (!read_whole_file(path, text, error)) {
+    PolicyLoadResult r;
+    r.problems.add("", error);
+    return r;
+  }
+  return parse_policy(text);
+}
+
+std::string serialize_policy(const Policy& p) {
+  nlohmann::ordered_json j;
+  j["format"] = kPolicyFormat;
+  j["version"] = kPolicyVersion;
+  j["program_version"] = p.program_version;
+  j["features"] = p.features.name;
+  j["feature_names"] = nlohmann::ordered_json::array();
+  for (Feature f : p.features.features) j["feature_names"].push_back(to_string(f));
+  j["weights_mode"] = to_string(p.q.mode());
+  if (p.q.mode() == WeightsMode::Single) {
+    j["weights"]["all"] = weights_json(p.q.weights()[0]);
+  } else {
+    j["weights"]["pick_box"] = weights_json(p.q.weights()[0]);
+    j["weights"]["deliver"] = weights_json(p.q.weights()[1]);
+  }
+  j["params"] = {{"preset", p.params_name}, {"alpha", p.params.alpha}, {"gamma", p.params.gamma},
+                 {"rho", p.params.rho}, {"alpha_decay", p.params.alpha_decay}};
+  j["rewards"] = {{"crash_penalty", p.rewards.crash_penalty}, {"full_stand_bonus", p.rewards.full_stand_bonus}};
+  j["seed"] = p.seed;
+  j["episodes"] = p.episodes;
+  j["maps"] = nlohmann::ordered_json::array();
+  for (const PolicyMapRef& m : p.maps) j["maps"].push_back({{"name", m.name}, {"hash", m.hash}});
+  j["learning_curve"] = p.curve;
+  j["status"] = p.status;
+  if (!p.message.empty()) j["message"] = p.message;
+  return j.dump(2) + "\n";
+}
+
+WriteResult save_policy_file(const std::string& path, const Policy& p) {
+  return write_file_atomically(path, serialize_policy(p));
+}
+
+std::string content_hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace eurosim::learn

@@ -1,0 +1,52 @@
+#pragma once
+/// Policy files: versioned JSON (`"format": "eurosim-policy", "version": 1`) holding the feature extractor,
+/// the weight vectors, the training parameters, seed, episodes, the maps trained on (name and content
+/// hash), the learning curve and the program version. Loading validates like map files do.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/AtomicFile.h"
+#include "common/Diagnostics.h"
+#include "learn/SarsaTrainer.h"
+
+namespace eurosim::learn {
+
+inline constexpr const char* kPolicyFormat = "eurosim-policy";
+inline constexpr int kPolicyVersion = 1;
+
+struct PolicyMapRef {
+  std::string name;
+  std::string hash;
+};
+
+struct Policy {
+  FeatureSet features;
+  LinearQ q{0, WeightsMode::Single};
+  std::string params_name;
+  SarsaParams params;
+  grid::GridRewardConfig rewards;
+  std::uint64_t seed = 0;
+  int episodes = 0;              ///< episodes trained (may be fewer than asked when training diverged)
+  std::vector<PolicyMapRef> maps;
+  std::vector<double> curve;
+  std::string program_version;
+  std::string status = "ok";     ///< "ok" or "diverged"
+  std::string message;           ///< why training stopped early
+};
+
+struct PolicyLoadResult {
+  std::optional<Policy> policy;
+  Diagnostics problems;
+  bool ok() const { return policy.has_value(); }
+};
+
+PolicyLoadResult parse_policy(const std::string& text);
+PolicyLoadResult load_policy_file(const std::string& path);
+std::string serialize_policy(const Policy& p);
+WriteResult save_policy_file(const std::string& path, const Policy& p);
+
+/// FNV-1a 64-bit hash of a text, as 16 hex digits (content hashes of maps in policy files).
+std::string content_hash(const std::string& text);
+
+}  // namespace eurosim::learn
