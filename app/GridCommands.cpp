@@ -20,6 +20,7 @@ struct GenerateArgs {
   int time_limit = 0;
   bool opponent = false;
   int blocked = 0;
+  std::string name;
   std::string out;
 };
 
@@ -41,7 +42,8 @@ int generate(const GenerateArgs& a) {
   if (a.time_limit > 0) o.time_limit_updates = a.time_limit;
   o.opponent = a.opponent;
   o.blocked_cells = a.blocked;
-  const Map map = grid::generate_grid_map(o);
+  Map map = grid::generate_grid_map(o);
+  if (!a.name.empty()) map.name = a.name;
   const WriteResult w = save_map_file(a.out, map);
   if (!w.ok) {
     std::cerr << w.error << "\n";
@@ -145,6 +147,7 @@ void add_grid_commands(CLI::App& app, Action& action) {
   gen->add_option("--time-limit", g->time_limit, "Episode limit in updates (0: none)")->check(CLI::Range(0, 1000000));
   gen->add_flag("--opponent", g->opponent, "Place an opponent next to one box (threat distance 1)");
   gen->add_option("--blocked", g->blocked, "Random blocked cells (everything stays reachable)")->check(CLI::Range(0, 100000));
+  gen->add_option("--name", g->name, "Map name (default: PRESET_seedN)");
   gen->add_option("-o,--output", g->out, "Map file to write")->required();
   gen->callback([&action, g] { action = [g] { return generate(*g); }; });
 

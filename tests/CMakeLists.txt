@@ -13,6 +13,7 @@ add_executable(eurosim_tests
   core/GridSolverTest.cpp
   core/FeaturesTest.cpp
   core/SarsaTest.cpp
+  core/PolicyFileTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)

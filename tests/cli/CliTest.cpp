@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -131,4 +132,84 @@ TEST(Cli, MapFormatRewritesCanonicallyAndKeepsInvalidFilesUntouched) {
   const eurosim::Map m = eurosim::test::load_valid(good.string());
   EXPECT_EQ(eurosim::serialize_map(m), eurosim::test::read_text(good.string()));
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("eurosim_cli_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+const std::string kThesis = std::string(EUROSIM_MAPS_DIR) + "/thesis/";
+}  // namespace
+
+TEST(Cli, GenerateIsReproducibleAndValid) {
+  const std::string a = temp_path("gen_a.json");
+  const std::string b = temp_path("gen_b.json");
+  ASSERT_EQ(run_eurosim("map generate --preset medium --seed 9 --time-limit 120 --opponent -o " + a).exit_code, 0);
+  ASSERT_EQ(run_eurosim("map generate --preset medium --seed 9 --time-limit 120 --opponent -o " + b).exit_code, 0);
+  EXPECT_EQ(eurosim::test::read_text(a), eurosim::test::read_text(b));
+  EXPECT_EQ(run_eurosim("map check " + a).exit_code, 0);
+  const eurosim::Map m = eurosim::test::load_valid(a);
+  EXPECT_EQ(m.grid.boxes.size(), 14u);
+  EXPECT_EQ(*m.grid.time_limit_updates, 120);
+  EXPECT_TRUE(m.grid.opponent.has_value());
+  EXPECT_EQ(run_eurosim("map generate --preset huge -o " + a).exit_code, 2);
+  EXPECT_EQ(run_eurosim("map generate --preset small --blocked 99 -o " + a).exit_code, 2);
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+}
+
+TEST(Cli, SolveReportsTheOptimumAndItsSequence) {
+  const CliRun r = run_eurosim("solve --map " + kThesis + "edge_b.json --objective gs --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "optimal");
+  EXPECT_EQ(j["score"], 120.0);
+  ASSERT_EQ(j["actions"].size(), 2u);
+  EXPECT_EQ(j["actions"][0]["kind"], "pick_box");
+  const CliRun field = run_eurosim("solve --map " + kMap);
+  EXPECT_EQ(field.exit_code, 2);
+  EXPECT_NE(field.err.find("needs a grid map"), std::string::npos) << field.err;
+  EXPECT_EQ(run_eurosim("solve --map " + kThesis + "small_1.json --objective speed").exit_code, 2);
+}
+
+TEST(Cli, TrainingIsIdenticalWhateverTheNumberOfJobs) {
+  const std::string one = temp_path("jobs1.json");
+  const std::string two = temp_path("jobs2.json");
+  const std::string common = "train --map " + kThesis + "small_1.json --episodes 3000 --runs 3 --seed 4 ";
+  ASSERT_EQ(run_eurosim(common + "--jobs 1 -o " + one).exit_code, 0);
+  ASSERT_EQ(run_eurosim(common + "--jobs 2 -o " + two).exit_code, 0);
+  for (int r = 0; r < 3; ++r) {
+    const std::string suffix = ".run" + std::to_string(r) + ".json";
+    const std::string a = one.substr(0, one.size() - 5) + suffix;
+    const std::string b = two.substr(0, two.size() - 5) + suffix;
+    EXPECT_EQ(eurosim::test::read_text(a), eurosim::test::read_text(b)) << "run " << r;
+    std::filesystem::remove(a);
+    std::filesystem::remove(b);
+  }
+  EXPECT_EQ(eurosim::test::read_text(one), eurosim::test::read_text(two));
+  const CliRun ev = run_eurosim("eval --policy " + one + " --map " + kThesis + "small_1.json " + kThesis + "medium_1.json");
+  EXPECT_EQ(ev.exit_code, 0) << ev.err;
+  EXPECT_NE(ev.out.find("small_1"), std::string::npos);
+  EXPECT_NE(ev.out.find("optimum Pf"), std::string::npos);
+  std::filesystem::remove(one);
+  std::filesystem::remove(two);
+}
+
+TEST(Cli, BadPolicyFilesAndTrainingValuesExitWithTwo) {
+  const std::string bad = temp_path("bad_policy.json");
+  {
+    std::ofstream(bad) << R"({"format": "eurosim-policy", "version": 1, "features": "ActionStates"})";
+  }
+  const CliRun r = run_eurosim("eval --policy " + bad + " --map " + kThesis + "small_1.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad_policy.json: feature_names: missing required key"), std::string::npos) << r.err;
+  std::filesystem::remove(bad);
+  const std::string m = "--map " + kThesis + "small_1.json -o " + temp_path("never.json");
+  EXPECT_EQ(run_eurosim("train " + m + " --episodes 0").exit_code, 2);
+  EXPECT_EQ(run_eurosim("train " + m + " --gamma 1.5").exit_code, 2);
+  EXPECT_EQ(run_eurosim("train " + m + " --params fast").exit_code, 2);
+  const CliRun f = run_eurosim("train " + m + " --features Telepathy");
+  EXPECT_EQ(f.exit_code, 2);
+  EXPECT_NE(f.err.find("--features"), std::string::npos) << f.err;
+  EXPECT_EQ(run_eurosim("train --map " + kMap + " -o " + temp_path("never.json")).exit_code, 2);
 }

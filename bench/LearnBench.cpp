@@ -1,0 +1,71 @@
+// Training and solving benchmarks on the thesis maps. Baseline: episodes of the random policy in the same
+// environment (no features, no learning), so "training episodes/s ÷ random episodes/s" is what learning costs.
+#include <benchmark/benchmark.h>
+
+#include "grid/GridSolver.h"
+#include "learn/SarsaTrainer.h"
+#include "world/MapFile.h"
+
+namespace {
+
+eurosim::GridSpec thesis_map(const std::string& name) {
+  eurosim::MapLoadResult r = eurosim::load_map_file(std::string(EUROSIM_MAPS_DIR) + "/thesis/" + name + ".json");
+  if (!r.ok()) std::abort();
+  return r.map->grid;
+}
+
+void BM_BaselineRandomEpisodes(benchmark::State& state, const std::string& map) {
+  const eurosim::GridSpec g = thesis_map(map);
+  const eurosim::grid::GridEnv env(g);
+  std::uint64_t seed = 0;
+  std::uint64_t decisions = 0;
+  for (auto _ : state) {
+    const auto s = eurosim::grid::solve_random(env, eurosim::grid::Objective::Performance, ++seed);
+    decisions += s.actions.size();
+    benchmark::DoNotOptimize(s.score);
+  }
+  state.counters["episodes/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["decisions/s"] = benchmark::Counter(static_cast<double>(decisions), benchmark::Counter::kIsRate);
+}
+
+void BM_TrainSarsa(benchmark::State& state, const std::string& map, const std::string& params, eurosim::learn::WeightsMode mode) {
+  const eurosim::GridSpec g = thesis_map(map);
+  std::string error;
+  eurosim::learn::TrainConfig c;
+  c.features = *eurosim::learn::parse_feature_set("ActionStates", error);
+  c.params = *eurosim::learn::find_params_preset(params);
+  c.weights = mode;
+  c.episodes = 1000;
+  std::uint64_t decisions = 0;
+  for (auto _ : state) {
+    c.seed++;
+    const auto r = eurosim::learn::train_sarsa({{map, "", g}}, c);
+    decisions += r.decisions;
+    benchmark::DoNotOptimize(r.q.weights()[0][0]);
+  }
+  state.counters["episodes/s"] = benchmark::Counter(1000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["decisions/s"] = benchmark::Counter(static_cast<double>(decisions), benchmark::Counter::kIsRate);
+}
+
+void BM_SolveExact(benchmark::State& state, const std::string& map) {
+  const eurosim::grid::GridEnv env(thesis_map(map));
+  for (auto _ : state) benchmark::DoNotOptimize(eurosim::grid::solve_exact(env, eurosim::grid::Objective::Performance).score);
+}
+
+void BM_SolveGreedyBaseline(benchmark::State& state, const std::string& map) {
+  const eurosim::grid::GridEnv env(thesis_map(map));
+  for (auto _ : state) benchmark::DoNotOptimize(eurosim::grid::solve_greedy(env, eurosim::grid::Objective::Performance).score);
+}
+
+using eurosim::learn::WeightsMode;
+BENCHMARK_CAPTURE(BM_BaselineRandomEpisodes, small_1, std::string("small_1"));
+BENCHMARK_CAPTURE(BM_TrainSarsa, small_1, std::string("small_1"), std::string("normal"), WeightsMode::Single)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BaselineRandomEpisodes, medium_1, std::string("medium_1"));
+BENCHMARK_CAPTURE(BM_TrainSarsa, medium_1, std::string("medium_1"), std::string("normal"), WeightsMode::Single)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSarsa, medium_1_tuned_per_action, std::string("medium_1"), std::string("tuned"), WeightsMode::PerAction)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BaselineRandomEpisodes, large_1, std::string("large_1"));
+BENCHMARK_CAPTURE(BM_TrainSarsa, large_1, std::string("large_1"), std::string("normal"), WeightsMode::Single)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SolveGreedyBaseline, medium_1, std::string("medium_1"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SolveExact, medium_1, std::string("medium_1"))->Unit(benchmark::kMillisecond);
+
+}  // namespace

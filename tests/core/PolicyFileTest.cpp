@@ -1,0 +1,87 @@
+// Policy files: exact round trip and validation of bad files.
+#include <gtest/gtest.h>
+
+#include "learn/PolicyFile.h"
+
+using namespace eurosim;
+using namespace eurosim::learn;
+
+namespace {
+
+Policy sample(WeightsMode mode) {
+  std::string error;
+  Policy p;
+  p.features = *parse_feature_set("ActionStates+StaticThreat", error);
+  p.q = LinearQ(p.features.size(), mode);
+  for (auto& w : p.q.weights()) {
+    for (int i = 0; i < w.size(); ++i) w[i] = 0.1 * i - 1.0 / 3.0;
+  }
+  p.params_name = "normal";
+  p.params = *find_params_preset("normal");
+  p.seed = 12345678901234567ULL;
+  p.episodes = 30000;
+  p.maps = {{"medium_1", "0123456789abcdef"}};
+  p.curve = {1.5, 2.25};
+  p.program_version = "0.1.0";
+  return p;
+}
+
+std::string all(const PolicyLoadResult& r) {
+  std::string s;
+  for (const auto& l : r.problems.format("p.json")) s += l + "\n";
+  return s;
+}
+
+}  // namespace
+
+TEST(PolicyFile, RoundTripIsExact) {
+  for (WeightsMode mode : {WeightsMode::Single, WeightsMode::PerAction}) {
+    const Policy p = sample(mode);
+    const std::string text = serialize_policy(p);
+    PolicyLoadResult r = parse_policy(text);
+    ASSERT_TRUE(r.ok()) << all(r);
+    EXPECT_EQ(serialize_policy(*r.policy), text);
+    EXPECT_EQ(r.policy->q.weights(), p.q.weights());
+    EXPECT_EQ(r.policy->seed, p.seed);
+  }
+}
+
+TEST(PolicyFile, BadFilesNameTheProblem) {
+  const std::string good = serialize_policy(sample(WeightsMode::Single));
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  struct Case {
+    std::string text;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {"{", "byte 1: invalid JSON"},
+      {with("\"eurosim-policy\"", "\"eurosim-map\""), "format: expected \"eurosim-policy\""},
+      {with("\"version\": 1", "\"version\": 7"), "version: unsupported policy version 7"},
+      {with("\"ActionStates+StaticThreat\"", "\"Magic\""), "features: expected a base extractor"},
+      {with("\"PosNorth\"", "\"PosUp\""), "feature_names[0]: expected \"PosNorth\", got \"PosUp\""},
+      {with("\"single\"", "\"both\""), "weights_mode: expected one of single, per-action"},
+      {with("\"single\"", "\"per-action\""), "weights.pick_box: missing required key"},
+      {with("\"all\": [\n", "\"all\": [\n      \"x\",\n"), "weights.all: expected 13 weights"},
+      {with("\"gamma\": 0.6", "\"gamma\": 1.5"), "params.gamma: expected a number in [0, 1], got 1.5"},
+      {with("\"seed\": 12345678901234567", "\"seed\": -4"), "seed: expected a non-negative integer"},
+      {with("\"episodes\": 30000", "\"episodes\": \"many\""), "episodes: expected an integer"},
+      {with("\"status\": \"ok\"", "\"status\": \"great\""), "status: expected one of ok, diverged"},
+      {with("\"format\"", "\"colour\": 1, \"format\""), "colour: unknown key"},
+  };
+  for (const Case& c : cases) {
+    PolicyLoadResult r = parse_policy(c.text);
+    EXPECT_FALSE(r.ok()) << c.expect;
+    EXPECT_NE(all(r).find(c.expect), std::string::npos) << "expected \"" << c.expect << "\" in\n" << all(r);
+  }
+}
+
+TEST(PolicyFile, ContentHashIsStableAndSensitive) {
+  EXPECT_EQ(content_hash(""), "cbf29ce484222325");
+  EXPECT_NE(content_hash("a"), content_hash("b"));
+  EXPECT_EQ(content_hash("eurosim").size(), 16u);
+}
