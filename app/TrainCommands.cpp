@@ -26,6 +26,8 @@ struct TrainArgs {
   std::string weights = "single";
   std::string params = "normal";
   double alpha = -1, gamma = -1, rho = -1, alpha_decay = -1;
+  double crash_penalty = -100.0;
+  double full_stand_bonus = 0.0;
   int episodes = 30000;
   std::uint64_t seed = 1;
   int runs = 1;
@@ -96,6 +98,8 @@ int train(const TrainArgs& a) {
   if (a.rho >= 0) config.params.rho = a.rho;
   if (a.alpha_decay >= 0) config.params.alpha_decay = a.alpha_decay;
   config.episodes = a.episodes;
+  config.rewards.crash_penalty = a.crash_penalty;
+  config.rewards.full_stand_bonus = a.full_stand_bonus;
 
   // Each run is an independent job with its own seed derived from --seed, so results do not depend on --jobs.
   const int jobs = std::max(1, std::min(a.runs, a.jobs > 0 ? a.jobs : static_cast<int>(std::thread::hardware_concurrency())));
@@ -244,13 +248,20 @@ void add_train_commands(CLI::App& app, Action& action) {
   train_cmd->add_option("--weights", t->weights, "single (one weight vector) or per-action (one per action type)")
       ->check(CLI::IsMember({"single", "per-action"}))
       ->capture_default_str();
-  train_cmd->add_option("--params", t->params, "Preset: normal (0.1/0.6/0.05), multi (0.3/0.6/0.05), initial (0.7/0.3/0.2), tuned (0.01/0.99/0.05)")
+  train_cmd->add_option("--params", t->params, "Preset: normal (0.1/0.6/0.05), multi (0.3/0.6/0.05), initial (0.7/0.3/0.2), tuned (0.02/0.99/0.1)")
       ->check(CLI::IsMember({"normal", "multi", "initial", "tuned"}))
       ->capture_default_str();
   train_cmd->add_option("--alpha", t->alpha, "Override the learning rate")->check(CLI::Range(1e-9, 1e6));
   train_cmd->add_option("--gamma", t->gamma, "Override the discount rate")->check(CLI::Range(0.0, 1.0));
   train_cmd->add_option("--rho", t->rho, "Override the exploration rate")->check(CLI::Range(0.0, 1.0));
   train_cmd->add_option("--alpha-decay", t->alpha_decay, "alpha_e = alpha / (1 + decay * e)")->check(CLI::Range(0.0, 1e6));
+  train_cmd->add_option("--crash-penalty", t->crash_penalty, "Reward added when a pick crashes into the opponent")
+      ->check(CLI::Range(-1e6, 0.0))
+      ->capture_default_str();
+  train_cmd->add_option("--full-stand-bonus", t->full_stand_bonus,
+                        "Reward added per delivery of a full load (the thesis's bonus variants)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   train_cmd->add_option("--episodes", t->episodes, "Episodes per run")->check(CLI::Range(1, 100000000))->capture_default_str();
   train_cmd->add_option("--seed", t->seed, "Seed; run r uses a seed derived from it")->capture_default_str();
   train_cmd->add_option("--runs", t->runs, "Independent runs")->check(CLI::Range(1, 10000))->capture_default_str();

@@ -9,7 +9,7 @@ maps = ["small_1", "small_2", "medium_1", "medium_2", "medium_3", "medium_4", "l
 thesis = {"small_1": (100, 111), "small_2": (117, 117), "medium_1": (143, 176), "medium_2": (161, 175),
           "large_1": (523, 610), "large_2": (444, 482)}  # ActionStates avg and max, tables 5.3 / 5.4
 configs = [("thesis: single weights, normal (0.1/0.6/0.05)", ["--weights", "single", "--params", "normal"]),
-           ("EuroSim: per-action weights, tuned (0.01/0.99/0.05)", ["--weights", "per-action", "--params", "tuned"])]
+           ("EuroSim: per-action weights, tuned (0.02/0.99/0.1)", ["--weights", "per-action", "--params", "tuned"])]
 
 def run(args):
     return subprocess.run([eurosim] + args, check=True, capture_output=True, text=True).stdout

@@ -243,6 +243,22 @@ std::optional<std::size_t> JsonReader::choice(const Json& j, const std::string& 
   return std::nullopt;
 }
 
+bool JsonReader::header(const Json& root, const char* format, int version, const char* kind) {
+  const Json* f = required(root, "", "format");
+  const Json* v = required(root, "", "version");
+  if (f == nullptr || v == nullptr) return false;
+  if (!f->is_string() || f->get<std::string>() != format) {
+    error("format", std::string("expected \"") + format + "\", got " + describe_json(*f));
+    return false;
+  }
+  if (!v->is_number_integer() || v->get<long long>() != version) {
+    error("version", std::string("unsupported ") + kind + " version " + describe_json(*v) +
+                         " (this EuroSim reads version " + std::to_string(version) + ")");
+    return false;
+  }
+  return true;
+}
+
 std::optional<double> JsonReader::required_number(const Json& obj, const std::string& path, const char* key,
                                                   double lo, double hi) {
   const Json* v = required(obj, path, key);

@@ -57,6 +57,10 @@ class JsonReader {
   /// One of `names` (returns its index); reports the accepted names otherwise.
   std::optional<std::size_t> choice(const Json& j, const std::string& path, const std::vector<std::string>& names);
 
+  /// Checks the `"format"` and `"version"` keys every EuroSim file carries; `kind` names the file type in
+  /// the message ("map", "policy"). False when the file is not of this format or version.
+  bool header(const Json& root, const char* format, int version, const char* kind);
+
   /// Convenience: required member read as number/integer/string.
   std::optional<double> required_number(const Json& obj, const std::string& path, const char* key, double lo,
                                         double hi);

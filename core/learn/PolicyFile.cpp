@@ -23,18 +23,7 @@ class PolicyParser {
                               "status", "message"})) {
       return std::nullopt;
     }
-    const Json* format = r_.required(root, "", "format");
-    const Json* version = r_.required(root, "", "version");
-    if (!format || !version) return std::nullopt;
-    if (!format->is_string() || format->get<std::string>() != kPolicyFormat) {
-      r_.error("format", std::string("expected \"") + kPolicyFormat + "\", got " + describe_json(*format));
-      return std::nullopt;
-    }
-    if (!version->is_number_integer() || version->get<long long>() != kPolicyVersion) {
-      r_.error("version", "unsupported policy version " + describe_json(*version) + " (this EuroSim reads version " +
-                              std::to_string(kPolicyVersion) + ")");
-      return std::nullopt;
-    }
+    if (!r_.header(root, kPolicyFormat, kPolicyVersion, "policy")) return std::nullopt;
     Policy p;
     if (!features(root, p)) return std::nullopt;
     weights(root, p);

@@ -37,7 +37,7 @@ std::optional<SarsaParams> find_params_preset(const std::string& name) {
   if (name == "initial") return SarsaParams{0.7, 0.3, 0.2, 0.0};
   // Not from the thesis: a far-sighted discount and a small step, which per-action weights need to learn
   // to fill the robot before delivering (see the note of the decision-policy issue for the measurements).
-  if (name == "tuned") return SarsaParams{0.01, 0.99, 0.05, 0.0};
+  if (name == "tuned") return SarsaParams{0.02, 0.99, 0.1, 0.0};
   return std::nullopt;
 }
 

@@ -21,7 +21,7 @@ struct SarsaParams {
 };
 
 /// "normal" (0.1, 0.6, 0.05), "multi" (0.3, 0.6, 0.05), "initial" (0.7, 0.3, 0.2) from the thesis, and
-/// "tuned" (0.01, 0.99, 0.05), EuroSim's own.
+/// "tuned" (0.02, 0.99, 0.1), EuroSim's own.
 std::optional<SarsaParams> find_params_preset(const std::string& name);
 
 struct TrainMap {

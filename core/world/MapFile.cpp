@@ -33,7 +33,7 @@ class MapParser {
                               "time_limit_updates", "carried_boxes"})) {
       return std::nullopt;
     }
-    if (!header(root)) return std::nullopt;
+    if (!r_.header(root, kMapFormat, kMapVersion, "map")) return std::nullopt;
     Map map;
     if (auto name = r_.required_string(root, "", "name")) map.name = *name;
     if (const Json* d = JsonReader::optional(root, "description")) {
@@ -64,22 +64,6 @@ class MapParser {
   }
 
  private:
-  bool header(const Json& root) {
-    const Json* format = r_.required(root, "", "format");
-    const Json* version = r_.required(root, "", "version");
-    if (format == nullptr || version == nullptr) return false;
-    if (!format->is_string() || format->get<std::string>() != kMapFormat) {
-      r_.error("format", std::string("expected \"") + kMapFormat + "\", got " + describe_json(*format));
-      return false;
-    }
-    if (!version->is_number_integer() || version->get<long long>() != kMapVersion) {
-      r_.error("version", "unsupported map version " + describe_json(*version) + " (this EuroSim reads version " +
-                              std::to_string(kMapVersion) + ")");
-      return false;
-    }
-    return true;
-  }
-
   void forbid(const Json& root, std::initializer_list<const char*> keys, const char* kind) {
     for (const char* k : keys) {
       if (JsonReader::optional(root, k) != nullptr) {
