@@ -19,6 +19,11 @@ add_library(eurosim_core
   learn/LinearQ.cpp
   learn/SarsaTrainer.cpp
   learn/PolicyFile.cpp
+  goap/Domain.cpp
+  goap/GridDomain.cpp
+  goap/Planner.cpp
+  goap/GridPolicyRater.cpp
+  goap/Explanation.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
 target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

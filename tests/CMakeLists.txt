@@ -14,6 +14,7 @@ add_executable(eurosim_tests
   core/FeaturesTest.cpp
   core/SarsaTest.cpp
   core/PolicyFileTest.cpp
+  core/PlannerTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)

@@ -26,48 +26,73 @@ std::vector<std::uint8_t> signature(const GridState& s) {
   return sig;
 }
 
-/// Lower bound of the updates any pick of each box takes: 1 + distance from the nearest other location.
-std::vector<int> pick_costs(const GridEnv& env) {
+/// Lower bound of the updates each pick still to come takes: 1 + the distance to the box from the nearest
+/// place the robot could come from (its current cell, another available box, an open stand).
+std::vector<int> pick_costs(const GridEnv& env, const GridState& s) {
   const GridSpec& g = env.spec();
   std::vector<int> cost;
   for (std::size_t b = 0; b < g.boxes.size(); ++b) {
-    int best = env.box_distance(static_cast<int>(b), g.start);
+    if (!s.box_available[b]) continue;
+    int best = env.box_distance(static_cast<int>(b), s.robot);
     for (std::size_t o = 0; o < g.boxes.size(); ++o) {
-      if (o != b) best = std::min(best, env.box_distance(static_cast<int>(b), g.boxes[o]));
+      if (o != b && s.box_available[o]) best = std::min(best, env.box_distance(static_cast<int>(b), g.boxes[o]));
     }
-    for (const Cell& s : g.stands) best = std::min(best, env.box_distance(static_cast<int>(b), s));
+    for (std::size_t t = 0; t < g.stands.size(); ++t) {
+      if (s.stand_open[t]) best = std::min(best, env.box_distance(static_cast<int>(b), g.stands[t]));
+    }
     cost.push_back(best + 1);
   }
   std::sort(cost.begin(), cost.end());
   return cost;
 }
 
-}  // namespace
-
-double upper_bound_of(const GridEnv& env, Objective objective) {
+/// 1 + the shortest distance from the robot or an available box to an open stand (INT_MAX: none open).
+int delivery_cost(const GridEnv& env, const GridState& s) {
   const GridSpec& g = env.spec();
-  const int n = static_cast<int>(g.boxes.size());
-  const int m = static_cast<int>(g.stands.size());
-  const std::vector<int> costs = pick_costs(env);
-  int delivery_cost = INT_MAX;  // 1 + the shortest distance from the start or any box to any stand
-  for (int s = 0; s < m; ++s) {
-    delivery_cost = std::min(delivery_cost, env.stand_distance(s, g.start) + 1);
-    for (const Cell& b : g.boxes) delivery_cost = std::min(delivery_cost, env.stand_distance(s, b) + 1);
-  }
-  // At most m delivered loads and one undelivered load: picks are bounded by capacity × (m + 1).
-  const int max_picks = std::min(n, g.capacity * (m + 1));
-  double best = -std::numeric_limits<double>::infinity();
-  int pick_updates = 0;
-  for (int j = 0; j <= max_picks; ++j) {
-    if (j > 0) pick_updates += costs[static_cast<std::size_t>(j - 1)];
-    const int delivered = std::min(j + g.carried_boxes, g.capacity * m);
-    const int loads = delivered == 0 ? 0 : (delivered + g.capacity - 1) / g.capacity;
-    GridOutcome o{delivered, j, pick_updates + loads * delivery_cost};
-    if (g.time_limit_updates && o.updates > *g.time_limit_updates) break;
-    best = std::max(best, objective_value(o, objective));
+  int best = INT_MAX;
+  for (std::size_t t = 0; t < g.stands.size(); ++t) {
+    if (!s.stand_open[t]) continue;
+    best = std::min(best, env.stand_distance(static_cast<int>(t), s.robot) + 1);
+    for (std::size_t b = 0; b < g.boxes.size(); ++b) {
+      if (s.box_available[b]) best = std::min(best, env.stand_distance(static_cast<int>(t), g.boxes[b]) + 1);
+    }
   }
   return best;
 }
+
+}  // namespace
+
+double upper_bound_gain(const GridEnv& env, const GridState& s, Objective objective) {
+  const GridSpec& g = env.spec();
+  if (env.is_terminal(s)) return 0.0;
+  const std::vector<int> costs = pick_costs(env, s);
+  const int open = static_cast<int>(std::count(s.stand_open.begin(), s.stand_open.end(), std::uint8_t{1}));
+  const int per_delivery = delivery_cost(env, s);
+  // At most `open` delivered loads plus one undelivered load: picks are bounded by capacity × (open + 1).
+  const int max_picks = std::max(0, std::min(static_cast<int>(costs.size()), g.capacity * (open + 1) - s.carried));
+  const long long time_left = g.time_limit_updates ? *g.time_limit_updates - s.updates : LLONG_MAX;
+  double best = 0.0;
+  long long pick_updates = 0;
+  for (int j = 0; j <= max_picks; ++j) {
+    if (j > 0) pick_updates += costs[static_cast<std::size_t>(j - 1)];
+    const int delivered = std::min(j + s.carried, g.capacity * open);
+    const int loads = delivered == 0 ? 0 : (delivered + g.capacity - 1) / g.capacity;
+    const long long updates = pick_updates + static_cast<long long>(loads) * (delivered > 0 ? per_delivery : 0);
+    if (updates > time_left) break;
+    const double bonus = env.rewards().full_stand_bonus * std::min(open, (j + s.carried) / g.capacity);
+    const double gain = objective == Objective::Performance
+                            ? 30.0 * delivered + 10.0 * j - 0.5 * static_cast<double>(updates) + bonus
+                            : 30.0 * delivered;
+    best = std::max(best, gain);
+  }
+  return best;
+}
+
+double upper_bound_of(const GridEnv& env, Objective objective) {
+  const GridState s = env.initial_state();
+  return objective_value(s.outcome, objective) + upper_bound_gain(env, s, objective);
+}
+
 
 Solution solve_beam(const GridEnv& env, Objective objective, int width) {
   std::vector<BeamNode> beam{{env.initial_state(), {}, 0.0}};

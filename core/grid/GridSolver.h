@@ -67,6 +67,10 @@ Solution solve_beam(const GridEnv& env, Objective objective, int width = 256);
 /// number of picks is then chosen under the capacity of the stands.
 double upper_bound_of(const GridEnv& env, Objective objective);
 
+/// Upper bound of what the objective can still gain from state `s` (0 at a terminal state; may be too
+/// optimistic, never too low); the relaxation of `upper_bound_of` applied to what is left.
+double upper_bound_gain(const GridEnv& env, const GridState& s, Objective objective);
+
 /// Exact when the state space fits the limits, beam search (with its bound) otherwise.
 Solution solve_best(const GridEnv& env, Objective objective, ExactSolverLimits limits = {});
 

@@ -1,0 +1,107 @@
+#include "goap/GridDomain.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grid/GridSolver.h"
+
+namespace eurosim::goap {
+
+WorldState GridDomain::from_grid(const grid::GridState& g) const {
+  WorldState s;
+  s.robot = {static_cast<double>(g.robot.x), static_cast<double>(g.robot.y)};
+  s.time = g.updates;
+  s.carried = g.carried;
+  s.box_available = g.box_available;
+  s.depot_open = g.stand_open;
+  s.picked = g.outcome.picked;
+  s.delivered = g.outcome.delivered;
+  s.score = performance(g.outcome);
+  s.crashed = g.crashed;
+  s.timed_out = g.timed_out;
+  const GridSpec& spec = env_.spec();
+  for (std::size_t b = 0; b < spec.boxes.size(); ++b) {
+    if (spec.boxes[b] == g.robot) s.location = static_cast<int>(b);
+  }
+  for (std::size_t t = 0; t < spec.stands.size(); ++t) {
+    if (spec.stands[t] == g.robot) s.location = static_cast<int>(spec.boxes.size() + t);
+  }
+  return s;
+}
+
+grid::GridState GridDomain::to_grid(const WorldState& s) const {
+  grid::GridState g;
+  g.robot = {static_cast<int>(std::lround(s.robot.x)), static_cast<int>(std::lround(s.robot.y))};
+  g.box_available = s.box_available;
+  g.stand_open = s.depot_open;
+  g.carried = s.carried;
+  g.updates = static_cast<int>(std::lround(s.time));
+  g.outcome = {s.delivered, s.picked, g.updates};
+  g.crashed = s.crashed;
+  g.timed_out = s.timed_out;
+  return g;
+}
+
+grid::GridAction GridDomain::to_grid(PlanAction a) {
+  return {a.kind == ActionKind::PickBox ? grid::GridAction::Kind::PickBox : grid::GridAction::Kind::Deliver, a.target};
+}
+
+PlanAction GridDomain::from_grid(grid::GridAction a) {
+  return {a.kind == grid::GridAction::Kind::PickBox ? ActionKind::PickBox : ActionKind::DeliverGoods, a.target};
+}
+
+void GridDomain::candidates(const WorldState& s, std::vector<PlanAction>& out) const {
+  std::vector<grid::GridAction> legal;
+  env_.legal_actions(to_grid(s), legal);
+  out.clear();
+  for (grid::GridAction a : legal) out.push_back(from_grid(a));
+}
+
+bool GridDomain::applicable(const WorldState& s, PlanAction a) const {
+  if (a.kind != ActionKind::PickBox && a.kind != ActionKind::DeliverGoods) return false;
+  const auto n = static_cast<int>(a.kind == ActionKind::PickBox ? s.box_available.size() : s.depot_open.size());
+  if (a.target < 0 || a.target >= n) return false;
+  std::vector<PlanAction> all;
+  candidates(s, all);
+  return std::find(all.begin(), all.end(), a) != all.end();
+}
+
+ActionOutcome GridDomain::apply(WorldState& s, PlanAction a) const {
+  grid::GridState g = to_grid(s);
+  const grid::StepResult r = env_.step(g, to_grid(a));
+  const double score_before = s.score;
+  s = from_grid(g);
+  // Rewards include the variant's penalty or bonus, which Pf does not: keep the planner's score in reward terms.
+  s.score = score_before + r.reward;
+  ActionOutcome o;
+  o.duration = r.duration;
+  o.reward = r.reward;
+  o.cost = -r.reward;
+  o.ended = r.done;
+  return o;
+}
+
+double GridDomain::duration(const WorldState& s, PlanAction a) const { return env_.duration(to_grid(s), to_grid(a)); }
+
+double GridDomain::cost_lower_bound(const WorldState& s, const Goal& goal, const WorldState&) const {
+  if (goal.kind == Goal::Kind::EndOfMatch) {
+    return -grid::upper_bound_gain(env_, to_grid(s), grid::Objective::Performance);
+  }
+  // Other goals may be reached before the end, so only a bound on any prefix's gain is safe: every box
+  // still available picked (+10 each) and a full load delivered (+30 per box), ignoring time.
+  const int available = static_cast<int>(std::count(s.box_available.begin(), s.box_available.end(), std::uint8_t{1}));
+  const int capacity = env_.spec().capacity;
+  const int open = static_cast<int>(std::count(s.depot_open.begin(), s.depot_open.end(), std::uint8_t{1}));
+  return -(10.0 * available + 30.0 * std::min(available + s.carried, capacity * open) +
+           env_.rewards().full_stand_bonus * open);
+}
+
+std::string GridDomain::target_name(PlanAction a) const {
+  const GridSpec& g = env_.spec();
+  const Cell c = a.kind == ActionKind::PickBox ? g.boxes.at(static_cast<std::size_t>(a.target))
+                                              : g.stands.at(static_cast<std::size_t>(a.target));
+  return std::string(a.kind == ActionKind::PickBox ? "box " : "stand ") + std::to_string(a.target) + " (" +
+         std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+}
+
+}  // namespace eurosim::goap

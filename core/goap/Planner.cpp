@@ -1,0 +1,232 @@
+#include "goap/Planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+
+namespace eurosim::goap {
+namespace {
+
+struct Node {
+  WorldState state;
+  double g = 0.0;
+  int parent = -1;
+  PlanAction action;
+  int depth = 0;
+};
+
+struct OpenEntry {
+  double key1;
+  double key2;
+  int node;
+  bool operator>(const OpenEntry& o) const {
+    if (key1 != o.key1) return key1 > o.key1;
+    if (key2 != o.key2) return key2 > o.key2;
+    return node > o.node;  // first generated first: deterministic order
+  }
+};
+
+/// Everything that decides the future except time and score; states with the same configuration differ
+/// only in how good the way there was, so the search keeps the better one.
+std::string configuration(const WorldState& s) {
+  std::string key;
+  key.reserve(s.box_available.size() + s.depot_open.size() + s.cup_available.size() + s.clapper_open.size() + 24);
+  key.append(s.box_available.begin(), s.box_available.end());
+  key.push_back('|');
+  key.append(s.depot_open.begin(), s.depot_open.end());
+  key.push_back('|');
+  key.append(s.cup_available.begin(), s.cup_available.end());
+  key.push_back('|');
+  key.append(s.clapper_open.begin(), s.clapper_open.end());
+  const long long words[] = {s.location, s.carried, s.carried_cups, s.crashed, s.timed_out,
+                             std::llround(s.robot.x * 1000), std::llround(s.robot.y * 1000)};
+  key.append(reinterpret_cast<const char*>(words), sizeof words);
+  return key;
+}
+
+class Search {
+ public:
+  Search(const Domain& d, const WorldState& start, const PlanRequest& r) : d_(d), start_(start), r_(r) {}
+
+  PlanResult run() {
+    nodes_.push_back({start_, 0.0, -1, {}, 0});
+    push(0, 0.0);
+    best_g_[configuration(start_)] = 0.0;
+    std::vector<PlanAction> actions;
+    while (!open_.empty()) {
+      // Step 1. Budget: node count, and the caller's clock every 256 expansions.
+      if (stats_.expanded >= r_.budget.max_expanded || out_of_time()) return finish_out_of_budget();
+      const OpenEntry top = open_.top();
+      open_.pop();
+      const Node& node = nodes_[static_cast<std::size_t>(top.node)];
+      if (node.g > best_g_[configuration(node.state)]) continue;  // a better way here was found since
+      // Step 2. Goal test on expansion: under an admissible heuristic the first goal expanded is optimal.
+      if (r_.goal.satisfied(d_, start_, node.state)) return finish(top.node, PlanStatus::Found);
+      ++stats_.expanded;
+      track_most_promising(top);
+      // Step 3. Generate the children whose preconditions hold.
+      d_.candidates(node.state, actions);
+      for (PlanAction a : actions) expand_child(top.node, a);
+    }
+    if (best_complete_ >= 0) return finish(best_complete_, PlanStatus::Found);
+    return finish(-1, PlanStatus::NoPlan);
+  }
+
+ private:
+  void expand_child(int parent, PlanAction a) {
+    Node child = nodes_[static_cast<std::size_t>(parent)];
+    child.parent = parent;
+    child.action = a;
+    child.depth += 1;
+    const ActionOutcome o = d_.apply(child.state, a);
+    child.g += o.cost;
+    ++stats_.generated;
+    const std::string key = configuration(child.state);
+    auto it = best_g_.find(key);
+    if (it != best_g_.end() && it->second <= child.g) return;
+    best_g_[key] = child.g;
+    const double q = r_.heuristic == HeuristicKind::Policy ? r_.rater->q(nodes_[static_cast<std::size_t>(parent)].state, a) : 0.0;
+    nodes_.push_back(std::move(child));
+    const int id = static_cast<int>(nodes_.size()) - 1;
+    const Node& n = nodes_.back();
+    if (r_.goal.satisfied(d_, start_, n.state) && (best_complete_ < 0 || n.g < nodes_[static_cast<std::size_t>(best_complete_)].g)) {
+      best_complete_ = id;
+    }
+    push(id, q);
+  }
+
+  void push(int id, double q) {
+    const Node& n = nodes_[static_cast<std::size_t>(id)];
+    if (r_.heuristic == HeuristicKind::Policy) {
+      open_.push({-static_cast<double>(n.depth), -q, id});  // deepest first, then the highest Q
+    } else {
+      open_.push({n.g + d_.cost_lower_bound(n.state, r_.goal, start_), -static_cast<double>(n.depth), id});
+    }
+  }
+
+  bool out_of_time() const {
+    return r_.budget.out_of_time != nullptr && stats_.expanded % 256 == 255 && r_.budget.out_of_time(r_.budget.user);
+  }
+
+  void track_most_promising(const OpenEntry& e) {
+    if (most_promising_ < 0 || e.key1 < promising_key_.first ||
+        (e.key1 == promising_key_.first && e.key2 < promising_key_.second)) {
+      most_promising_ = e.node;
+      promising_key_ = {e.key1, e.key2};
+    }
+  }
+
+  PlanResult finish_out_of_budget() {
+    if (best_complete_ >= 0) return finish(best_complete_, PlanStatus::Partial);
+    return finish(most_promising_ >= 0 ? most_promising_ : 0, PlanStatus::BudgetExhausted);
+  }
+
+  /// Rebuilds the step list by replaying the actions from the start, which also re-checks every
+  /// precondition and records times, rewards and (with a rater) Q-values.
+  PlanResult finish(int id, PlanStatus status) {
+    PlanResult result;
+    result.status = status;
+    result.stats = stats_;
+    std::vector<PlanAction> actions;
+    for (int n = id; n > 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
+      actions.push_back(nodes_[static_cast<std::size_t>(n)].action);
+    }
+    std::reverse(actions.begin(), actions.end());
+    WorldState s = start_;
+    for (PlanAction a : actions) {
+      PlanStep step;
+      step.action = a;
+      step.target = d_.target_name(a);
+      step.start_time = s.time;
+      if (r_.rater) step.q = r_.rater->q(s, a);
+      const ActionOutcome o = d_.apply(s, a);
+      step.duration = o.duration;
+      step.reward = o.reward;
+      result.cost += o.cost;
+      result.reward += o.reward;
+      result.steps.push_back(step);
+    }
+    return result;
+  }
+
+  const Domain& d_;
+  const WorldState& start_;
+  const PlanRequest& r_;
+  std::vector<Node> nodes_;
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;
+  std::unordered_map<std::string, double> best_g_;
+  SearchStats stats_;
+  int best_complete_ = -1;
+  int most_promising_ = -1;
+  std::pair<double, double> promising_key_{0.0, 0.0};
+};
+
+}  // namespace
+
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Found: return "found";
+    case PlanStatus::Partial: return "partial";
+    case PlanStatus::NoPlan: return "no plan";
+    case PlanStatus::BudgetExhausted: return "budget exhausted";
+  }
+  return "?";
+}
+
+PlanResult plan(const Domain& domain, const WorldState& start, const PlanRequest& request) {
+  if (request.heuristic == HeuristicKind::Policy && request.rater == nullptr) {
+    PlanResult r;
+    r.status = PlanStatus::NoPlan;
+    return r;
+  }
+  return Search(domain, start, request).run();
+}
+
+int first_invalid_step(const Domain& domain, const WorldState& s, const std::vector<PlanStep>& steps) {
+  WorldState state = s;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (!domain.applicable(state, steps[i].action)) return static_cast<int>(i);
+    domain.apply(state, steps[i].action);
+  }
+  return -1;
+}
+
+PlanResult replan(const Domain& domain, const WorldState& s, const PlanResult& previous, std::size_t next_step,
+                  const PlanRequest& request) {
+  if (previous.status == PlanStatus::Found && next_step <= previous.steps.size()) {
+    PlanResult kept;
+    kept.status = PlanStatus::Found;
+    kept.steps.assign(previous.steps.begin() + static_cast<std::ptrdiff_t>(next_step), previous.steps.end());
+    WorldState end = s;
+    bool valid = true;
+    for (PlanStep& step : kept.steps) {
+      if (!domain.applicable(end, step.action)) {
+        valid = false;
+        break;
+      }
+      step.start_time = end.time;
+      const ActionOutcome o = domain.apply(end, step.action);
+      step.duration = o.duration;
+      step.reward = o.reward;
+      kept.cost += o.cost;
+      kept.reward += o.reward;
+    }
+    if (valid && request.goal.satisfied(domain, s, end)) {
+      kept.stats.reused = true;
+      return kept;
+    }
+  }
+  return plan(domain, s, request);
+}
+
+const Goal& choose_goal(const std::vector<Goal>& goals, bool by_value) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < goals.size(); ++i) {
+    const bool better = by_value ? goals[i].value > goals[best].value : goals[i].priority > goals[best].priority;
+    if (better) best = i;
+  }
+  return goals.at(best);
+}
+
+}  // namespace eurosim::goap
