@@ -6,6 +6,7 @@ add_executable(eurosim
   GuiCommand.cpp
   GridCommands.cpp
   TrainCommands.cpp
+  PlanCommand.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(eurosim PRIVATE eurosim::core CLI11::CLI11 Threads::Threads)

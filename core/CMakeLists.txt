@@ -24,6 +24,7 @@ add_library(eurosim_core
   goap/Planner.cpp
   goap/GridPolicyRater.cpp
   goap/Explanation.cpp
+  goap/StateFile.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
 target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -30,7 +30,7 @@ class Domain {
   virtual bool terminal(const WorldState& s) const = 0;
 
   /// A lower bound of the cost still to pay from `s` until `goal` holds (planning started at `start`):
-  /// the admissible A* heuristic.
+  /// the admissible A* heuristic. The cost is the domain's cost for EndOfMatch and the time for the others.
   virtual double cost_lower_bound(const WorldState& s, const struct Goal& goal, const WorldState& start) const = 0;
 
   /// "(3, 4)" or "stand.yellow.2": the target as a user reads it.

@@ -1,6 +1,7 @@
 #include "goap/GridDomain.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 #include "grid/GridSolver.h"
@@ -87,13 +88,27 @@ double GridDomain::cost_lower_bound(const WorldState& s, const Goal& goal, const
   if (goal.kind == Goal::Kind::EndOfMatch) {
     return -grid::upper_bound_gain(env_, to_grid(s), grid::Objective::Performance);
   }
-  // Other goals may be reached before the end, so only a bound on any prefix's gain is safe: every box
-  // still available picked (+10 each) and a full load delivered (+30 per box), ignoring time.
-  const int available = static_cast<int>(std::count(s.box_available.begin(), s.box_available.end(), std::uint8_t{1}));
-  const int capacity = env_.spec().capacity;
-  const int open = static_cast<int>(std::count(s.depot_open.begin(), s.depot_open.end(), std::uint8_t{1}));
-  return -(10.0 * available + 30.0 * std::min(available + s.carried, capacity * open) +
-           env_.rewards().full_stand_bonus * open);
+  // Other goals are reached as fast as possible: the shortest way to (pick, if empty, and) deliver.
+  const GridSpec& g = env_.spec();
+  const grid::GridState gs = to_grid(s);
+  const auto to_open_stand = [&](Cell from) {
+    int best = INT_MAX;
+    for (std::size_t t = 0; t < g.stands.size(); ++t) {
+      if (s.depot_open[t]) best = std::min(best, env_.stand_distance(static_cast<int>(t), from) + 1);
+    }
+    return best;
+  };
+  if (s.carried > 0) {
+    const int d = to_open_stand(gs.robot);
+    return d == INT_MAX ? 0.0 : d;
+  }
+  int best = INT_MAX;
+  for (std::size_t b = 0; b < g.boxes.size(); ++b) {
+    if (!s.box_available[b]) continue;
+    const int rest = to_open_stand(g.boxes[b]);
+    if (rest != INT_MAX) best = std::min(best, env_.box_distance(static_cast<int>(b), gs.robot) + 1 + rest);
+  }
+  return best == INT_MAX ? 0.0 : best;
 }
 
 std::string GridDomain::target_name(PlanAction a) const {

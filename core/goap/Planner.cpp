@@ -45,6 +45,12 @@ std::string configuration(const WorldState& s) {
   return key;
 }
 
+/// The end-of-match goal maximises the domain's objective (cost = the domain's cost, −reward on the grid);
+/// every other goal is reached as fast as possible (cost = duration).
+double step_cost(const Goal& goal, const ActionOutcome& o) {
+  return goal.kind == Goal::Kind::EndOfMatch ? o.cost : o.duration;
+}
+
 class Search {
  public:
   Search(const Domain& d, const WorldState& start, const PlanRequest& r) : d_(d), start_(start), r_(r) {}
@@ -80,7 +86,7 @@ class Search {
     child.action = a;
     child.depth += 1;
     const ActionOutcome o = d_.apply(child.state, a);
-    child.g += o.cost;
+    child.g += step_cost(r_.goal, o);
     ++stats_.generated;
     const std::string key = configuration(child.state);
     auto it = best_g_.find(key);
@@ -143,7 +149,7 @@ class Search {
       const ActionOutcome o = d_.apply(s, a);
       step.duration = o.duration;
       step.reward = o.reward;
-      result.cost += o.cost;
+      result.cost += step_cost(r_.goal, o);
       result.reward += o.reward;
       result.steps.push_back(step);
     }
@@ -209,7 +215,7 @@ PlanResult replan(const Domain& domain, const WorldState& s, const PlanResult& p
       const ActionOutcome o = domain.apply(end, step.action);
       step.duration = o.duration;
       step.reward = o.reward;
-      kept.cost += o.cost;
+      kept.cost += step_cost(request.goal, o);
       kept.reward += o.reward;
     }
     if (valid && request.goal.satisfied(domain, s, end)) {

@@ -67,7 +67,7 @@ struct SearchStats {
 struct PlanResult {
   PlanStatus status = PlanStatus::NoPlan;
   std::vector<PlanStep> steps;
-  double cost = 0.0;         ///< sum of the steps' costs
+  double cost = 0.0;         ///< sum of the steps' costs: the domain's cost for EndOfMatch, else time
   double reward = 0.0;       ///< sum of the steps' rewards
   SearchStats stats;
 };

@@ -213,3 +213,48 @@ TEST(Cli, BadPolicyFilesAndTrainingValuesExitWithTwo) {
   EXPECT_NE(f.err.find("--features"), std::string::npos) << f.err;
   EXPECT_EQ(run_eurosim("train --map " + kMap + " -o " + temp_path("never.json")).exit_code, 2);
 }
+
+TEST(Cli, PlanPrintsTheOptimalPlanAndExplainsPolicyDecisions) {
+  const CliRun r = run_eurosim("plan --map " + kThesis + "small_1.json --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "found");
+  EXPECT_EQ(j["heuristic"], "admissible");
+  const CliRun solve = run_eurosim("solve --map " + kThesis + "small_1.json --json");
+  EXPECT_DOUBLE_EQ(j["reward"].get<double>(), nlohmann::json::parse(solve.out)["score"].get<double>());
+
+  const std::string policy = temp_path("plan_policy.json");
+  ASSERT_EQ(run_eurosim("train --map " + kThesis + "small_1.json --episodes 2000 -o " + policy).exit_code, 0);
+  const CliRun e = run_eurosim("plan --map " + kThesis + "small_1.json --policy " + policy + " --explain --json");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const auto ej = nlohmann::json::parse(e.out);
+  EXPECT_EQ(ej["heuristic"], "policy");
+  ASSERT_EQ(ej["explanation"]["decisions"].size(), ej["steps"].size());
+  EXPECT_GT(ej["explanation"]["decisions"][0]["candidates"].size(), 1u);
+  const CliRun table = run_eurosim("plan --map " + kThesis + "small_1.json --policy " + policy + " --explain");
+  EXPECT_NE(table.out.find("Decision 1 at t = 0"), std::string::npos) << table.out;
+  std::filesystem::remove(policy);
+}
+
+TEST(Cli, PlanFromAMidGameStateAndItsErrors) {
+  const std::string state = temp_path("state.json");
+  {
+    std::ofstream(state) << R"({"format": "eurosim-state", "version": 1, "robot_cell": [4, 4], "updates": 10,
+                               "carried": 2, "picked": 2, "boxes_taken": [0, 1]})";
+  }
+  const CliRun r = run_eurosim("plan --map " + kThesis + "small_1.json --state " + state + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_FALSE(j["steps"].empty());
+  EXPECT_EQ(j["steps"][0]["start"], 10.0);
+  {
+    std::ofstream(state) << R"({"format": "eurosim-state", "version": 1, "robot_cell": [4, 40], "boxes_taken": [9]})";
+  }
+  const CliRun bad = run_eurosim("plan --map " + kThesis + "small_1.json --state " + state);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("robot_cell[1]: expected an integer in [0, 9], got 40"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("boxes_taken[0]: expected an integer in [0, 5], got 9"), std::string::npos) << bad.err;
+  EXPECT_EQ(run_eurosim("plan --map " + kThesis + "small_1.json --heuristic policy").exit_code, 2);
+  EXPECT_EQ(run_eurosim("plan --map " + kMap).exit_code, 2);
+  std::filesystem::remove(state);
+}

@@ -1,0 +1,156 @@
+// `eurosim plan`: the GOAP planner on a grid map, as a readable table or JSON, with the explanation of every
+// decision on request.
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "Cli.h"
+#include "ExitCodes.h"
+#include "goap/Explanation.h"
+#include "goap/GridDomain.h"
+#include "goap/GridPolicyRater.h"
+#include "goap/StateFile.h"
+#include "learn/PolicyFile.h"
+#include "world/MapFile.h"
+
+namespace eurosim::app {
+namespace {
+
+struct PlanArgs {
+  std::string map;
+  std::string policy;
+  std::string state;
+  std::string heuristic;
+  std::string goal = "end";
+  std::uint64_t budget = 1'000'000;
+  bool explain = false;
+  bool json = false;
+};
+
+void print_plan(const goap::PlanResult& r, double seconds) {
+  std::cout << "status " << goap::to_string(r.status) << ": " << r.steps.size() << " steps, reward "
+            << r.reward << "; expanded " << r.stats.expanded << ", generated " << r.stats.generated << " in "
+            << std::fixed << std::setprecision(3) << seconds * 1000.0 << " ms\n\n" << std::defaultfloat;
+  std::cout << "  step  action        target                      start   time         Q\n";
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const goap::PlanStep& s = r.steps[i];
+    std::cout << "  " << std::setw(4) << i + 1 << "  " << std::left << std::setw(14) << goap::to_string(s.action.kind)
+              << std::setw(26) << s.target << std::right << std::fixed << std::setprecision(0) << std::setw(7)
+              << s.start_time << std::setw(7) << s.duration << std::defaultfloat;
+    if (std::isnan(s.q)) {
+      std::cout << std::setw(10) << "-";
+    } else {
+      std::cout << std::setw(10) << std::fixed << std::setprecision(2) << s.q << std::defaultfloat;
+    }
+    std::cout << "\n";
+  }
+}
+
+void print_explanation(const goap::PlanExplanation& e) {
+  for (const goap::DecisionExplanation& d : e.decisions) {
+    std::cout << "\nDecision " << d.step << " at t = " << d.time << ", carrying " << d.carried << ": "
+              << d.candidates.size() << " candidates\n";
+    for (const goap::CandidateExplanation& c : d.candidates) {
+      std::cout << (c.chosen ? "  > " : "    ") << std::left << std::setw(13) << goap::to_string(c.action.kind)
+                << std::setw(26) << c.target << std::right << " Q " << std::fixed << std::setprecision(2) << std::setw(9)
+                << c.q << "   = " << c.bias;
+      for (const auto& t : c.terms) {
+        if (t.contribution != 0.0) std::cout << " + " << t.feature << " " << t.contribution;
+      }
+      std::cout << std::defaultfloat << "\n";
+    }
+  }
+}
+
+int run_plan(const PlanArgs& a) {
+  MapLoadResult mr = load_map_file(a.map);
+  if (!mr.ok()) {
+    for (const std::string& line : mr.problems.format(a.map)) std::cerr << line << "\n";
+    return kExitBadInput;
+  }
+  if (mr.map->kind != MapKind::Grid) {
+    std::cerr << a.map << ": kind: planning on the field needs the match engine; give a grid map\n";
+    return kExitBadInput;
+  }
+  std::optional<learn::Policy> policy;
+  if (!a.policy.empty()) {
+    learn::PolicyLoadResult pr = learn::load_policy_file(a.policy);
+    if (!pr.ok()) {
+      for (const std::string& line : pr.problems.format(a.policy)) std::cerr << line << "\n";
+      return kExitBadInput;
+    }
+    policy = std::move(pr.policy);
+  }
+  const std::string heuristic = a.heuristic.empty() ? (policy ? "policy" : "admissible") : a.heuristic;
+  if ((heuristic == "policy" || a.explain) && !policy) {
+    std::cerr << "eurosim plan: " << (a.explain ? "--explain" : "--heuristic policy") << " needs --policy\n";
+    return kExitBadInput;
+  }
+  const grid::GridEnv env(mr.map->grid, policy ? policy->rewards : grid::GridRewardConfig{});
+  const goap::GridDomain domain(env);
+  goap::WorldState start = domain.initial_state();
+  if (!a.state.empty()) {
+    goap::StateLoadResult sr = goap::load_grid_state(a.state, mr.map->grid, start);
+    if (!sr.ok()) {
+      for (const std::string& line : sr.problems.format(a.state)) std::cerr << line << "\n";
+      return kExitBadInput;
+    }
+    start = *sr.state;
+  }
+  std::optional<goap::GridPolicyRater> rater;
+  if (policy) rater.emplace(domain, policy->q, policy->features);
+  goap::PlanRequest req;
+  req.goal.kind = a.goal == "tower" ? goap::Goal::Kind::BuildTower : goap::Goal::Kind::EndOfMatch;
+  req.heuristic = heuristic == "policy" ? goap::HeuristicKind::Policy : goap::HeuristicKind::Admissible;
+  req.rater = rater ? &*rater : nullptr;
+  req.budget.max_expanded = a.budget;
+  const auto t0 = std::chrono::steady_clock::now();
+  const goap::PlanResult r = goap::plan(domain, start, req);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::optional<goap::PlanExplanation> e;
+  if (a.explain) {
+    e = goap::explain(domain, *rater, start, r);
+    e->search_seconds = seconds;
+  }
+  if (a.json) {
+    nlohmann::ordered_json j{{"status", goap::to_string(r.status)}, {"heuristic", heuristic}, {"reward", r.reward},
+                             {"cost", r.cost}, {"expanded", r.stats.expanded}, {"generated", r.stats.generated},
+                             {"seconds", seconds}, {"steps", nlohmann::ordered_json::array()}};
+    for (const goap::PlanStep& s : r.steps) {
+      j["steps"].push_back({{"action", goap::to_string(s.action.kind)}, {"target", s.target}, {"start", s.start_time},
+                            {"duration", s.duration}, {"reward", s.reward},
+                            {"q", std::isnan(s.q) ? nlohmann::ordered_json() : nlohmann::ordered_json(s.q)}});
+    }
+    if (e) j["explanation"] = goap::to_json(*e);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_plan(r, seconds);
+    if (e) print_explanation(*e);
+  }
+  return r.status == goap::PlanStatus::NoPlan ? kExitFailure : kExitOk;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, Action& action) {
+  auto a = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan with the GOAP planner on a grid map and explain the decisions");
+  cmd->add_option("--map", a->map, "Grid map file")->required();
+  cmd->add_option("--policy", a->policy, "Policy file: rates the actions (Q-values in the table)");
+  cmd->add_option("--state", a->state, "Mid-game state file (format eurosim-state) to plan from");
+  cmd->add_option("--heuristic", a->heuristic, "policy (rank by Q, as the thesis) or admissible (cost-optimal A*); "
+                                               "default: policy when --policy is given")
+      ->check(CLI::IsMember({"policy", "admissible"}));
+  cmd->add_option("--goal", a->goal, "end (play to the end of the episode) or tower (deliver one more load)")
+      ->check(CLI::IsMember({"end", "tower"}))
+      ->capture_default_str();
+  cmd->add_option("--budget", a->budget, "Nodes the search may expand")->check(CLI::Range(1, 100000000))->capture_default_str();
+  cmd->add_flag("--explain", a->explain, "Every candidate of every decision: Q-value and feature contributions");
+  cmd->add_flag("--json", a->json, "Print JSON");
+  cmd->callback([&action, a] { action = [a] { return run_plan(*a); }; });
+}
+
+}  // namespace eurosim::app

@@ -1,0 +1,130 @@
+// Replanning latency: 1,000 random mid-game states of large_1, planned with the policy heuristic (whole
+// episode) and with A* (next tower, 2k-node budget), beside a plain breadth-first planner (next tower,
+// same budget) on the same states. Reported as p50/p99 in microseconds.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+
+#include "common/Random.h"
+#include "goap/GridDomain.h"
+#include "goap/GridPolicyRater.h"
+#include "goap/Planner.h"
+#include "learn/SarsaTrainer.h"
+#include "world/MapFile.h"
+
+namespace {
+
+using namespace eurosim;
+
+struct Fixture {
+  GridSpec grid;
+  grid::GridEnv env;
+  goap::GridDomain domain;
+  learn::FeatureSet features;
+  learn::TrainResult trained;
+  std::vector<goap::WorldState> states;
+
+  explicit Fixture(const std::string& map)
+      : grid(load(map)), env(grid), domain(env) {
+    std::string error;
+    features = *learn::parse_feature_set("ActionStates", error);
+    learn::TrainConfig c;
+    c.features = features;
+    c.weights = learn::WeightsMode::PerAction;
+    c.params = *learn::find_params_preset("tuned");
+    c.episodes = 2000;
+    trained = learn::train_sarsa({{map, "", grid}}, c);
+    Rng rng(1);
+    std::vector<goap::PlanAction> cand;
+    while (states.size() < 1000) {
+      goap::WorldState s = domain.initial_state();
+      const int k = static_cast<int>(rng.below(40));
+      for (int i = 0; i < k && !domain.terminal(s); ++i) {
+        domain.candidates(s, cand);
+        domain.apply(s, cand[rng.below(cand.size())]);
+      }
+      if (!domain.terminal(s)) states.push_back(s);
+    }
+  }
+  static GridSpec load(const std::string& name) {
+    MapLoadResult r = load_map_file(std::string(EUROSIM_MAPS_DIR) + "/thesis/" + name + ".json");
+    if (!r.ok()) std::abort();
+    return r.map->grid;
+  }
+};
+
+Fixture& large() {
+  static Fixture f("large_1");
+  return f;
+}
+
+/// Plain breadth-first search to the goal with a node budget: the baseline planner.
+std::size_t bfs_plan(const goap::Domain& d, const goap::WorldState& start, const goap::Goal& goal, std::size_t budget) {
+  std::deque<std::pair<goap::WorldState, std::size_t>> queue{{start, 0}};
+  std::vector<goap::PlanAction> cand;
+  std::size_t expanded = 0;
+  while (!queue.empty() && expanded < budget) {
+    auto [s, depth] = std::move(queue.front());
+    queue.pop_front();
+    ++expanded;
+    d.candidates(s, cand);
+    for (goap::PlanAction a : cand) {
+      goap::WorldState child = s;
+      d.apply(child, a);
+      if (goal.satisfied(d, start, child)) return depth + 1;
+      queue.emplace_back(std::move(child), depth + 1);
+    }
+  }
+  return 0;
+}
+
+template <typename F>
+void latency(benchmark::State& state, F&& plan_one) {
+  Fixture& f = large();
+  std::vector<double> us;
+  for (auto _ : state) {
+    us.clear();
+    for (const goap::WorldState& s : f.states) {
+      const auto t0 = std::chrono::steady_clock::now();
+      plan_one(f, s);
+      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  std::sort(us.begin(), us.end());
+  state.counters["p50_us"] = us[us.size() / 2];
+  state.counters["p99_us"] = us[us.size() * 99 / 100];
+}
+
+void BM_ReplanPolicyWholeEpisode_large_1(benchmark::State& state) {
+  latency(state, [](Fixture& f, const goap::WorldState& s) {
+    const goap::GridPolicyRater rater(f.domain, f.trained.q, f.features);
+    goap::PlanRequest req;
+    req.heuristic = goap::HeuristicKind::Policy;
+    req.rater = &rater;
+    benchmark::DoNotOptimize(goap::plan(f.domain, s, req).steps.size());
+  });
+}
+BENCHMARK(BM_ReplanPolicyWholeEpisode_large_1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_ReplanAStarNextTower_large_1(benchmark::State& state) {
+  latency(state, [](Fixture& f, const goap::WorldState& s) {
+    goap::PlanRequest req;
+    req.goal.kind = goap::Goal::Kind::BuildTower;
+    req.budget.max_expanded = 2000;
+    benchmark::DoNotOptimize(goap::plan(f.domain, s, req).steps.size());
+  });
+}
+BENCHMARK(BM_ReplanAStarNextTower_large_1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_BaselineBfsNextTower_large_1(benchmark::State& state) {
+  latency(state, [](Fixture& f, const goap::WorldState& s) {
+    goap::Goal goal;
+    goal.kind = goap::Goal::Kind::BuildTower;
+    benchmark::DoNotOptimize(bfs_plan(f.domain, s, goal, 2000));
+  });
+}
+BENCHMARK(BM_BaselineBfsNextTower_large_1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
