@@ -3,7 +3,11 @@
 #include <functional>
 #include <string>
 
+#include <optional>
+
 #include <CLI/CLI.hpp>
+
+#include "world/Map.h"
 
 namespace eurosim::app {
 
@@ -28,6 +32,12 @@ int open_default_gui();
 
 /// True when this build has the GUI and a display is available.
 bool gui_possible();
+
+/// Loads a map, or prints every problem to stderr as `FILE: WHERE: WHAT` and returns nullopt.
+std::optional<Map> load_map_reporting(const std::string& path);
+
+/// As load_map_reporting, and also rejects field maps (`command` names who needs a grid map).
+std::optional<Map> load_grid_map_reporting(const std::string& path, const std::string& command);
 
 /// Path of the default map (maps/eurobot2015.json of the source tree, or $EUROSIM_MAP when set).
 std::string default_map_path();

@@ -88,23 +88,16 @@ void print_table(const Map& map, const grid::Solution& s, const std::string& obj
 }
 
 int solve(const SolveArgs& a) {
-  MapLoadResult r = load_map_file(a.map);
-  if (!r.ok()) {
-    for (const std::string& line : r.problems.format(a.map)) std::cerr << line << "\n";
-    return kExitBadInput;
-  }
-  if (r.map->kind != MapKind::Grid) {
-    std::cerr << a.map << ": kind: solve needs a grid map, got a field map\n";
-    return kExitBadInput;
-  }
+  std::optional<Map> map = load_grid_map_reporting(a.map, "solve");
+  if (!map) return kExitBadInput;
   const grid::Objective obj = a.objective == "gs" ? grid::Objective::GameScore : grid::Objective::Performance;
-  const grid::GridEnv env(r.map->grid);
+  const grid::GridEnv env(map->grid);
   const auto start = std::chrono::steady_clock::now();
   grid::Solution s;
   if (a.method == "exact") {
     s = grid::solve_exact(env, obj);
     if (s.status == grid::SolveStatus::TooLarge) {
-      std::cerr << a.map << ": the exact solver would need " << grid::exact_state_count(r.map->grid)
+      std::cerr << a.map << ": the exact solver would need " << grid::exact_state_count(map->grid)
                 << " states; use --method auto or beam\n";
       return kExitBadInput;
     }
@@ -119,10 +112,10 @@ int solve(const SolveArgs& a) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.json) {
-    print_table(*r.map, s, a.objective == "gs" ? "Gs" : "Pf", seconds);
+    print_table(*map, s, a.objective == "gs" ? "Gs" : "Pf", seconds);
     return kExitOk;
   }
-  nlohmann::ordered_json j{{"map", r.map->name}, {"objective", a.objective}, {"method", a.method},
+  nlohmann::ordered_json j{{"map", map->name}, {"objective", a.objective}, {"method", a.method},
                            {"status", grid::to_string(s.status)}, {"score", s.score}, {"upper_bound", s.upper_bound},
                            {"delivered", s.outcome.delivered}, {"picked", s.outcome.picked},
                            {"updates", s.outcome.updates}, {"states", s.states}, {"actions", nlohmann::json::array()}};

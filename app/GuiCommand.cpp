@@ -37,12 +37,9 @@ int run(const GuiArgs& args) {
               << args.size << "\"\n";
     return kExitBadInput;
   }
-  MapLoadResult r = load_map_file(args.map_path);
-  if (!r.ok()) {
-    for (const std::string& line : r.problems.format(args.map_path)) std::cerr << line << "\n";
-    return kExitBadInput;
-  }
-  options.map = std::move(*r.map);
+  std::optional<Map> map = load_map_reporting(args.map_path);
+  if (!map) return kExitBadInput;
+  options.map = std::move(*map);
   options.map_path = args.map_path;
   options.screenshot_path = args.screenshot;
   options.frames = args.frames;

@@ -9,15 +9,6 @@
 namespace eurosim::app {
 namespace {
 
-/// Loads a map or prints every problem to stderr; returns nullopt on failure.
-std::optional<Map> load_or_report(const std::string& path) {
-  MapLoadResult r = load_map_file(path);
-  if (!r.ok()) {
-    for (const std::string& line : r.problems.format(path)) std::cerr << line << "\n";
-  }
-  return std::move(r.map);
-}
-
 int check(const std::vector<std::string>& files, bool quiet) {
   int invalid = 0;
   for (const std::string& f : files) {
@@ -34,7 +25,7 @@ int check(const std::vector<std::string>& files, bool quiet) {
 }
 
 int show(const std::string& file) {
-  std::optional<Map> map = load_or_report(file);
+  std::optional<Map> map = load_map_reporting(file);
   if (!map) return kExitBadInput;
   std::cout << format_summary(summarize_map(*map));
   return kExitOk;
@@ -44,7 +35,7 @@ int show(const std::string& file) {
 int format(const std::vector<std::string>& files) {
   int code = kExitOk;
   for (const std::string& f : files) {
-    std::optional<Map> map = load_or_report(f);
+    std::optional<Map> map = load_map_reporting(f);
     if (!map) {
       code = kExitBadInput;
       continue;
@@ -59,6 +50,23 @@ int format(const std::vector<std::string>& files) {
 }
 
 }  // namespace
+
+std::optional<Map> load_map_reporting(const std::string& path) {
+  MapLoadResult r = load_map_file(path);
+  if (!r.ok()) {
+    for (const std::string& line : r.problems.format(path)) std::cerr << line << "\n";
+  }
+  return std::move(r.map);
+}
+
+std::optional<Map> load_grid_map_reporting(const std::string& path, const std::string& command) {
+  std::optional<Map> map = load_map_reporting(path);
+  if (map && map->kind != MapKind::Grid) {
+    std::cerr << path << ": kind: " << command << " needs a grid map, got a field map\n";
+    return std::nullopt;
+  }
+  return map;
+}
 
 void add_map_commands(CLI::App& app, Action& action) {
   CLI::App* map = app.add_subcommand("map", "Check, summarise and generate map files");

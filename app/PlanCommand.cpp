@@ -66,15 +66,8 @@ void print_explanation(const goap::PlanExplanation& e) {
 }
 
 int run_plan(const PlanArgs& a) {
-  MapLoadResult mr = load_map_file(a.map);
-  if (!mr.ok()) {
-    for (const std::string& line : mr.problems.format(a.map)) std::cerr << line << "\n";
-    return kExitBadInput;
-  }
-  if (mr.map->kind != MapKind::Grid) {
-    std::cerr << a.map << ": kind: planning on the field needs the match engine; give a grid map\n";
-    return kExitBadInput;
-  }
+  std::optional<Map> map = load_grid_map_reporting(a.map, "planning (the field needs the match engine)");
+  if (!map) return kExitBadInput;
   std::optional<learn::Policy> policy;
   if (!a.policy.empty()) {
     learn::PolicyLoadResult pr = learn::load_policy_file(a.policy);
@@ -89,11 +82,11 @@ int run_plan(const PlanArgs& a) {
     std::cerr << "eurosim plan: " << (a.explain ? "--explain" : "--heuristic policy") << " needs --policy\n";
     return kExitBadInput;
   }
-  const grid::GridEnv env(mr.map->grid, policy ? policy->rewards : grid::GridRewardConfig{});
+  const grid::GridEnv env(map->grid, policy ? policy->rewards : grid::GridRewardConfig{});
   const goap::GridDomain domain(env);
   goap::WorldState start = domain.initial_state();
   if (!a.state.empty()) {
-    goap::StateLoadResult sr = goap::load_grid_state(a.state, mr.map->grid, start);
+    goap::StateLoadResult sr = goap::load_grid_state(a.state, map->grid, start);
     if (!sr.ok()) {
       for (const std::string& line : sr.problems.format(a.state)) std::cerr << line << "\n";
       return kExitBadInput;

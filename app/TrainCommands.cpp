@@ -37,16 +37,9 @@ struct TrainArgs {
 
 bool load_grid_maps(const std::vector<std::string>& paths, std::vector<learn::TrainMap>& out) {
   for (const std::string& path : paths) {
-    MapLoadResult r = load_map_file(path);
-    if (!r.ok()) {
-      for (const std::string& line : r.problems.format(path)) std::cerr << line << "\n";
-      return false;
-    }
-    if (r.map->kind != MapKind::Grid) {
-      std::cerr << path << ": kind: training and evaluation need grid maps, got a field map\n";
-      return false;
-    }
-    out.push_back({r.map->name, learn::content_hash(serialize_map(*r.map)), r.map->grid});
+    std::optional<Map> map = load_grid_map_reporting(path, "training and evaluation");
+    if (!map) return false;
+    out.push_back({map->name, learn::content_hash(serialize_map(*map)), map->grid});
   }
   return true;
 }

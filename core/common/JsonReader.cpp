@@ -1,5 +1,7 @@
 #include "common/JsonReader.h"
 
+#include "common/AtomicFile.h"
+
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -100,6 +102,16 @@ std::optional<Json> parse_json_strict(const std::string& text, Diagnostics& diag
     diag.add(at == std::string::npos ? std::string() : "byte " + std::to_string(at), "invalid JSON: " + what);
   }
   return std::nullopt;
+}
+
+std::optional<std::string> read_input_file(const std::string& path, Diagnostics& diag) {
+  std::string text;
+  std::string error;
+  if (!read_whole_file(path, text, error)) {
+    diag.add("", error);
+    return std::nullopt;
+  }
+  return text;
 }
 
 std::string join_path(const std::string& path, const std::string& key) {

@@ -19,6 +19,9 @@ using Json = nlohmann::json;
 /// offset or path; returns nullopt when the text is not usable JSON.
 std::optional<Json> parse_json_strict(const std::string& text, Diagnostics& diag);
 
+/// The contents of an input file, or nullopt with the operating system's reason added to `diag`.
+std::optional<std::string> read_input_file(const std::string& path, Diagnostics& diag);
+
 /// `path.key` or `key` at the root.
 std::string join_path(const std::string& path, const std::string& key);
 /// `path[index]`.

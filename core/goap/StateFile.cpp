@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "common/AtomicFile.h"
 #include "common/JsonReader.h"
 
 namespace eurosim::goap {
@@ -64,14 +63,9 @@ StateLoadResult parse_grid_state(const std::string& text, const GridSpec& grid, 
 }
 
 StateLoadResult load_grid_state(const std::string& path, const GridSpec& grid, const WorldState& base) {
-  std::string text;
-  std::string error;
-  if (!read_whole_file(path, text, error)) {
-    StateLoadResult r;
-    r.problems.add("", error);
-    return r;
-  }
-  return parse_grid_state(text, grid, base);
+  StateLoadResult failed;
+  const std::optional<std::string> text = read_input_file(path, failed.problems);
+  return text ? parse_grid_state(*text, grid, base) : failed;
 }
 
 }  // namespace eurosim::goap

@@ -1,6 +1,5 @@
 #include "learn/PolicyFile.h"
 
-#include <cstdio>
 
 #include "common/JsonReader.h"
 
@@ -154,14 +153,9 @@ PolicyLoadResult parse_policy(const std::string& text) {
 }
 
 PolicyLoadResult load_policy_file(const std::string& path) {
-  std::string text;
-  std::string error;
-  if (!read_whole_file(path, text, error)) {
-    PolicyLoadResult r;
-    r.problems.add("", error);
-    return r;
-  }
-  return parse_policy(text);
+  PolicyLoadResult failed;
+  const std::optional<std::string> text = read_input_file(path, failed.problems);
+  return text ? parse_policy(*text) : failed;
 }
 
 std::string serialize_policy(const Policy& p) {
@@ -199,9 +193,10 @@ WriteResult save_policy_file(const std::string& path, const Policy& p) {
 std::string content_hash(const std::string& text) {
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a 64 offset basis
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  static const char* kHex = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = kHex[h & 0xF];
+  return out;
 }
 
 }  // namespace eurosim::learn

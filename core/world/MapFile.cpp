@@ -534,14 +534,9 @@ MapLoadResult parse_map(const std::string& text) {
 }
 
 MapLoadResult load_map_file(const std::string& path) {
-  std::string text;
-  std::string error;
-  if (!read_whole_file(path, text, error)) {
-    MapLoadResult result;
-    result.problems.add("", error);
-    return result;
-  }
-  return parse_map(text);
+  MapLoadResult failed;
+  const std::optional<std::string> text = read_input_file(path, failed.problems);
+  return text ? parse_map(*text) : failed;
 }
 
 std::string serialize_map(const Map& map) {
