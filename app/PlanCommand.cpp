@@ -4,12 +4,15 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "Cli.h"
 #include "ExitCodes.h"
 #include "goap/Explanation.h"
+#include "goap/FieldDomain.h"
+#include "goap/FieldPolicyRater.h"
 #include "goap/GridDomain.h"
 #include "goap/GridPolicyRater.h"
 #include "goap/StateFile.h"
@@ -40,7 +43,7 @@ void print_plan(const goap::PlanResult& r, double seconds) {
     std::cout << "  " << std::setw(4) << i + 1 << "  " << std::left << std::setw(14) << goap::to_string(s.action.kind)
               << std::setw(26) << s.target << std::right << std::fixed << std::setprecision(0) << std::setw(7)
               << s.start_time << std::setw(7) << s.duration << std::defaultfloat;
-    if (std::isnan(s.q)) {
+    if (std::isnan(s.q)) {  // not rated: no policy, or an action a grid-trained policy never saw
       std::cout << std::setw(10) << "-";
     } else {
       std::cout << std::setw(10) << std::fixed << std::setprecision(2) << s.q << std::defaultfloat;
@@ -65,8 +68,36 @@ void print_explanation(const goap::PlanExplanation& e) {
   }
 }
 
+goap::Goal::Kind goal_kind(const std::string& name) {
+  if (name == "tower") return goap::Goal::Kind::BuildTower;
+  if (name == "popcorn") return goap::Goal::Kind::DeliverPopcorn;
+  if (name == "clappers") return goap::Goal::Kind::FlipClapperboards;
+  return goap::Goal::Kind::EndOfMatch;
+}
+
+/// The domain of the map's kind, and the policy's rater for it.
+struct Planning {
+  std::optional<grid::GridEnv> env;
+  std::unique_ptr<goap::Domain> domain;
+  std::unique_ptr<goap::ActionRater> rater;
+};
+
+bool set_up(const Map& map, const std::optional<learn::Policy>& policy, Planning& p) {
+  if (map.kind == MapKind::Grid) {
+    p.env.emplace(map.grid, policy ? policy->rewards : grid::GridRewardConfig{});
+    auto domain = std::make_unique<goap::GridDomain>(*p.env);
+    if (policy) p.rater = std::make_unique<goap::GridPolicyRater>(*domain, policy->q, policy->features);
+    p.domain = std::move(domain);
+    return true;
+  }
+  auto domain = std::make_unique<goap::FieldDomain>(map);
+  if (policy) p.rater = std::make_unique<goap::FieldPolicyRater>(*domain, policy->q, policy->features);
+  p.domain = std::move(domain);
+  return true;
+}
+
 int run_plan(const PlanArgs& a) {
-  std::optional<Map> map = load_grid_map_reporting(a.map, "planning (the field needs the match engine)");
+  std::optional<Map> map = load_map_reporting(a.map);
   if (!map) return kExitBadInput;
   std::optional<learn::Policy> policy;
   if (!a.policy.empty()) {
@@ -82,10 +113,14 @@ int run_plan(const PlanArgs& a) {
     std::cerr << "eurosim plan: " << (a.explain ? "--explain" : "--heuristic policy") << " needs --policy\n";
     return kExitBadInput;
   }
-  const grid::GridEnv env(map->grid, policy ? policy->rewards : grid::GridRewardConfig{});
-  const goap::GridDomain domain(env);
-  goap::WorldState start = domain.initial_state();
+  Planning p;
+  set_up(*map, policy, p);
+  goap::WorldState start = p.domain->initial_state();
   if (!a.state.empty()) {
+    if (map->kind != MapKind::Grid) {
+      std::cerr << "eurosim plan: --state: mid-game state files describe grid maps; " << a.map << " is a field map\n";
+      return kExitBadInput;
+    }
     goap::StateLoadResult sr = goap::load_grid_state(a.state, map->grid, start);
     if (!sr.ok()) {
       for (const std::string& line : sr.problems.format(a.state)) std::cerr << line << "\n";
@@ -93,25 +128,24 @@ int run_plan(const PlanArgs& a) {
     }
     start = *sr.state;
   }
-  std::optional<goap::GridPolicyRater> rater;
-  if (policy) rater.emplace(domain, policy->q, policy->features);
   goap::PlanRequest req;
-  req.goal.kind = a.goal == "tower" ? goap::Goal::Kind::BuildTower : goap::Goal::Kind::EndOfMatch;
+  req.goal.kind = goal_kind(a.goal);
   req.heuristic = heuristic == "policy" ? goap::HeuristicKind::Policy : goap::HeuristicKind::Admissible;
-  req.rater = rater ? &*rater : nullptr;
+  req.rater = p.rater.get();
   req.budget.max_expanded = a.budget;
   const auto t0 = std::chrono::steady_clock::now();
-  const goap::PlanResult r = goap::plan(domain, start, req);
+  const goap::PlanResult r = goap::plan(*p.domain, start, req);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::optional<goap::PlanExplanation> e;
   if (a.explain) {
-    e = goap::explain(domain, *rater, start, r);
+    e = goap::explain(*p.domain, *p.rater, start, r);
     e->search_seconds = seconds;
   }
   if (a.json) {
-    nlohmann::ordered_json j{{"status", goap::to_string(r.status)}, {"heuristic", heuristic}, {"reward", r.reward},
-                             {"cost", r.cost}, {"expanded", r.stats.expanded}, {"generated", r.stats.generated},
-                             {"seconds", seconds}, {"steps", nlohmann::ordered_json::array()}};
+    nlohmann::ordered_json j{{"status", goap::to_string(r.status)}, {"heuristic", heuristic}, {"goal", a.goal},
+                             {"reward", r.reward}, {"cost", r.cost}, {"expanded", r.stats.expanded},
+                             {"generated", r.stats.generated}, {"seconds", seconds},
+                             {"steps", nlohmann::ordered_json::array()}};
     for (const goap::PlanStep& s : r.steps) {
       j["steps"].push_back({{"action", goap::to_string(s.action.kind)}, {"target", s.target}, {"start", s.start_time},
                             {"duration", s.duration}, {"reward", s.reward},
@@ -130,15 +164,17 @@ int run_plan(const PlanArgs& a) {
 
 void add_plan_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<PlanArgs>();
-  CLI::App* cmd = app.add_subcommand("plan", "Plan with the GOAP planner on a grid map and explain the decisions");
-  cmd->add_option("--map", a->map, "Grid map file")->required();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan with the GOAP planner (grid or field map) and explain the decisions");
+  cmd->add_option("--map", a->map, "Map file: a grid map or the field (maps/eurobot2015.json)")->required();
   cmd->add_option("--policy", a->policy, "Policy file: rates the actions (Q-values in the table)");
   cmd->add_option("--state", a->state, "Mid-game state file (format eurosim-state) to plan from");
   cmd->add_option("--heuristic", a->heuristic, "policy (rank by Q, as the thesis) or admissible (cost-optimal A*); "
                                                "default: policy when --policy is given")
       ->check(CLI::IsMember({"policy", "admissible"}));
-  cmd->add_option("--goal", a->goal, "end (play to the end of the episode) or tower (deliver one more load)")
-      ->check(CLI::IsMember({"end", "tower"}))
+  cmd->add_option("--goal", a->goal,
+                  "end (most points until the end), tower (deliver one more load), popcorn (deliver a cup), "
+                  "clappers (close every own clapperboard)")
+      ->check(CLI::IsMember({"end", "tower", "popcorn", "clappers"}))
       ->capture_default_str();
   cmd->add_option("--budget", a->budget, "Nodes the search may expand")->check(CLI::Range(1, 100000000))->capture_default_str();
   cmd->add_flag("--explain", a->explain, "Every candidate of every decision: Q-value and feature contributions");

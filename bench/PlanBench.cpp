@@ -1,6 +1,6 @@
-// Replanning latency: 1,000 random mid-game states of large_1, planned with the policy heuristic (whole
-// episode) and with A* (next tower, 2k-node budget), beside a plain breadth-first planner (next tower,
-// same budget) on the same states. Reported as p50/p99 in microseconds.
+// Replanning latency: 1,000 random mid-game states of large_1 and of maps/eurobot2015.json, planned with the
+// policy heuristic (to the end) and with A* (next tower, 2k-node budget), beside a plain breadth-first
+// planner (next tower, same budget) on the same states. Reported as p50/p99 in microseconds.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -8,6 +8,8 @@
 #include <deque>
 
 #include "common/Random.h"
+#include "goap/FieldDomain.h"
+#include "goap/FieldPolicyRater.h"
 #include "goap/GridDomain.h"
 #include "goap/GridPolicyRater.h"
 #include "goap/Planner.h"
@@ -126,5 +128,109 @@ void BM_BaselineBfsNextTower_large_1(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_BaselineBfsNextTower_large_1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_BaselineBfsWholeEpisode_large_1(benchmark::State& state) {
+  latency(state, [](Fixture& f, const goap::WorldState& s) {
+    goap::Goal goal;  // EndOfMatch: breadth first never gets there within the budget
+    benchmark::DoNotOptimize(bfs_plan(f.domain, s, goal, 500));
+  });
+}
+BENCHMARK(BM_BaselineBfsWholeEpisode_large_1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+/// The same measurements on the real field, with a policy trained on grid maps.
+struct FieldFixture {
+  Map map;
+  goap::FieldDomain domain;
+  learn::FeatureSet features;
+  learn::TrainResult trained;
+  std::vector<goap::WorldState> states;
+
+  FieldFixture() : map(load()), domain(map) {
+    std::string error;
+    features = *learn::parse_feature_set("ActionStates", error);
+    learn::TrainConfig c;
+    c.features = features;
+    c.weights = learn::WeightsMode::PerAction;
+    c.params = *learn::find_params_preset("tuned");
+    c.episodes = 2000;
+    trained = learn::train_sarsa({{"medium_1", "", Fixture::load("medium_1")}}, c);
+    Rng rng(2);
+    std::vector<goap::PlanAction> cand;
+    while (states.size() < 1000) {
+      goap::WorldState s = domain.initial_state();
+      const int k = static_cast<int>(rng.below(15));
+      for (int i = 0; i < k && !domain.terminal(s); ++i) {
+        domain.candidates(s, cand);
+        domain.apply(s, cand[rng.below(cand.size())]);
+      }
+      if (!domain.terminal(s)) states.push_back(s);
+    }
+  }
+  static Map load() {
+    MapLoadResult r = load_map_file(std::string(EUROSIM_MAPS_DIR) + "/eurobot2015.json");
+    if (!r.ok()) std::abort();
+    return *r.map;
+  }
+};
+
+FieldFixture& eurobot() {
+  static FieldFixture f;
+  return f;
+}
+
+template <typename F>
+void field_latency(benchmark::State& state, F&& plan_one) {
+  FieldFixture& f = eurobot();
+  std::vector<double> us;
+  for (auto _ : state) {
+    us.clear();
+    for (const goap::WorldState& s : f.states) {
+      const auto t0 = std::chrono::steady_clock::now();
+      plan_one(f, s);
+      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  std::sort(us.begin(), us.end());
+  state.counters["p50_us"] = us[us.size() / 2];
+  state.counters["p99_us"] = us[us.size() * 99 / 100];
+}
+
+void BM_ReplanPolicyWholeMatch_eurobot2015(benchmark::State& state) {
+  field_latency(state, [](FieldFixture& f, const goap::WorldState& s) {
+    const goap::FieldPolicyRater rater(f.domain, f.trained.q, f.features);
+    goap::PlanRequest req;
+    req.heuristic = goap::HeuristicKind::Policy;
+    req.rater = &rater;
+    benchmark::DoNotOptimize(goap::plan(f.domain, s, req).steps.size());
+  });
+}
+BENCHMARK(BM_ReplanPolicyWholeMatch_eurobot2015)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_ReplanAStarNextTower_eurobot2015(benchmark::State& state) {
+  field_latency(state, [](FieldFixture& f, const goap::WorldState& s) {
+    goap::PlanRequest req;
+    req.goal.kind = goap::Goal::Kind::BuildTower;
+    req.budget.max_expanded = 2000;
+    benchmark::DoNotOptimize(goap::plan(f.domain, s, req).steps.size());
+  });
+}
+BENCHMARK(BM_ReplanAStarNextTower_eurobot2015)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_BaselineBfsNextTower_eurobot2015(benchmark::State& state) {
+  field_latency(state, [](FieldFixture& f, const goap::WorldState& s) {
+    goap::Goal goal;
+    goal.kind = goap::Goal::Kind::BuildTower;
+    benchmark::DoNotOptimize(bfs_plan(f.domain, s, goal, 2000));
+  });
+}
+BENCHMARK(BM_BaselineBfsNextTower_eurobot2015)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_BaselineBfsWholeMatch_eurobot2015(benchmark::State& state) {
+  field_latency(state, [](FieldFixture& f, const goap::WorldState& s) {
+    goap::Goal goal;  // EndOfMatch, 500-node budget
+    benchmark::DoNotOptimize(bfs_plan(f.domain, s, goal, 500));
+  });
+}
+BENCHMARK(BM_BaselineBfsWholeMatch_eurobot2015)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

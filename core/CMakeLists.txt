@@ -25,6 +25,8 @@ add_library(eurosim_core
   goap/GridPolicyRater.cpp
   goap/Explanation.cpp
   goap/StateFile.cpp
+  goap/FieldDomain.cpp
+  goap/FieldPolicyRater.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
 target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -15,6 +15,7 @@ add_executable(eurosim_tests
   core/SarsaTest.cpp
   core/PolicyFileTest.cpp
   core/PlannerTest.cpp
+  core/FieldPlannerTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)

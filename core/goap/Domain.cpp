@@ -5,8 +5,8 @@
 namespace eurosim::goap {
 
 bool operator==(const WorldState& a, const WorldState& b) {
-  return a.robot == b.robot && a.location == b.location && a.time == b.time && a.carried == b.carried &&
-         a.carried_cups == b.carried_cups && a.box_available == b.box_available && a.depot_open == b.depot_open &&
+  return a.robot == b.robot && a.heading_rad == b.heading_rad && a.location == b.location && a.time == b.time && a.carried == b.carried &&
+         a.carried_cups == b.carried_cups && a.carried_popcorn == b.carried_popcorn && a.box_available == b.box_available && a.depot_open == b.depot_open &&
          a.cup_available == b.cup_available && a.clapper_open == b.clapper_open && a.picked == b.picked &&
          a.delivered == b.delivered && a.score == b.score && a.crashed == b.crashed && a.timed_out == b.timed_out;
 }

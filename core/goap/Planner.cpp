@@ -40,7 +40,8 @@ std::string configuration(const WorldState& s) {
   key.push_back('|');
   key.append(s.clapper_open.begin(), s.clapper_open.end());
   const long long words[] = {s.location, s.carried, s.carried_cups, s.crashed, s.timed_out,
-                             std::llround(s.robot.x * 1000), std::llround(s.robot.y * 1000)};
+                             std::llround(s.robot.x * 1000), std::llround(s.robot.y * 1000),
+                             std::llround(s.heading_rad * 1e6)};
   key.append(reinterpret_cast<const char*>(words), sizeof words);
   return key;
 }
@@ -105,7 +106,8 @@ class Search {
   void push(int id, double q) {
     const Node& n = nodes_[static_cast<std::size_t>(id)];
     if (r_.heuristic == HeuristicKind::Policy) {
-      open_.push({-static_cast<double>(n.depth), -q, id});  // deepest first, then the highest Q
+      // Deepest first, then the highest Q; actions the policy cannot rate (NaN) come last.
+      open_.push({-static_cast<double>(n.depth), std::isnan(q) ? std::numeric_limits<double>::infinity() : -q, id});
     } else {
       open_.push({n.g + d_.cost_lower_bound(n.state, r_.goal, start_), -static_cast<double>(n.depth), id});
     }

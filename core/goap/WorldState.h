@@ -26,10 +26,12 @@ struct PlanAction {
 /// the grid, seconds on the field).
 struct WorldState {
   Vec2 robot;                               ///< robot position (cell on the grid, mm on the field)
+  double heading_rad = 0.0;                 ///< robot heading (field only; 0 on the grid)
   int location = -1;                        ///< object the robot stands at: -1 start, else domain index
   double time = 0.0;                        ///< elapsed match time
   int carried = 0;                          ///< boxes (stands) carried
   int carried_cups = 0;                     ///< cups carried
+  int carried_popcorn = 0;                  ///< popcorn in the carried cup
   std::vector<std::uint8_t> box_available;  ///< per box: still on the board
   std::vector<std::uint8_t> depot_open;     ///< per depot: can still take a delivery
   std::vector<std::uint8_t> cup_available;  ///< per cup

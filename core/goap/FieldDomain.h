@@ -1,0 +1,72 @@
+#pragma once
+/// The real 2015 field as a planning domain: PickBox (one of the team's stands), PickPopcorn (a cup),
+/// DeliverGoods (stands to a building area of the team, a cup to one of its cinemas) and FlipClapper (one of
+/// its clapperboards), with durations from the robot's travel (rotate, then drive, trapezoidal profiles)
+/// and handling times, and Eurobot 2015 points as rewards. Actions that would not finish before the end of
+/// the match do not apply.
+#include <string>
+#include <vector>
+
+#include "goap/Domain.h"
+#include "world/Map.h"
+
+namespace eurosim::goap {
+
+/// Handling times and limits of the planning model. Travel uses the robot's speeds from the map.
+struct FieldPlanningConfig {
+  double match_s = 90.0;            ///< match length [Units: s]
+  double pick_stand_s = 1.5;        ///< open, position and close the grippers around a stand [Units: s]
+  double pick_cup_s = 1.0;          ///< [Units: s]
+  double deliver_s = 1.0;           ///< release the load [Units: s]
+  double flip_clapper_s = 1.5;      ///< side arm out, sweep along the clapperboard, arm in [Units: s]
+  int stand_capacity = 4;           ///< stands the grippers hold as one stack [Limit: >= 1]
+  double clapper_offset_mm = 200.0; ///< how far from the front border the robot drives to flip [Units: mm]
+};
+
+class FieldDomain final : public Domain {
+ public:
+  /// Plans for `map.robots[robot]`. Travel times are straight-line estimates until the NavMesh of the match
+  /// engine provides path lengths; they never exceed the real time (admissible for A*).
+  FieldDomain(const Map& map, std::size_t robot = 0, FieldPlanningConfig config = {});
+
+  WorldState initial_state() const override;
+  void candidates(const WorldState& s, std::vector<PlanAction>& out) const override;
+  bool applicable(const WorldState& s, PlanAction a) const override;
+  ActionOutcome apply(WorldState& s, PlanAction a) const override;
+  double duration(const WorldState& s, PlanAction a) const override;
+  bool terminal(const WorldState& s) const override;
+  double cost_lower_bound(const WorldState& s, const Goal& goal, const WorldState& start) const override;
+  std::string target_name(PlanAction a) const override;
+
+  /// Rotate-then-drive time from `from` (heading `heading_rad`) to `to` (thesis eq. 4.2–4.4 with
+  /// trapezoidal velocity profiles). [Units: s]
+  double travel_time(Vec2 from, double heading_rad, Vec2 to) const;
+
+  /// Where the robot goes to perform `a`.
+  Vec2 target_point(PlanAction a) const;
+  /// Eurobot points the action scores when done in `s`.
+  double points(const WorldState& s, PlanAction a) const;
+
+  const Map& map() const { return map_; }
+  const RobotSpec& robot() const { return robot_; }
+  const FieldPlanningConfig& config() const { return config_; }
+  int box_count() const { return static_cast<int>(stands_.size()); }
+  Vec2 box_position(int b) const;
+  /// Depots 0..building_depots()-1 take stands; the rest are cinemas taking one cup each.
+  int building_depots() const { return static_cast<int>(building_.size()); }
+
+ private:
+  bool is_cinema(int depot) const { return depot >= building_depots(); }
+
+  const Map& map_;
+  RobotSpec robot_;
+  FieldPlanningConfig config_;
+  std::vector<ElementId> stands_;    // the team's stands on the table
+  std::vector<ElementId> cups_;
+  std::vector<ElementId> clappers_;  // the team's clapperboards
+  std::vector<const Zone*> building_;
+  std::vector<const Zone*> cinemas_;
+  std::vector<Vec2> depot_points_;   // building areas, then cinemas
+};
+
+}  // namespace eurosim::goap

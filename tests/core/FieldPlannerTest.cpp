@@ -1,0 +1,122 @@
+// The planner on the real 2015 field: travel times, legality, the 90 s limit, goals and a grid-trained policy.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "TestUtil.h"
+#include "common/Random.h"
+#include "goap/Explanation.h"
+#include "goap/FieldDomain.h"
+#include "goap/FieldPolicyRater.h"
+#include "grid/MapGenerator.h"
+#include "learn/SarsaTrainer.h"
+
+using namespace eurosim;
+using namespace eurosim::goap;
+
+namespace {
+
+const Map& field() {
+  static const Map m = test::load_valid(test::maps_dir() + "/eurobot2015.json");
+  return m;
+}
+
+WorldState random_state(const FieldDomain& d, Rng& rng, int k) {
+  WorldState s = d.initial_state();
+  std::vector<PlanAction> c;
+  for (int i = 0; i < k && !d.terminal(s); ++i) {
+    d.candidates(s, c);
+    d.apply(s, c[rng.below(c.size())]);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(FieldPlanner, TravelTimeIsRotateThenDriveWithTrapezoidalProfiles) {
+  const FieldDomain d(field());
+  // Robot limits of the map: 500 mm/s, 800 mm/s², 3 rad/s, 6 rad/s².
+  EXPECT_NEAR(d.travel_time({0, 0}, 0.0, {1000, 0}), 1000.0 / 500 + 500.0 / 800, 1e-12);  // cruise reached
+  EXPECT_NEAR(d.travel_time({0, 0}, 0.0, {200, 0}), 2.0 * std::sqrt(200.0 / 800), 1e-12);  // triangle profile
+  EXPECT_NEAR(d.travel_time({0, 0}, 0.0, {0, 1000}), (M_PI / 2) / 3 + 3.0 / 6 + 2.625, 1e-12);  // quarter turn
+  EXPECT_DOUBLE_EQ(d.travel_time({5, 5}, 1.0, {5, 5}), 0.0);
+}
+
+TEST(FieldPlanner, PlansAreLegalAndNothingRunsPastTheEndOfTheMatch) {
+  const FieldDomain d(field());
+  Rng rng(4);
+  for (int i = 0; i < 300; ++i) {
+    const WorldState start = random_state(d, rng, static_cast<int>(rng.below(12)));
+    for (Goal::Kind g : {Goal::Kind::EndOfMatch, Goal::Kind::BuildTower, Goal::Kind::DeliverPopcorn,
+                         Goal::Kind::FlipClapperboards}) {
+      PlanRequest req;
+      req.goal.kind = g;
+      req.budget.max_expanded = 300;
+      const PlanResult r = plan(d, start, req);
+      ASSERT_EQ(first_invalid_step(d, start, r.steps), -1);
+      for (const PlanStep& s : r.steps) EXPECT_LE(s.start_time + s.duration, 90.0 + 1e-9);
+    }
+  }
+}
+
+TEST(FieldPlanner, FlippingTheClapperboardsIsTimeOptimal) {
+  const FieldDomain d(field());
+  PlanRequest req;
+  req.goal.kind = Goal::Kind::FlipClapperboards;
+  const WorldState start = d.initial_state();
+  const PlanResult r = plan(d, start, req);
+  ASSERT_EQ(r.status, PlanStatus::Found);
+  ASSERT_EQ(r.steps.size(), 3u);
+  // Brute force over the 3! orders of the three clapperboards.
+  std::vector<int> order = {0, 1, 2};
+  double best = 1e9;
+  do {
+    WorldState s = start;
+    double t = 0.0;
+    for (int k : order) t += d.apply(s, {ActionKind::FlipClapper, k}).duration;
+    best = std::min(best, t);
+  } while (std::next_permutation(order.begin(), order.end()));
+  EXPECT_NEAR(r.cost, best, 1e-9);
+  EXPECT_DOUBLE_EQ(r.reward, 15.0);
+}
+
+TEST(FieldPlanner, AGridTrainedPolicyRatesStandActionsAndExplainsThem) {
+  const Map grid_map = grid::generate_grid_map({*grid::find_preset("medium"), 1, std::nullopt, false, 0});
+  std::string error;
+  learn::TrainConfig c;
+  c.features = *learn::parse_feature_set("ActionStates+Time+StaticThreat", error);
+  c.params = *learn::find_params_preset("tuned");
+  c.weights = learn::WeightsMode::PerAction;
+  c.episodes = 3000;
+  const learn::TrainResult trained = learn::train_sarsa({{"m", "", grid_map.grid}}, c);
+  const FieldDomain d(field());
+  const FieldPolicyRater rater(d, trained.q, c.features);
+  PlanRequest req;
+  req.heuristic = HeuristicKind::Policy;
+  req.rater = &rater;
+  const PlanResult r = plan(d, d.initial_state(), req);
+  ASSERT_EQ(r.status, PlanStatus::Found);
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_EQ(r.steps[0].action.kind, ActionKind::PickBox);  // rated actions are tried before unrated ones
+  const PlanExplanation e = explain(d, rater, d.initial_state(), r);
+  int rated = 0;
+  for (const DecisionExplanation& dec : e.decisions) {
+    for (const CandidateExplanation& cand : dec.candidates) {
+      if (!rater.rated(cand.action)) {
+        EXPECT_TRUE(std::isnan(cand.q));
+        continue;
+      }
+      ++rated;
+      double sum = cand.bias;
+      for (const auto& t : cand.terms) {
+        EXPECT_GE(t.value, 0.0) << t.feature;
+        EXPECT_LE(t.value, 1.0) << t.feature;
+        sum += t.contribution;
+      }
+      EXPECT_NEAR(sum, cand.q, 1e-9 * std::max(1.0, std::abs(cand.q)));
+    }
+  }
+  EXPECT_GT(rated, 20);
+  EXPECT_NO_THROW(to_json(e).dump());
+}
