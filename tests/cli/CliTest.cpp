@@ -236,6 +236,22 @@ TEST(Cli, PlanPrintsTheOptimalPlanAndExplainsPolicyDecisions) {
   std::filesystem::remove(policy);
 }
 
+TEST(Cli, PlanOnTheEurobotFieldForEachGoal) {
+  for (const char* goal : {"end", "tower", "popcorn", "clappers"}) {
+    const CliRun r = run_eurosim("plan --map " + kMap + " --goal " + goal + " --budget 20000 --json");
+    ASSERT_EQ(r.exit_code, 0) << goal << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["steps"].empty()) << goal;
+    const auto& last = j["steps"].back();
+    EXPECT_LE(last["start"].get<double>() + last["duration"].get<double>(), 90.0) << goal;
+  }
+  const CliRun c = run_eurosim("plan --map " + kMap + " --goal clappers --json");
+  const auto j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j["status"], "found");
+  EXPECT_EQ(j["reward"], 15.0);
+  EXPECT_EQ(j["steps"].size(), 3u);
+}
+
 TEST(Cli, PlanFromAMidGameStateAndItsErrors) {
   const std::string state = temp_path("state.json");
   {
@@ -255,6 +271,6 @@ TEST(Cli, PlanFromAMidGameStateAndItsErrors) {
   EXPECT_NE(bad.err.find("robot_cell[1]: expected an integer in [0, 9], got 40"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("boxes_taken[0]: expected an integer in [0, 5], got 9"), std::string::npos) << bad.err;
   EXPECT_EQ(run_eurosim("plan --map " + kThesis + "small_1.json --heuristic policy").exit_code, 2);
-  EXPECT_EQ(run_eurosim("plan --map " + kMap).exit_code, 2);
+  EXPECT_EQ(run_eurosim("plan --map " + kMap + " --state " + state).exit_code, 2);  // state files are for grids
   std::filesystem::remove(state);
 }
