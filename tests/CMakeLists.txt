@@ -16,6 +16,7 @@ add_executable(eurosim_tests
   core/PolicyFileTest.cpp
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp
+  core/MotionTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)

@@ -34,7 +34,10 @@ std::size_t count_set(const std::vector<std::uint8_t>& v) {
 }  // namespace
 
 FieldDomain::FieldDomain(const Map& map, std::size_t robot, FieldPlanningConfig config)
-    : map_(map), robot_(map.robots.at(robot)), config_(config) {
+    : FieldDomain(map, map.robots.at(robot), config, nullptr) {}
+
+FieldDomain::FieldDomain(const Map& map, const RobotSpec& robot, FieldPlanningConfig config, const TravelModel* travel)
+    : map_(map), robot_(robot), config_(config), travel_(travel) {
   for (std::size_t i = 0; i < map.elements.size(); ++i) {
     const Element& e = map.elements[i];
     const ElementId id{static_cast<std::uint32_t>(i)};
@@ -48,8 +51,24 @@ FieldDomain::FieldDomain(const Map& map, std::size_t robot, FieldPlanningConfig 
     if (ours && z.has_role(ZoneRole::BuildingArea)) building_.push_back(&z);
     if (z.team == robot_.team && z.has_role(ZoneRole::Cinema)) cinemas_.push_back(&z);
   }
-  for (const Zone* z : building_) depot_points_.push_back(zone_point(*z, map.field, robot_.radius_mm));
-  for (const Zone* z : cinemas_) depot_points_.push_back(zone_point(*z, map.field, robot_.radius_mm));
+  const auto approach = [&](Vec2 p) { return travel_ ? travel_->approach(p) : p; };
+  for (const Zone* z : building_) depot_points_.push_back(approach(zone_point(*z, map.field, robot_.radius_mm)));
+  for (const Zone* z : cinemas_) depot_points_.push_back(approach(zone_point(*z, map.field, robot_.radius_mm)));
+  for (ElementId id : stands_) stand_points_.push_back(approach(map.element(id).position_mm));
+  for (ElementId id : cups_) cup_points_.push_back(approach(map.element(id).position_mm));
+  for (std::size_t k = 0; k < clappers_.size(); ++k) {
+    clapper_points_.push_back(approach(raw_point({ActionKind::FlipClapper, static_cast<int>(k)})));
+  }
+}
+
+void FieldDomain::sync(WorldState& s, const BoardState& board) const {
+  const auto free_on_table = [&](ElementId id) {
+    const ElementState& e = board.elements.at(id.index);
+    return e.on_table() && e.stack < 0 && !e.placed;
+  };
+  for (std::size_t b = 0; b < stands_.size(); ++b) s.box_available[b] = free_on_table(stands_[b]) ? 1 : 0;
+  for (std::size_t c = 0; c < cups_.size(); ++c) s.cup_available[c] = free_on_table(cups_[c]) ? 1 : 0;
+  for (std::size_t k = 0; k < clappers_.size(); ++k) s.clapper_open[k] = board.elements.at(clappers_[k].index).closed ? 0 : 1;
 }
 
 WorldState FieldDomain::initial_state() const {
@@ -68,6 +87,17 @@ Vec2 FieldDomain::box_position(int b) const { return map_.element(stands_.at(sta
 Vec2 FieldDomain::target_point(PlanAction a) const {
   const auto t = static_cast<std::size_t>(a.target);
   switch (a.kind) {
+    case ActionKind::PickBox: return stand_points_.at(t);
+    case ActionKind::PickPopcorn: return cup_points_.at(t);
+    case ActionKind::DeliverGoods: return depot_points_.at(t);
+    case ActionKind::FlipClapper: return clapper_points_.at(t);
+  }
+  return {};
+}
+
+Vec2 FieldDomain::raw_point(PlanAction a) const {
+  const auto t = static_cast<std::size_t>(a.target);
+  switch (a.kind) {
     case ActionKind::PickBox: return map_.element(stands_.at(t)).position_mm;
     case ActionKind::PickPopcorn: return map_.element(cups_.at(t)).position_mm;
     case ActionKind::DeliverGoods: return depot_points_.at(t);
@@ -80,6 +110,7 @@ Vec2 FieldDomain::target_point(PlanAction a) const {
 }
 
 double FieldDomain::travel_time(Vec2 from, double heading_rad, Vec2 to) const {
+  if (travel_ != nullptr) return travel_->travel_time(from, heading_rad, to);
   const double d = distance(from, to);
   if (d < 1e-9) return 0.0;
   const double turn = std::abs(wrap_angle(std::atan2(to.y - from.y, to.x - from.x) - heading_rad));

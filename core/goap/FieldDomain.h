@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "goap/Domain.h"
+#include "world/BoardState.h"
 #include "world/Map.h"
 
 namespace eurosim::goap {
@@ -23,11 +24,31 @@ struct FieldPlanningConfig {
   double clapper_offset_mm = 200.0; ///< how far from the front border the robot drives to flip [Units: mm]
 };
 
+/// Where the robot really goes and how long it takes: the match engine implements this on its NavMesh and
+/// motion model, so that the planner's estimates are the times execution takes.
+class TravelModel {
+ public:
+  virtual ~TravelModel() = default;
+  /// The point the robot's centre goes to in order to act on something at `target` (the nearest free one).
+  virtual Vec2 approach(Vec2 target) const = 0;
+  /// Rotate-then-drive time along the path from `from` (heading `heading_rad`) to `to`. [Units: s]
+  virtual double travel_time(Vec2 from, double heading_rad, Vec2 to) const = 0;
+};
+
 class FieldDomain final : public Domain {
  public:
-  /// Plans for `map.robots[robot]`. Travel times are straight-line estimates until the NavMesh of the match
-  /// engine provides path lengths; they never exceed the real time (admissible for A*).
+  /// Plans for `map.robots[robot]` with straight-line travel (never longer than the real path: admissible).
   FieldDomain(const Map& map, std::size_t robot = 0, FieldPlanningConfig config = {});
+  /// Plans for `robot` (ours or the rival's), with `travel` (may be null: straight lines) giving approach
+  /// points and path-based travel times. `travel` must outlive the domain.
+  FieldDomain(const Map& map, const RobotSpec& robot, FieldPlanningConfig config, const TravelModel* travel);
+
+  /// Refreshes the object flags of `s` from the board (what the opponent took or closed meanwhile).
+  void sync(WorldState& s, const BoardState& board) const;
+  ElementId box_element(int b) const { return stands_.at(static_cast<std::size_t>(b)); }
+  ElementId cup_element(int c) const { return cups_.at(static_cast<std::size_t>(c)); }
+  ElementId clapper_element(int k) const { return clappers_.at(static_cast<std::size_t>(k)); }
+  bool is_cinema(int depot) const { return depot >= building_depots(); }
 
   WorldState initial_state() const override;
   void candidates(const WorldState& s, std::vector<PlanAction>& out) const override;
@@ -56,7 +77,7 @@ class FieldDomain final : public Domain {
   int building_depots() const { return static_cast<int>(building_.size()); }
 
  private:
-  bool is_cinema(int depot) const { return depot >= building_depots(); }
+  Vec2 raw_point(PlanAction a) const;
 
   const Map& map_;
   RobotSpec robot_;
@@ -67,6 +88,9 @@ class FieldDomain final : public Domain {
   std::vector<const Zone*> building_;
   std::vector<const Zone*> cinemas_;
   std::vector<Vec2> depot_points_;   // building areas, then cinemas
+  const TravelModel* travel_ = nullptr;
+  // Approach points per object, computed once (static obstacles do not move).
+  std::vector<Vec2> stand_points_, cup_points_, clapper_points_;
 };
 
 }  // namespace eurosim::goap

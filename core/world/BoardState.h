@@ -20,6 +20,7 @@ struct ElementState {
   int level = 0;             ///< position in the stack, 0 = bottom
   int walkway = -1;          ///< carpets: index into the map's stairway zones it lies on (-1: none)
   int steps_covered = 0;     ///< carpets: steps of that walkway covered [Limit: 0..4]
+  bool placed = false;       ///< put down on purpose by a robot (a delivered cup): no longer to be picked
   bool on_table() const { return held_by.empty(); }
 };
 

@@ -1,0 +1,470 @@
+#include "match/Match.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "goap/FieldPolicyRater.h"
+
+namespace eurosim::match {
+namespace {
+
+constexpr double kEpsS = 1e-9;
+
+RobotSpec rival_spec(const OpponentSpec& o, const RobotSpec& ours) {
+  RobotSpec r = ours;
+  r.name = o.name;
+  r.team = o.team;
+  r.start = o.start;
+  r.radius_mm = o.radius_mm;
+  r.max_speed_mm_s = o.speed_mm_s;
+  return r;
+}
+
+goap::FieldPlanningConfig planning_config(const motion::MotionParams& m, double match_s) {
+  goap::FieldPlanningConfig c;
+  c.match_s = match_s;
+  c.pick_stand_s = m.pick_stand_s();
+  c.pick_cup_s = m.pick_cup_s();
+  c.deliver_s = m.deliver_s();
+  c.flip_clapper_s = m.flip_clapper_s();
+  return c;
+}
+
+}  // namespace
+
+const char* to_string(ControllerState s) {
+  switch (s) {
+    case ControllerState::Ready: return "Ready";
+    case ControllerState::CalculatePlan: return "CalculatePlan";
+    case ControllerState::PerformPlan: return "PerformPlan";
+    case ControllerState::EmergencyStop: return "EmergencyStop";
+    case ControllerState::Done: return "Done";
+  }
+  return "?";
+}
+
+const char* to_string(OpponentKind k) {
+  switch (k) {
+    case OpponentKind::Static: return "static";
+    case OpponentKind::Patrol: return "patrol";
+    case OpponentKind::RandomWalk: return "random";
+    case OpponentKind::Rival: return "rival";
+  }
+  return "?";
+}
+
+std::optional<OpponentKind> parse_opponent_kind(const std::string& name) {
+  if (name == "static") return OpponentKind::Static;
+  if (name == "patrol") return OpponentKind::Patrol;
+  if (name == "random") return OpponentKind::RandomWalk;
+  if (name == "rival") return OpponentKind::Rival;
+  return std::nullopt;
+}
+
+/// One robot run by the controller FSM of section 4.1: plans with the GOAP planner, drives along NavMesh
+/// paths with the motion model, acts on the board, and stops when the opponent is in the way.
+class Match::Robot final : public goap::TravelModel {
+ public:
+  Robot(Match& m, const RobotSpec& spec, std::unique_ptr<Navigator> nav)
+      : m_(m), spec_(spec), motion_(motion::MotionParams::from(spec)), nav_(std::move(nav)), pose_(spec.start) {
+    domain_ = std::make_unique<goap::FieldDomain>(m.map_, spec_, planning_config(motion_, m.config_.duration_s), this);
+    if (m.config_.policy.q != nullptr) {
+      rater_ = std::make_unique<goap::FieldPolicyRater>(*domain_, *m.config_.policy.q, m.config_.policy.features);
+    }
+    ws_ = domain_->initial_state();
+  }
+
+  // ---- TravelModel: the planner's estimates come from the same paths and motion model as execution.
+  Vec2 approach(Vec2 target) const override { return nav_->nearest_free(target); }
+
+  double travel_time(Vec2 from, double heading, Vec2 to) const override {
+    const std::vector<Vec2>& w = cached_path(from, to);
+    if (w.empty()) return distance(from, to) < 1e-6 ? 0.0 : 1e6;  // unreachable: never fits in a match
+    return motion::travel_time(motion_, {from, heading}, w);
+  }
+
+  const std::string& name() const { return spec_.name; }
+  Team team() const { return spec_.team; }
+  double radius() const { return spec_.radius_mm; }
+  Pose pose() const { return pose_; }
+  ControllerState state() const { return state_; }
+
+  /// Step 1..5 of one controller update at time t, with the other robot as `other`.
+  void tick(double t, const Disc& other, const SensorReadings& sensors) {
+    switch (state_) {
+      case ControllerState::Ready: transition(t, ControllerState::CalculatePlan, "start cord pulled"); break;
+      case ControllerState::CalculatePlan: calculate_plan(t, other); break;
+      case ControllerState::PerformPlan: perform(t, other, sensors); break;
+      case ControllerState::EmergencyStop:
+        if (t + kEpsS >= stop_until_) transition(t, ControllerState::CalculatePlan, "resume after emergency stop");
+        break;
+      case ControllerState::Done: break;
+    }
+  }
+
+  /// At the end of the match: freeze where the robot is and kill every actuator.
+  void kill(double t) {
+    if (phase_ == Phase::Travel) pose_ = motion_plan_.pose_at(t - phase_start_);
+    phase_ = Phase::None;
+    if (state_ != ControllerState::Done) transition(t, ControllerState::Done, "90 s: drives and actuators killed");
+  }
+
+  void advance_pose(double t) {
+    if (phase_ == Phase::Travel) pose_ = motion_plan_.pose_at(t - phase_start_);
+    // Carried elements ride on the robot.
+    for (ElementId id : carried_) m_.board_.elements[id.index].position_mm = pose_.position_mm;
+    if (cup_) m_.board_.elements[cup_->index].position_mm = pose_.position_mm;
+  }
+
+  RobotSnapshot snapshot(double t) const {
+    RobotSnapshot s;
+    s.name = spec_.name;
+    s.team = spec_.team;
+    s.pose = pose_;
+    s.radius_mm = spec_.radius_mm;
+    s.state = state_;
+    s.moving = phase_ == Phase::Travel && t - phase_start_ < motion_plan_.duration_s();
+    s.gripper_closed = !carried_.empty();
+    s.arm_out = phase_ == Phase::Handling && current_action().kind == goap::ActionKind::FlipClapper;
+    if (state_ == ControllerState::PerformPlan && step_ < plan_.steps.size()) s.target = plan_.steps[step_].target;
+    if (phase_ == Phase::Travel) s.path = remaining_path_;
+    return s;
+  }
+
+ private:
+  enum class Phase : std::uint8_t { None, Travel, Handling };
+
+  goap::PlanAction current_action() const { return plan_.steps.at(step_).action; }
+
+  void transition(double t, ControllerState to, const std::string& why) {
+    state_ = to;
+    m_.events_.push_back({t, spec_.name, "state", std::string(match::to_string(to)) + ": " + why});
+  }
+
+  void refresh_world(double t) {
+    domain_->sync(ws_, m_.board_);
+    ws_.time = t;
+    ws_.robot = pose_.position_mm;
+    ws_.heading_rad = pose_.theta_rad;
+  }
+
+  void set_avoidance(std::optional<Disc> opponent) {
+    nav_->set_opponent(opponent);
+    path_cache_.clear();
+  }
+
+  void calculate_plan(double t, const Disc& other) {
+    if (avoid_) set_avoidance(Disc{other.center, other.radius + m_.config_.opponent_margin_mm});
+    refresh_world(t);
+    plan_ = make_plan();
+    step_ = 0;
+    if (plan_.steps.empty()) {
+      transition(t, ControllerState::Done, std::string("nothing left to plan (") + goap::to_string(plan_.status) + ")");
+      return;
+    }
+    m_.events_.push_back({t, spec_.name, "replan", std::to_string(plan_.steps.size()) + " steps, " +
+                                                       goap::to_string(plan_.status)});
+    transition(t, ControllerState::PerformPlan, "plan ready");
+  }
+
+  /// With a policy: the thesis's planner to the end of the match. Without: A* goal by goal in priority order.
+  goap::PlanResult make_plan() const {
+    goap::PlanRequest req;
+    req.budget.max_expanded = m_.config_.plan_budget;
+    if (rater_) {
+      req.heuristic = goap::HeuristicKind::Policy;
+      req.rater = rater_.get();
+      return goap::plan(*domain_, ws_, req);
+    }
+    for (goap::Goal::Kind g : {goap::Goal::Kind::BuildTower, goap::Goal::Kind::DeliverPopcorn,
+                               goap::Goal::Kind::FlipClapperboards}) {
+      req.goal.kind = g;
+      goap::PlanResult r = goap::plan(*domain_, ws_, req);
+      if (!r.steps.empty() && r.status != goap::PlanStatus::NoPlan) return r;
+    }
+    return {};
+  }
+
+  void perform(double t, const Disc& other, const SensorReadings& sensors) {
+    if (phase_ == Phase::None) {
+      start_step(t);
+      return;
+    }
+    if (phase_ == Phase::Travel) {
+      const double local = t - phase_start_;
+      const bool driving = motion_plan_.driving_at(local) > 0;
+      if (m_.config_.emergency_stop && driving && sensors[0] < m_.config_.stop_distance_mm) {
+        emergency_stop(t, other);
+        return;
+      }
+      trim_path();
+      if (local + kEpsS >= motion_plan_.duration_s()) {
+        pose_ = motion_plan_.end_pose();
+        phase_ = Phase::Handling;
+        phase_start_ = t;
+      }
+      return;
+    }
+    if (t + kEpsS >= phase_start_ + handling_s(current_action())) finish_step(t);
+  }
+
+  void start_step(double t) {
+    if (step_ >= plan_.steps.size()) {
+      transition(t, ControllerState::CalculatePlan, "plan completed");
+      return;
+    }
+    refresh_world(t);
+    const goap::PlanAction a = current_action();
+    if (!domain_->applicable(ws_, a)) {  // the opponent took it, or time is short: plan again
+      m_.events_.push_back({t, spec_.name, "replan", "step " + plan_.steps[step_].target + " no longer applies"});
+      transition(t, ControllerState::CalculatePlan, "plan invalid");
+      return;
+    }
+    const Vec2 goal = domain_->target_point(a);
+    const NavPath path = nav_->path(pose_.position_mm, goal);
+    if (!path.found) {
+      m_.events_.push_back({t, spec_.name, "no_path", plan_.steps[step_].target});
+      transition(t, ControllerState::CalculatePlan, "no path");
+      return;
+    }
+    motion_plan_ = motion::MotionPlan(motion_, pose_, path.waypoints);
+    remaining_path_ = path.waypoints;
+    phase_ = Phase::Travel;
+    phase_start_ = t;
+  }
+
+  void trim_path() {
+    while (!remaining_path_.empty() && distance(pose_.position_mm, remaining_path_.front()) < 1.0) {
+      remaining_path_.erase(remaining_path_.begin());
+    }
+  }
+
+  double handling_s(goap::PlanAction a) const {
+    switch (a.kind) {
+      case goap::ActionKind::PickBox: return motion_.pick_stand_s();
+      case goap::ActionKind::PickPopcorn: return motion_.pick_cup_s();
+      case goap::ActionKind::DeliverGoods: return motion_.deliver_s();
+      case goap::ActionKind::FlipClapper: return motion_.flip_clapper_s();
+    }
+    return 0.0;
+  }
+
+  void emergency_stop(double t, const Disc& other) {
+    pose_ = motion_plan_.pose_at(t - phase_start_);
+    phase_ = Phase::None;
+    stop_until_ = t + m_.config_.emergency_wait_s;
+    avoid_ = true;
+    ++m_.emergency_stops_;
+    m_.events_.push_back({t, spec_.name, "emergency_stop", "opponent ahead at " +
+                                                               std::to_string(static_cast<int>(distance(pose_.position_mm, other.center) - other.radius)) + " mm"});
+    transition(t, ControllerState::EmergencyStop, "threat in the direction of travel");
+  }
+
+  /// The action's effect on the board and on the planner's state.
+  void finish_step(double t) {
+    const goap::PlanAction a = current_action();
+    const std::string& target = plan_.steps[step_].target;
+    BoardState& b = m_.board_;
+    switch (a.kind) {
+      case goap::ActionKind::PickBox: {
+        const ElementId id = domain_->box_element(a.target);
+        b.elements[id.index].held_by = spec_.name;
+        carried_.push_back(id);
+        m_.events_.push_back({t, spec_.name, "pick", target});
+        break;
+      }
+      case goap::ActionKind::PickPopcorn: {
+        const ElementId id = domain_->cup_element(a.target);
+        b.elements[id.index].held_by = spec_.name;
+        cup_ = id;
+        m_.events_.push_back({t, spec_.name, "pick", target});
+        break;
+      }
+      case goap::ActionKind::DeliverGoods: deliver(t, a, target); break;
+      case goap::ActionKind::FlipClapper:
+        b.elements[domain_->clapper_element(a.target).index].closed = true;
+        m_.events_.push_back({t, spec_.name, "flip", target});
+        break;
+    }
+    domain_->apply(ws_, a);
+    if (avoid_) {
+      avoid_ = false;
+      set_avoidance(std::nullopt);
+    }
+    phase_ = Phase::None;
+    ++step_;
+  }
+
+  void deliver(double t, goap::PlanAction a, const std::string& target) {
+    BoardState& b = m_.board_;
+    if (domain_->is_cinema(a.target)) {
+      if (cup_) {
+        ElementState& cup = b.elements[cup_->index];
+        cup.held_by.clear();
+        cup.placed = true;
+        cup.position_mm = pose_.position_mm;
+        cup_.reset();
+      }
+      m_.events_.push_back({t, spec_.name, "deliver", "cup to " + target});
+      return;
+    }
+    const int stack = m_.next_stack_++;
+    for (std::size_t i = 0; i < carried_.size(); ++i) {
+      ElementState& e = b.elements[carried_[i].index];
+      e.held_by.clear();
+      e.position_mm = pose_.position_mm;
+      e.stack = stack;
+      e.level = static_cast<int>(i);
+      e.upright = true;
+    }
+    m_.events_.push_back({t, spec_.name, "deliver", std::to_string(carried_.size()) + " stands to " + target});
+    carried_.clear();
+  }
+
+  const std::vector<Vec2>& cached_path(Vec2 from, Vec2 to) const {
+    const auto q = [](double v) { return static_cast<long long>(std::llround(v * 10.0)); };
+    const std::string key = std::to_string(q(from.x)) + "," + std::to_string(q(from.y)) + ">" + std::to_string(q(to.x)) + "," +
+                            std::to_string(q(to.y));
+    auto it = path_cache_.find(key);
+    if (it != path_cache_.end()) return it->second;
+    const NavPath p = nav_->path(from, to);
+    return path_cache_.emplace(key, p.found ? p.waypoints : std::vector<Vec2>{}).first->second;
+  }
+
+  Match& m_;
+  RobotSpec spec_;
+  motion::MotionParams motion_;
+  std::unique_ptr<Navigator> nav_;
+  std::unique_ptr<goap::FieldDomain> domain_;
+  std::unique_ptr<goap::ActionRater> rater_;
+  goap::WorldState ws_;
+  ControllerState state_ = ControllerState::Ready;
+  goap::PlanResult plan_;
+  std::size_t step_ = 0;
+  Phase phase_ = Phase::None;
+  double phase_start_ = 0.0;
+  motion::MotionPlan motion_plan_;
+  std::vector<Vec2> remaining_path_;
+  Pose pose_;
+  std::vector<ElementId> carried_;
+  std::optional<ElementId> cup_;
+  double stop_until_ = 0.0;
+  bool avoid_ = false;
+  mutable std::unordered_map<std::string, std::vector<Vec2>> path_cache_;
+};
+
+Match::Match(const Map& map, MatchConfig config, NavigatorFactory navigators)
+    : map_(map), config_(std::move(config)), board_(initial_board(map)), rng_(config_.seed) {
+  const RobotSpec& our_spec = map.robots.at(0);
+  ours_ = std::make_unique<Robot>(*this, our_spec, navigators(map, our_spec.radius_mm, our_spec.team));
+  const OpponentSpec opp = map.opponent.value_or(OpponentSpec{});
+  opp_pose_ = opp.start;
+  if (config_.opponent == OpponentKind::Rival) {
+    const RobotSpec spec = rival_spec(opp, our_spec);
+    rival_ = std::make_unique<Robot>(*this, spec, navigators(map, spec.radius_mm, spec.team));
+  } else if (config_.opponent != OpponentKind::Static) {
+    opp_nav_ = navigators(map, opp.radius_mm, opp.team);
+  }
+  record_tick();
+}
+
+Match::~Match() = default;
+
+bool Match::finished() const { return ended_; }
+
+Disc Match::disc_of(const Robot& r) const { return Disc{r.pose().position_mm, r.radius()}; }
+
+void Match::update_opponent() {
+  if (rival_ || config_.opponent == OpponentKind::Static) return;
+  const OpponentSpec opp = map_.opponent.value_or(OpponentSpec{});
+  if (t_ - opp_motion_start_ + kEpsS < opp_motion_.duration_s()) {
+    opp_pose_ = opp_motion_.pose_at(t_ - opp_motion_start_);
+    return;
+  }
+  opp_pose_ = opp_motion_.segments().empty() ? opp_pose_ : opp_motion_.end_pose();
+  // The next leg: the next patrol waypoint, or a random free point for the random walk.
+  Vec2 goal;
+  if (config_.opponent == OpponentKind::Patrol && !opp.waypoints_mm.empty()) {
+    goal = opp.waypoints_mm[opp_waypoint_++ % opp.waypoints_mm.size()];
+  } else {
+    goal = opp_nav_->nearest_free({rng_.uniform() * map_.field.width_mm, rng_.uniform() * map_.field.height_mm});
+  }
+  const NavPath p = opp_nav_->path(opp_pose_.position_mm, goal);
+  motion::MotionParams mp;
+  mp.max_speed_mm_s = opp.speed_mm_s;
+  opp_motion_ = motion::MotionPlan(mp, opp_pose_, p.found ? p.waypoints : std::vector<Vec2>{});
+  opp_motion_start_ = t_;
+}
+
+void Match::step() {
+  if (ended_) return;
+  // Step 1. Time; at the end of the match everything is killed.
+  const double next = t_ + config_.tick_s;
+  if (next + kEpsS >= config_.duration_s) {
+    t_ = config_.duration_s;
+    ours_->advance_pose(t_);
+    ours_->kill(t_);
+    if (rival_) {
+      rival_->advance_pose(t_);
+      rival_->kill(t_);
+    }
+    ended_ = true;
+    events_.push_back({t_, "match", "end", "our score " + std::to_string(score(ours_->team()).total)});
+    record_tick();
+    return;
+  }
+  t_ = next;
+  // Step 2. Move: robots along their motion plans, the scripted opponent along its route.
+  ours_->advance_pose(t_);
+  if (rival_) rival_->advance_pose(t_);
+  update_opponent();
+  // Step 3. Sense and decide.
+  const Disc opponent = rival_ ? disc_of(*rival_) : Disc{opp_pose_.position_mm, map_.opponent ? map_.opponent->radius_mm : 150.0};
+  last_sensors_ = read_sensors(config_.sensors, ours_->pose(), opponent, rng_);
+  ours_->tick(t_, opponent, last_sensors_);
+  if (rival_) {
+    const Disc us = disc_of(*ours_);
+    rival_->tick(t_, us, read_sensors(config_.sensors, rival_->pose(), us, rng_));
+  }
+  // Step 4. Contacts between the robots, then the record.
+  check_collision();
+  record_tick();
+}
+
+void Match::run() {
+  while (!ended_) step();
+}
+
+void Match::check_collision() {
+  const Vec2 opp = rival_ ? rival_->pose().position_mm : opp_pose_.position_mm;
+  const double r = rival_ ? rival_->radius() : (map_.opponent ? map_.opponent->radius_mm : 150.0);
+  const bool contact = distance(ours_->pose().position_mm, opp) < ours_->radius() + r;
+  if (contact && !in_contact_) {
+    ++collisions_;
+    events_.push_back({t_, "match", "collision", "robots touch"});
+  }
+  in_contact_ = contact;
+}
+
+ScoreBreakdown Match::score(Team team) const { return score_eurobot2015(map_, board_, team); }
+
+void Match::record_tick() {
+  TickRecord r;
+  r.t = t_;
+  r.ours = ours_->snapshot(t_);
+  if (rival_) {
+    r.opponent = rival_->snapshot(t_);
+  } else {
+    r.opponent.name = map_.opponent ? map_.opponent->name : "opponent";
+    r.opponent.team = map_.opponent ? map_.opponent->team : opposite(ours_->team());
+    r.opponent.pose = opp_pose_;
+    r.opponent.radius_mm = map_.opponent ? map_.opponent->radius_mm : 150.0;
+  }
+  r.sensors = last_sensors_;
+  r.score_ours = score(ours_->team()).total;
+  r.score_opponent = score(opposite(ours_->team())).total;
+  record_.push_back(std::move(r));
+}
+
+}  // namespace eurosim::match

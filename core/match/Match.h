@@ -1,0 +1,135 @@
+#pragma once
+/// A full 90 s match on the 2015 field (sections 4.1, 4.4–4.6): our robot driven by the controller FSM and
+/// the GOAP planner, an opponent with a selectable behaviour, sensors, the emergency stop, board effects and
+/// Eurobot 2015 scoring. A Match owns all of its state: several run side by side in one process.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "goap/FieldDomain.h"
+#include "goap/Planner.h"
+#include "learn/LinearQ.h"
+#include "learn/Features.h"
+#include "match/Navigator.h"
+#include "match/Sensors.h"
+#include "motion/MotionModel.h"
+#include "world/BoardState.h"
+#include "world/Scoring.h"
+
+namespace eurosim::match {
+
+enum class ControllerState : std::uint8_t { Ready, CalculatePlan, PerformPlan, EmergencyStop, Done };
+enum class OpponentKind : std::uint8_t { Static, Patrol, RandomWalk, Rival };
+
+const char* to_string(ControllerState s);
+const char* to_string(OpponentKind k);
+std::optional<OpponentKind> parse_opponent_kind(const std::string& name);
+
+/// A trained policy for the planner (optional: without one the planner uses A* goal by goal).
+struct PolicyRef {
+  const learn::LinearQ* q = nullptr;
+  learn::FeatureSet features;
+};
+
+struct MatchConfig {
+  double tick_s = 0.06;                 ///< controller period (section 4.1.1) [Units: s]
+  double duration_s = 90.0;             ///< at this time every drive and actuator is killed [Units: s]
+  OpponentKind opponent = OpponentKind::Static;
+  std::uint64_t seed = 1;               ///< random walk, sensor noise
+  bool emergency_stop = true;
+  double stop_distance_mm = 250.0;      ///< front reading that triggers the emergency stop
+  double emergency_wait_s = 1.0;        ///< how long the robot stays stopped before replanning [Units: s]
+  double opponent_margin_mm = 100.0;    ///< added around the opponent on the NavMesh after an emergency stop
+  SensorConfig sensors;
+  PolicyRef policy;                     ///< our robot's policy; the rival uses the same
+  std::uint64_t plan_budget = 20000;    ///< nodes per planning call
+};
+
+struct MatchEvent {
+  double t = 0.0;
+  std::string robot;   ///< "main", "opponent"
+  std::string kind;    ///< "state", "pick", "deliver", "flip", "emergency_stop", "collision", "replan", "no_path", "end"
+  std::string detail;
+};
+
+/// What a robot looks like at one moment (for records, the GUI and tests).
+struct RobotSnapshot {
+  std::string name;
+  Team team = Team::Yellow;
+  Pose pose;
+  double radius_mm = 150.0;
+  ControllerState state = ControllerState::Ready;
+  std::string target;                  ///< what the current action goes for
+  std::vector<Vec2> path;              ///< waypoints still to drive
+  bool moving = false;
+  bool gripper_closed = false;
+  bool arm_out = false;
+};
+
+struct TickRecord {
+  double t = 0.0;
+  RobotSnapshot ours;
+  RobotSnapshot opponent;
+  SensorReadings sensors{};
+  int score_ours = 0;
+  int score_opponent = 0;
+};
+
+class Match {
+ public:
+  /// `navigators` builds a navigator for a robot radius and team (one per robot). The map must outlive the match.
+  using NavigatorFactory = std::unique_ptr<Navigator> (*)(const Map& map, double radius_mm, Team team);
+  Match(const Map& map, MatchConfig config, NavigatorFactory navigators);
+  ~Match();
+  Match(const Match&) = delete;
+  Match& operator=(const Match&) = delete;
+
+  /// Advances one tick (config.tick_s). Does nothing after the end.
+  void step();
+  /// Runs until the end of the match.
+  void run();
+  bool finished() const;
+  double time() const { return t_; }
+
+  const BoardState& board() const { return board_; }
+  ScoreBreakdown score(Team team) const;
+  const std::vector<MatchEvent>& events() const { return events_; }
+  const std::vector<TickRecord>& record() const { return record_; }
+  int collisions() const { return collisions_; }
+  int emergency_stops() const { return emergency_stops_; }
+  const Map& map() const { return map_; }
+
+ private:
+  class Robot;
+  void update_opponent();
+  void check_collision();
+  void record_tick();
+  Disc disc_of(const Robot& r) const;
+
+  const Map& map_;
+  MatchConfig config_;
+  BoardState board_;
+  double t_ = 0.0;
+  bool ended_ = false;
+  std::unique_ptr<Robot> ours_;
+  std::unique_ptr<Robot> rival_;       // the opponent, when it plays with the AI
+  // Scripted opponents (static, patrol, random walk):
+  Pose opp_pose_;
+  motion::MotionPlan opp_motion_;
+  double opp_motion_start_ = 0.0;
+  std::size_t opp_waypoint_ = 0;
+  std::unique_ptr<Navigator> opp_nav_;
+  Rng rng_;
+  std::vector<MatchEvent> events_;
+  std::vector<TickRecord> record_;
+  int collisions_ = 0;
+  bool in_contact_ = false;
+  int emergency_stops_ = 0;
+  int next_stack_ = 0;
+  SensorReadings last_sensors_{800.0, 400.0, 400.0};
+  friend class Robot;
+};
+
+}  // namespace eurosim::match
