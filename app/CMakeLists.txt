@@ -7,6 +7,7 @@ add_executable(eurosim
   GridCommands.cpp
   TrainCommands.cpp
   PlanCommand.cpp
+  SimCommand.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(eurosim PRIVATE eurosim::core CLI11::CLI11 Threads::Threads)

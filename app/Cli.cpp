@@ -34,6 +34,7 @@ int run_cli(int argc, char** argv) {
   add_grid_commands(app, action);
   add_train_commands(app, action);
   add_plan_command(app, action);
+  add_sim_command(app, action);
   add_gui_command(app, action);
   try {
     app.parse(argc, argv);

@@ -22,6 +22,8 @@ void add_map_commands(CLI::App& app, Action& action);
 void add_gui_command(CLI::App& app, Action& action);
 /// Adds `map generate` (needs the `map` subcommand) and `solve`.
 void add_grid_commands(CLI::App& app, Action& action);
+/// Adds `sim`.
+void add_sim_command(CLI::App& app, Action& action);
 /// Adds `plan`.
 void add_plan_command(CLI::App& app, Action& action);
 /// Adds `train` and `eval`.

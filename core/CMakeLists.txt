@@ -27,9 +27,13 @@ add_library(eurosim_core
   goap/StateFile.cpp
   goap/FieldDomain.cpp
   goap/FieldPolicyRater.cpp
+  nav/NavMesh.cpp
+  nav/PathQuery.cpp
   motion/MotionModel.cpp
   match/Match.cpp
   match/Sensors.cpp
+  match/MatchRecord.cpp
+  match/NavMeshNavigator.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
 target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

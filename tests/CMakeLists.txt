@@ -16,7 +16,9 @@ add_executable(eurosim_tests
   core/PolicyFileTest.cpp
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp
+  core/NavMeshTest.cpp
   core/MotionTest.cpp
+  core/MatchTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)
@@ -26,6 +28,10 @@ target_compile_definitions(eurosim_tests PRIVATE
   EUROSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   EUROSIM_BINARY="$<TARGET_FILE:eurosim>")
 add_dependencies(eurosim_tests eurosim)
+# Sanitizer builds run everything 10-20x slower: fewer seeded matches there, the full 1,000 in Release.
+if(EUROSIM_SANITIZE)
+  target_compile_definitions(eurosim_tests PRIVATE EUROSIM_MATCH_RUNS=50)
+endif()
 eurosim_warnings(eurosim_tests)
 gtest_discover_tests(eurosim_tests DISCOVERY_TIMEOUT 60)
 

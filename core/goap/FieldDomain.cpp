@@ -203,7 +203,7 @@ ActionOutcome FieldDomain::apply(WorldState& s, PlanAction a) const {
     case ActionKind::FlipClapper: s.clapper_open[t] = 0; break;
   }
   s.score += o.reward;
-  o.ended = terminal(s);
+  o.ended = s.time >= config_.match_s;  // cheap: the planner never asks; see WorldState.h
   return o;
 }
 

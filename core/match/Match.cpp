@@ -79,9 +79,12 @@ class Match::Robot final : public goap::TravelModel {
   Vec2 approach(Vec2 target) const override { return nav_->nearest_free(target); }
 
   double travel_time(Vec2 from, double heading, Vec2 to) const override {
-    const std::vector<Vec2>& w = cached_path(from, to);
-    if (w.empty()) return distance(from, to) < 1e-6 ? 0.0 : 1e6;  // unreachable: never fits in a match
-    return motion::travel_time(motion_, {from, heading}, w);
+    const CachedLeg& leg = cached_leg(from, to);
+    if (!leg.reachable) return 1e6;  // never fits in a match
+    if (!leg.moves) return 0.0;
+    // Only the first rotation depends on the heading; the rest of the leg was timed once.
+    const double turn = std::abs(motion::angle_between(heading, leg.first_heading));
+    return motion::profile_time(turn, motion_.max_turn_rad_s, motion_.max_turn_accel_rad_s2) + leg.rest_s;
   }
 
   const std::string& name() const { return spec_.name; }
@@ -288,6 +291,7 @@ class Match::Robot final : public goap::TravelModel {
         break;
     }
     domain_->apply(ws_, a);
+    ++m_.board_revision_;
     if (avoid_) {
       avoid_ = false;
       set_avoidance(std::nullopt);
@@ -322,14 +326,33 @@ class Match::Robot final : public goap::TravelModel {
     carried_.clear();
   }
 
-  const std::vector<Vec2>& cached_path(Vec2 from, Vec2 to) const {
-    const auto q = [](double v) { return static_cast<long long>(std::llround(v * 10.0)); };
-    const std::string key = std::to_string(q(from.x)) + "," + std::to_string(q(from.y)) + ">" + std::to_string(q(to.x)) + "," +
-                            std::to_string(q(to.y));
+  struct CachedLeg {
+    bool reachable = false;
+    bool moves = false;
+    double first_heading = 0.0;  ///< direction of the first drive
+    double rest_s = 0.0;         ///< the leg's time after the first rotation
+  };
+
+  /// Legs between the points the planner asks about (approach points, the robot's position) are cached
+  /// until the mesh changes; keys are the coordinates rounded to 0.1 mm.
+  const CachedLeg& cached_leg(Vec2 from, Vec2 to) const {
+    const auto q = [](double v) { return static_cast<std::uint64_t>(std::llround(v * 10.0)) & 0xFFFFu; };
+    const std::uint64_t key = q(from.x) << 48 | q(from.y) << 32 | q(to.x) << 16 | q(to.y);
     auto it = path_cache_.find(key);
     if (it != path_cache_.end()) return it->second;
+    CachedLeg leg;
     const NavPath p = nav_->path(from, to);
-    return path_cache_.emplace(key, p.found ? p.waypoints : std::vector<Vec2>{}).first->second;
+    leg.reachable = p.found || distance(from, to) < 1e-6;
+    if (p.found) {
+      for (const Vec2& w : p.waypoints) {
+        if (distance(from, w) < 1e-6) continue;
+        leg.moves = true;
+        leg.first_heading = std::atan2(w.y - from.y, w.x - from.x);
+        break;
+      }
+      if (leg.moves) leg.rest_s = motion::travel_time(motion_, {from, leg.first_heading}, p.waypoints);
+    }
+    return path_cache_.emplace(key, leg).first->second;
   }
 
   Match& m_;
@@ -351,10 +374,10 @@ class Match::Robot final : public goap::TravelModel {
   std::optional<ElementId> cup_;
   double stop_until_ = 0.0;
   bool avoid_ = false;
-  mutable std::unordered_map<std::string, std::vector<Vec2>> path_cache_;
+  mutable std::unordered_map<std::uint64_t, CachedLeg> path_cache_;
 };
 
-Match::Match(const Map& map, MatchConfig config, NavigatorFactory navigators)
+Match::Match(const Map& map, MatchConfig config, const NavigatorFactory& navigators)
     : map_(map), config_(std::move(config)), board_(initial_board(map)), rng_(config_.seed) {
   const RobotSpec& our_spec = map.robots.at(0);
   ours_ = std::make_unique<Robot>(*this, our_spec, navigators(map, our_spec.radius_mm, our_spec.team));
@@ -379,7 +402,18 @@ void Match::update_opponent() {
   if (rival_ || config_.opponent == OpponentKind::Static) return;
   const OpponentSpec opp = map_.opponent.value_or(OpponentSpec{});
   if (t_ - opp_motion_start_ + kEpsS < opp_motion_.duration_s()) {
-    opp_pose_ = opp_motion_.pose_at(t_ - opp_motion_start_);
+    // The opponent has its own obstacle avoidance (the rules demand it): it waits, by shifting its timeline
+    // one tick, whenever its next pose would come closer to our robot than contact plus the stop distance.
+    const double local = t_ - opp_motion_start_;
+    const Pose next = opp_motion_.pose_at(local);
+    const double contact = ours_->radius() + opp.radius_mm;
+    const double now_d = distance(opp_pose_.position_mm, ours_->pose().position_mm);
+    const double next_d = distance(next.position_mm, ours_->pose().position_mm);
+    if (next_d < now_d && next_d < contact + config_.stop_distance_mm) {
+      opp_motion_start_ += config_.tick_s;
+      return;
+    }
+    opp_pose_ = next;
     return;
   }
   opp_pose_ = opp_motion_.segments().empty() ? opp_pose_ : opp_motion_.end_pose();
@@ -462,8 +496,14 @@ void Match::record_tick() {
     r.opponent.radius_mm = map_.opponent ? map_.opponent->radius_mm : 150.0;
   }
   r.sensors = last_sensors_;
-  r.score_ours = score(ours_->team()).total;
-  r.score_opponent = score(opposite(ours_->team())).total;
+  // The board changes only when a robot picks, delivers or flips: score then, not every tick.
+  if (scored_revision_ != board_revision_) {
+    score_ours_ = score(ours_->team()).total;
+    score_opponent_ = score(opposite(ours_->team())).total;
+    scored_revision_ = board_revision_;
+  }
+  r.score_ours = score_ours_;
+  r.score_opponent = score_opponent_;
   record_.push_back(std::move(r));
 }
 

@@ -3,6 +3,7 @@
 /// the GOAP planner, an opponent with a selectable behaviour, sensors, the emergency stop, board effects and
 /// Eurobot 2015 scoring. A Match owns all of its state: several run side by side in one process.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -79,9 +80,9 @@ struct TickRecord {
 
 class Match {
  public:
-  /// `navigators` builds a navigator for a robot radius and team (one per robot). The map must outlive the match.
-  using NavigatorFactory = std::unique_ptr<Navigator> (*)(const Map& map, double radius_mm, Team team);
-  Match(const Map& map, MatchConfig config, NavigatorFactory navigators);
+  /// `navigators` makes a navigator for a robot radius and team (one per robot). The map must outlive the match.
+  using NavigatorFactory = std::function<std::unique_ptr<Navigator>(const Map& map, double radius_mm, Team team)>;
+  Match(const Map& map, MatchConfig config, const NavigatorFactory& navigators);
   ~Match();
   Match(const Match&) = delete;
   Match& operator=(const Match&) = delete;
@@ -128,6 +129,10 @@ class Match {
   bool in_contact_ = false;
   int emergency_stops_ = 0;
   int next_stack_ = 0;
+  std::uint64_t board_revision_ = 0;
+  std::uint64_t scored_revision_ = UINT64_MAX;
+  int score_ours_ = 0;
+  int score_opponent_ = 0;
   SensorReadings last_sensors_{800.0, 400.0, 400.0};
   friend class Robot;
 };

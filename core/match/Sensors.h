@@ -18,10 +18,10 @@ struct SensorSpec {
 };
 
 struct SensorConfig {
-  SensorSpec front{800.0, 0.26, 150.0, 0.0, 0.0};                    ///< ultrasound, ±15°
+  SensorSpec front{800.0, 0.785, 150.0, 0.0, 0.0};                   ///< ultrasound pair, ±45° together
   SensorSpec rear_left{400.0, 0.09, -150.0, 75.0, 3.14159265358979}; ///< infrared, ±5°
   SensorSpec rear_right{400.0, 0.09, -150.0, -75.0, 3.14159265358979};
-  double noise_mm = 0.0;           ///< uniform noise amplitude added to readings (0: exact)
+  double noise_mm = 10.0;          ///< uniform noise amplitude added to readings (0: exact)
 };
 
 /// Readings in mm: front, rear left, rear right (the range when nothing is seen).

@@ -101,7 +101,19 @@ int MotionPlan::driving_at(double t) const {
 }
 
 double travel_time(const MotionParams& p, const Pose& start, const std::vector<Vec2>& waypoints) {
-  return MotionPlan(p, start, waypoints).duration_s();
+  // The same sum as MotionPlan's segments, without building them (the planner calls this in its inner loop).
+  double t = 0.0;
+  Pose at = start;
+  for (const Vec2& w : waypoints) {
+    const double d = distance(at.position_mm, w);
+    if (d < kMinStepMm) continue;
+    const double heading = std::atan2(w.y - at.position_mm.y, w.x - at.position_mm.x);
+    const double turn = angle_between(at.theta_rad, heading);
+    if (std::abs(turn) > 1e-12) t += profile_time(std::abs(turn), p.max_turn_rad_s, p.max_turn_accel_rad_s2);
+    t += profile_time(d, p.max_speed_mm_s, p.max_accel_mm_s2);
+    at = {w, at.theta_rad + turn};
+  }
+  return t;
 }
 
 }  // namespace eurosim::motion

@@ -1,0 +1,156 @@
+// `eurosim sim`: full headless matches on the 2015 field, one with its event timeline and score breakdown,
+// or statistics over many seeded matches.
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "Cli.h"
+#include "ExitCodes.h"
+#include "Version.h"
+#include "common/AtomicFile.h"
+#include "learn/PolicyFile.h"
+#include "match/Match.h"
+#include "match/MatchRecord.h"
+#include "match/NavMeshNavigator.h"
+
+namespace eurosim::app {
+namespace {
+
+struct SimArgs {
+  std::string map;
+  std::string policy;
+  std::string opponent = "static";
+  std::uint64_t seed = 1;
+  int runs = 1;
+  std::string record;
+  bool json = false;
+  bool no_emergency_stop = false;
+};
+
+void print_breakdown(const match::Match& m, Team ours) {
+  const ScoreBreakdown a = m.score(ours);
+  const ScoreBreakdown b = m.score(opposite(ours));
+  std::cout << "\n  score            " << std::setw(8) << to_string(ours) << std::setw(8) << to_string(opposite(ours)) << "\n";
+  const auto ra = a.rows();
+  const auto rb = b.rows();
+  for (std::size_t i = 0; i < ra.size(); ++i) {
+    std::cout << "  " << std::left << std::setw(15) << ra[i].first << std::right << std::setw(8) << ra[i].second
+              << std::setw(8) << rb[i].second << "\n";
+  }
+}
+
+void print_timeline(const match::Match& m) {
+  std::cout << "   time  robot     event           detail\n";
+  for (const match::MatchEvent& e : m.events()) {
+    std::cout << std::fixed << std::setprecision(2) << std::setw(7) << e.t << std::defaultfloat << "  " << std::left
+              << std::setw(10) << e.robot << std::setw(16) << e.kind << e.detail << std::right << "\n";
+  }
+}
+
+int run_sim(const SimArgs& a) {
+  std::optional<Map> map = load_map_reporting(a.map);
+  if (!map) return kExitBadInput;
+  if (map->kind != MapKind::Field || map->robots.empty()) {
+    std::cerr << a.map << ": kind: a match needs a field map with a robot\n";
+    return kExitBadInput;
+  }
+  if (a.opponent == "patrol" && (!map->opponent || map->opponent->waypoints_mm.empty())) {
+    std::cerr << a.map << ": opponent.waypoints_mm: a patrolling opponent needs waypoints in the map\n";
+    return kExitBadInput;
+  }
+  std::optional<learn::Policy> policy;
+  if (!a.policy.empty()) {
+    learn::PolicyLoadResult pr = learn::load_policy_file(a.policy);
+    if (!pr.ok()) {
+      for (const std::string& line : pr.problems.format(a.policy)) std::cerr << line << "\n";
+      return kExitBadInput;
+    }
+    policy = std::move(pr.policy);
+  }
+  match::MatchConfig config;
+  config.opponent = *match::parse_opponent_kind(a.opponent);
+  config.emergency_stop = !a.no_emergency_stop;
+  if (policy) config.policy = {&policy->q, policy->features};
+  const Team ours = map->robots[0].team;
+  std::vector<int> scores;
+  int stops = 0;
+  int collisions = 0;
+  match::NavMeshNavigatorFactory navigators;  // each mesh is built once for all the matches
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < a.runs; ++r) {
+    config.seed = a.seed + static_cast<std::uint64_t>(r);
+    match::Match m(*map, config, std::ref(navigators));
+    m.run();
+    scores.push_back(m.score(ours).total);
+    stops += m.emergency_stops();
+    collisions += m.collisions();
+    if (a.runs == 1) {
+      if (!a.record.empty()) {
+        const WriteResult w = write_file_atomically(
+            a.record, match::record_to_jsonl(m, {map->name, config.seed, a.opponent, version_string()}));
+        if (!w.ok) {
+          std::cerr << w.error << "\n";
+          return kExitFailure;
+        }
+      }
+      if (a.json) {
+        nlohmann::ordered_json j{{"seed", config.seed}, {"opponent", a.opponent}, {"emergency_stops", m.emergency_stops()},
+                                 {"collisions", m.collisions()}, {"events", nlohmann::ordered_json::array()}};
+        for (const auto& [name, pts] : m.score(ours).rows()) j["score"][name] = pts;
+        for (const auto& [name, pts] : m.score(opposite(ours)).rows()) j["opponent_score"][name] = pts;
+        for (const match::MatchEvent& e : m.events()) j["events"].push_back({{"t", e.t}, {"robot", e.robot}, {"kind", e.kind}, {"detail", e.detail}});
+        std::cout << j.dump(2) << "\n";
+      } else {
+        print_timeline(m);
+        print_breakdown(m, ours);
+        std::cout << "\n  emergency stops " << m.emergency_stops() << ", collisions " << m.collisions() << "\n";
+        if (!a.record.empty()) std::cout << "  record written to " << a.record << "\n";
+      }
+    }
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (a.runs > 1) {
+    double mean = 0;
+    for (int s : scores) mean += s;
+    mean /= static_cast<double>(scores.size());
+    const auto [mn, mx] = std::minmax_element(scores.begin(), scores.end());
+    if (a.json) {
+      std::cout << nlohmann::ordered_json{{"runs", a.runs}, {"opponent", a.opponent}, {"mean_score", mean}, {"min_score", *mn},
+                                          {"max_score", *mx}, {"emergency_stops", stops}, {"collisions", collisions},
+                                          {"seconds", secs}}.dump(2) << "\n";
+    } else {
+      std::cout << a.runs << " matches against a " << a.opponent << " opponent (seeds " << a.seed << ".."
+                << a.seed + static_cast<std::uint64_t>(a.runs) - 1 << "): score mean " << std::fixed << std::setprecision(1)
+                << mean << ", min " << *mn << ", max " << *mx << "; emergency stops " << stops << ", collisions "
+                << collisions << "; " << std::setprecision(2) << secs * 1000.0 / a.runs << " ms per match\n" << std::defaultfloat;
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_sim_command(CLI::App& app, Action& action) {
+  auto a = std::make_shared<SimArgs>();
+  a->map = default_map_path();
+  CLI::App* cmd = app.add_subcommand("sim", "Run full 90 s matches headless: event timeline and score breakdown");
+  cmd->add_option("--map", a->map, "Field map")->capture_default_str();
+  cmd->add_option("--policy", a->policy, "Policy for the planner (default: A* goal by goal)");
+  cmd->add_option("--opponent", a->opponent, "static, patrol (the map's waypoints), random (random walk) or rival (the same AI)")
+      ->check(CLI::IsMember({"static", "patrol", "random", "rival"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of the first match")->capture_default_str();
+  cmd->add_option("--runs", a->runs, "Matches (seeds seed, seed+1, ...); more than one prints statistics")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--record", a->record, "Write the match record (JSON Lines) of a single match");
+  cmd->add_flag("--no-emergency-stop", a->no_emergency_stop, "Disable the emergency stop");
+  cmd->add_flag("--json", a->json, "Print JSON");
+  cmd->callback([&action, a] { action = [a] { return run_sim(*a); }; });
+}
+
+}  // namespace eurosim::app

@@ -1,0 +1,2 @@
+// NavMesh benchmarks: being written.
+#include <benchmark/benchmark.h>

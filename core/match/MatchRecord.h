@@ -1,0 +1,28 @@
+#pragma once
+/// Match records as JSON Lines: a header line, then one message per line in the topic schema the live
+/// telemetry uses (`{"t": seconds, "topic": ..., "payload": {..., "v": 1}}`), so one replay path serves a
+/// simulated match and a recorded robot.
+#include <cstdint>
+#include <string>
+
+#include "match/Match.h"
+
+namespace eurosim::match {
+
+inline constexpr int kRecordVersion = 1;
+
+struct RecordHeader {
+  std::string map;
+  std::uint64_t seed = 0;
+  std::string opponent;
+  std::string program_version;
+};
+
+/// Every tick as "pose" (both robots), "controller", "sensors" and "match" messages, plus every event as an
+/// "event" message at its time, in time order.
+std::string record_to_jsonl(const Match& m, const RecordHeader& header);
+
+/// FNV-1a 64 of the record text, as 16 hex digits: the golden hash of determinism tests.
+std::string record_hash(const std::string& jsonl);
+
+}  // namespace eurosim::match
