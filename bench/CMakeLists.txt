@@ -4,6 +4,7 @@ add_executable(eurosim_bench
   MapBench.cpp
   LearnBench.cpp
   PlanBench.cpp
+  MatchBench.cpp
   NavBench.cpp
 )
 target_link_libraries(eurosim_bench PRIVATE eurosim::core benchmark::benchmark_main)

@@ -174,7 +174,11 @@ ActionOutcome FieldDomain::apply(WorldState& s, PlanAction a) const {
   o.reward = points(s, a);
   o.cost = -o.reward;
   const Vec2 to = target_point(a);
-  if (distance(s.robot, to) > 1e-9) s.heading_rad = std::atan2(to.y - s.robot.y, to.x - s.robot.x);
+  if (travel_ != nullptr) {
+    s.heading_rad = travel_->arrival_heading(s.robot, s.heading_rad, to);
+  } else if (distance(s.robot, to) > 1e-9) {
+    s.heading_rad = std::atan2(to.y - s.robot.y, to.x - s.robot.x);
+  }
   s.robot = to;
   s.time += o.duration;
   const auto t = static_cast<std::size_t>(a.target);
@@ -219,15 +223,15 @@ double FieldDomain::cost_lower_bound(const WorldState& s, const Goal& goal, cons
                (open_cinemas > 0 ? cups : 0.0) + 5.0 * static_cast<double>(count_set(s.clapper_open)));
     }
     case Goal::Kind::BuildTower: {
+      // Straight lines at top speed: never longer than the real legs (admissible) and no path queries.
       double best = std::numeric_limits<double>::infinity();
       for (int d = 0; d < building_depots(); ++d) {
         const Vec2 depot = depot_points_[static_cast<std::size_t>(d)];
-        if (s.carried > 0) best = std::min(best, travel_time(s.robot, s.heading_rad, depot) + config_.deliver_s);
+        if (s.carried > 0) best = std::min(best, distance(s.robot, depot) / v + config_.deliver_s);
         for (std::size_t b = 0; s.carried == 0 && b < stands_.size(); ++b) {
           if (!s.box_available[b]) continue;
-          const Vec2 p = map_.element(stands_[b]).position_mm;
-          best = std::min(best, travel_time(s.robot, s.heading_rad, p) + config_.pick_stand_s +
-                                    distance(p, depot) / v + config_.deliver_s);
+          const Vec2 p = stand_points_[b];
+          best = std::min(best, (distance(s.robot, p) + distance(p, depot)) / v + config_.pick_stand_s + config_.deliver_s);
         }
       }
       return std::isfinite(best) ? best : 0.0;
@@ -236,12 +240,11 @@ double FieldDomain::cost_lower_bound(const WorldState& s, const Goal& goal, cons
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t d = static_cast<std::size_t>(building_depots()); d < depot_points_.size(); ++d) {
         if (!s.depot_open[d]) continue;
-        if (s.carried_cups > 0) best = std::min(best, travel_time(s.robot, s.heading_rad, depot_points_[d]) + config_.deliver_s);
+        if (s.carried_cups > 0) best = std::min(best, distance(s.robot, depot_points_[d]) / v + config_.deliver_s);
         for (std::size_t c = 0; s.carried_cups == 0 && c < cups_.size(); ++c) {
           if (!s.cup_available[c]) continue;
-          const Vec2 p = map_.element(cups_[c]).position_mm;
-          best = std::min(best, travel_time(s.robot, s.heading_rad, p) + config_.pick_cup_s +
-                                    distance(p, depot_points_[d]) / v + config_.deliver_s);
+          const Vec2 p = cup_points_[c];
+          best = std::min(best, (distance(s.robot, p) + distance(p, depot_points_[d])) / v + config_.pick_cup_s + config_.deliver_s);
         }
       }
       return std::isfinite(best) ? best : 0.0;
@@ -249,10 +252,7 @@ double FieldDomain::cost_lower_bound(const WorldState& s, const Goal& goal, cons
     case Goal::Kind::FlipClapperboards: {
       double farthest = 0.0;  // every open clapperboard must be visited, so at least the farthest one
       for (std::size_t k = 0; k < clappers_.size(); ++k) {
-        if (s.clapper_open[k]) {
-          farthest = std::max(farthest, travel_time(s.robot, s.heading_rad, target_point({ActionKind::FlipClapper, static_cast<int>(k)})) +
-                                            config_.flip_clapper_s);
-        }
+        if (s.clapper_open[k]) farthest = std::max(farthest, distance(s.robot, clapper_points_[k]) / v + config_.flip_clapper_s);
       }
       return farthest;
     }

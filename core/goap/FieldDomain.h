@@ -33,6 +33,8 @@ class TravelModel {
   virtual Vec2 approach(Vec2 target) const = 0;
   /// Rotate-then-drive time along the path from `from` (heading `heading_rad`) to `to`. [Units: s]
   virtual double travel_time(Vec2 from, double heading_rad, Vec2 to) const = 0;
+  /// The heading on arrival at `to` (the direction of the path's last segment). [Units: rad]
+  virtual double arrival_heading(Vec2 from, double heading_rad, Vec2 to) const = 0;
 };
 
 class FieldDomain final : public Domain {

@@ -27,23 +27,29 @@ struct OpenEntry {
   }
 };
 
-/// Everything that decides the future except time and score; states with the same configuration differ
-/// only in how good the way there was, so the search keeps the better one.
-std::string configuration(const WorldState& s) {
-  std::string key;
-  key.reserve(s.box_available.size() + s.depot_open.size() + s.cup_available.size() + s.clapper_open.size() + 24);
-  key.append(s.box_available.begin(), s.box_available.end());
-  key.push_back('|');
-  key.append(s.depot_open.begin(), s.depot_open.end());
-  key.push_back('|');
-  key.append(s.cup_available.begin(), s.cup_available.end());
-  key.push_back('|');
-  key.append(s.clapper_open.begin(), s.clapper_open.end());
-  const long long words[] = {s.location, s.carried, s.carried_cups, s.crashed, s.timed_out,
-                             std::llround(s.robot.x * 1000), std::llround(s.robot.y * 1000),
-                             std::llround(s.heading_rad * 1e6)};
-  key.append(reinterpret_cast<const char*>(words), sizeof words);
-  return key;
+/// Everything that decides the future except time and score, hashed (FNV-1a 64); states with the same
+/// configuration differ only in how good the way there was, so the search keeps the better one. A 64-bit
+/// collision between two of the at most millions of states of one search is vanishingly unlikely.
+std::uint64_t configuration(const WorldState& s) {
+  std::uint64_t h = 14695981039346656037ULL;
+  const auto mix = [&h](std::uint64_t v) {
+    for (int i = 0; i < 8; ++i, v >>= 8) h = (h ^ (v & 0xFF)) * 1099511628211ULL;
+  };
+  const auto flags = [&](const std::vector<std::uint8_t>& v) {
+    for (std::uint8_t f : v) h = (h ^ f) * 1099511628211ULL;
+    h = (h ^ 0x7C) * 1099511628211ULL;
+  };
+  flags(s.box_available);
+  flags(s.depot_open);
+  flags(s.cup_available);
+  flags(s.clapper_open);
+  for (long long w : {static_cast<long long>(s.location), static_cast<long long>(s.carried),
+                      static_cast<long long>(s.carried_cups), static_cast<long long>(s.crashed),
+                      static_cast<long long>(s.timed_out), std::llround(s.robot.x * 1000),
+                      std::llround(s.robot.y * 1000), std::llround(s.heading_rad * 1e6)}) {
+    mix(static_cast<std::uint64_t>(w));
+  }
+  return h;
 }
 
 /// The end-of-match goal maximises the domain's objective (cost = the domain's cost, −reward on the grid);
@@ -89,7 +95,7 @@ class Search {
     const ActionOutcome o = d_.apply(child.state, a);
     child.g += step_cost(r_.goal, o);
     ++stats_.generated;
-    const std::string key = configuration(child.state);
+    const std::uint64_t key = configuration(child.state);
     auto it = best_g_.find(key);
     if (it != best_g_.end() && it->second <= child.g) return;
     best_g_[key] = child.g;
@@ -163,7 +169,7 @@ class Search {
   const PlanRequest& r_;
   std::vector<Node> nodes_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;
-  std::unordered_map<std::string, double> best_g_;
+  std::unordered_map<std::uint64_t, double> best_g_;
   SearchStats stats_;
   int best_complete_ = -1;
   int most_promising_ = -1;

@@ -87,6 +87,11 @@ class Match::Robot final : public goap::TravelModel {
     return motion::profile_time(turn, motion_.max_turn_rad_s, motion_.max_turn_accel_rad_s2) + leg.rest_s;
   }
 
+  double arrival_heading(Vec2 from, double heading, Vec2 to) const override {
+    const CachedLeg& leg = cached_leg(from, to);
+    return leg.moves ? leg.last_heading : heading;
+  }
+
   const std::string& name() const { return spec_.name; }
   Team team() const { return spec_.team; }
   double radius() const { return spec_.radius_mm; }
@@ -202,14 +207,14 @@ class Match::Robot final : public goap::TravelModel {
         return;
       }
       trim_path();
-      if (local + kEpsS >= motion_plan_.duration_s()) {
-        pose_ = motion_plan_.end_pose();
-        phase_ = Phase::Handling;
-        phase_start_ = t;
-      }
-      return;
+      if (local + kEpsS < motion_plan_.duration_s()) return;
+      // Arrived between two ticks: handling starts at the exact arrival time, not at this tick.
+      pose_ = motion_plan_.end_pose();
+      phase_ = Phase::Handling;
+      phase_start_ += motion_plan_.duration_s();
     }
-    if (t + kEpsS >= phase_start_ + handling_s(current_action())) finish_step(t);
+    const double done = phase_start_ + handling_s(current_action());
+    if (t + kEpsS >= done) finish_step(done);
   }
 
   void start_step(double t) {
@@ -235,6 +240,8 @@ class Match::Robot final : public goap::TravelModel {
     remaining_path_ = path.waypoints;
     phase_ = Phase::Travel;
     phase_start_ = t;
+    action_start_ = t;
+    estimate_s_ = domain_->duration(ws_, a);
   }
 
   void trim_path() {
@@ -267,6 +274,7 @@ class Match::Robot final : public goap::TravelModel {
   /// The action's effect on the board and on the planner's state.
   void finish_step(double t) {
     const goap::PlanAction a = current_action();
+    m_.timings_.push_back({spec_.name, goap::to_string(a.kind), estimate_s_, t - action_start_});
     const std::string& target = plan_.steps[step_].target;
     BoardState& b = m_.board_;
     switch (a.kind) {
@@ -330,6 +338,7 @@ class Match::Robot final : public goap::TravelModel {
     bool reachable = false;
     bool moves = false;
     double first_heading = 0.0;  ///< direction of the first drive
+    double last_heading = 0.0;   ///< direction of the last drive: the heading on arrival
     double rest_s = 0.0;         ///< the leg's time after the first rotation
   };
 
@@ -350,7 +359,11 @@ class Match::Robot final : public goap::TravelModel {
         leg.first_heading = std::atan2(w.y - from.y, w.x - from.x);
         break;
       }
-      if (leg.moves) leg.rest_s = motion::travel_time(motion_, {from, leg.first_heading}, p.waypoints);
+      if (leg.moves) {
+        const motion::MotionPlan mp(motion_, {from, leg.first_heading}, p.waypoints);
+        leg.rest_s = mp.duration_s();
+        leg.last_heading = mp.end_pose().theta_rad;
+      }
     }
     return path_cache_.emplace(key, leg).first->second;
   }
@@ -373,6 +386,8 @@ class Match::Robot final : public goap::TravelModel {
   std::vector<ElementId> carried_;
   std::optional<ElementId> cup_;
   double stop_until_ = 0.0;
+  double action_start_ = 0.0;
+  double estimate_s_ = 0.0;
   bool avoid_ = false;
   mutable std::unordered_map<std::uint64_t, CachedLeg> path_cache_;
 };

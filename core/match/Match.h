@@ -55,6 +55,15 @@ struct MatchEvent {
   std::string detail;
 };
 
+/// An executed action: the planner's estimate beside the time execution took (emergency stops interrupt an
+/// action, so interrupted ones are not listed).
+struct ActionTiming {
+  std::string robot;
+  std::string action;
+  double estimated_s = 0.0;
+  double actual_s = 0.0;
+};
+
 /// What a robot looks like at one moment (for records, the GUI and tests).
 struct RobotSnapshot {
   std::string name;
@@ -100,6 +109,7 @@ class Match {
   const std::vector<TickRecord>& record() const { return record_; }
   int collisions() const { return collisions_; }
   int emergency_stops() const { return emergency_stops_; }
+  const std::vector<ActionTiming>& action_timings() const { return timings_; }
   const Map& map() const { return map_; }
 
  private:
@@ -125,6 +135,7 @@ class Match {
   Rng rng_;
   std::vector<MatchEvent> events_;
   std::vector<TickRecord> record_;
+  std::vector<ActionTiming> timings_;
   int collisions_ = 0;
   bool in_contact_ = false;
   int emergency_stops_ = 0;

@@ -129,3 +129,36 @@ TEST(Match, GoldenHashOfAReferenceMatch) {
   const std::string hash = record_hash(record_to_jsonl(m, {"eurobot2015", 7, "rival", "golden"}));
   EXPECT_EQ(hash, "c64d4d4825f7e53d") << hash;  // pinned: any change of the engine, planner or NavMesh shows here
 }
+
+TEST(Match, ThePlannersTimeEstimatesAgreeWithExecutionWithinOnePercent) {
+  NavMeshNavigatorFactory navigators;
+  int checked = 0;
+  for (OpponentKind kind : {OpponentKind::Static, OpponentKind::Rival}) {
+    MatchConfig c;
+    c.opponent = kind;
+    Match m(field(), c, std::ref(navigators));
+    m.run();
+    for (const ActionTiming& a : m.action_timings()) {
+      EXPECT_NEAR(a.actual_s, a.estimated_s, 0.01 * a.estimated_s) << a.robot << " " << a.action;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(Match, ScoresOnTheBoardMatchTheEvents) {
+  Match m(field(), MatchConfig{}, make_navmesh_navigator);
+  m.run();
+  int delivered_stands = 0;
+  for (std::size_t i = 0; i < field().elements.size(); ++i) {
+    const Element& e = field().elements[i];
+    const ElementState& s = m.board().elements[i];
+    if (e.type == ElementType::Stand && e.team == Team::Yellow && s.stack >= 0) ++delivered_stands;
+    if (s.stack >= 0) {
+      EXPECT_TRUE(s.on_table());
+    }
+  }
+  const ScoreBreakdown score = m.score(Team::Yellow);
+  EXPECT_EQ(score.stands, 2 * delivered_stands);  // every delivery went to a building area of ours
+  EXPECT_EQ(m.record().back().score_ours, score.total);
+}
