@@ -274,3 +274,36 @@ TEST(Cli, PlanFromAMidGameStateAndItsErrors) {
   EXPECT_EQ(run_eurosim("plan --map " + kMap + " --state " + state).exit_code, 2);  // state files are for grids
   std::filesystem::remove(state);
 }
+
+TEST(Cli, SimPrintsTheTimelineAndTheScoreBreakdown) {
+  const CliRun r = run_eurosim("sim --map " + kMap);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* s : {"PerformPlan", "pick", "deliver", "match     end", "stands", "not forfeit", "total"}) {
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  }
+  const std::string rec = temp_path("match.jsonl");
+  const CliRun j = run_eurosim("sim --map " + kMap + " --opponent rival --seed 3 --json --record " + rec);
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const auto js = nlohmann::json::parse(j.out);
+  EXPECT_GE(js["score"]["total"].get<int>(), 5);
+  EXPECT_EQ(js["collisions"], 0);
+  const std::string text = eurosim::test::read_text(rec);
+  const auto header = nlohmann::json::parse(text.substr(0, text.find('\n')));
+  EXPECT_EQ(header["format"], "eurosim-record");
+  EXPECT_EQ(header["seed"], 3);
+  EXPECT_NE(text.find("\"topic\":\"pose\""), std::string::npos);
+  EXPECT_NE(text.find("\"topic\":\"event\""), std::string::npos);
+  std::filesystem::remove(rec);
+  const CliRun stats = run_eurosim("sim --map " + kMap + " --opponent random --runs 5 --json");
+  ASSERT_EQ(stats.exit_code, 0) << stats.err;
+  EXPECT_EQ(nlohmann::json::parse(stats.out)["runs"], 5);
+}
+
+TEST(Cli, SimRejectsImpossibleValues) {
+  EXPECT_EQ(run_eurosim("sim --map " + kMap + " --opponent ghost").exit_code, 2);
+  EXPECT_EQ(run_eurosim("sim --map " + kMap + " --runs 0").exit_code, 2);
+  const CliRun p = run_eurosim("sim --map " + kMap + " --opponent patrol");
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("waypoints"), std::string::npos) << p.err;
+  EXPECT_EQ(run_eurosim("sim --map " + kThesis + "small_1.json").exit_code, 2);
+}
