@@ -19,6 +19,17 @@ CellBox united(const CellBox& a, const CellBox& b) {
 
 }  // namespace
 
+double perimeter_position(const Rect& box, Vec2 p, int side) {
+  const double w = box.max.x - box.min.x;
+  const double h = box.max.y - box.min.y;
+  switch (side) {
+    case 0: return p.x - box.min.x;
+    case 1: return w + (p.y - box.min.y);
+    case 2: return w + h + (box.max.x - p.x);
+    default: return 2.0 * w + h + (box.max.y - p.y);
+  }
+}
+
 NavInput nav_input_from_map(const Map& map, Team team, const std::vector<ElementId>& blocked_elements) {
   NavInput in;
   in.field = map.field;
@@ -140,35 +151,60 @@ void NavMesh::block_cells(const Rect& box, double grow_mm, Blocked&& blocked) {
   }
 }
 
-void NavMesh::merge_cells(Layer& layer, const CellBox& region) const {
-  // Greedy, in row-major order: each pending cell seeds the largest-area rectangle of pending cells that has
-  // it as its top-left corner (widths shrink row by row; the scan stops when no taller one can win).
-  auto& owner = layer.owner;
-  const auto run = [&](int x, int y, int limit) {
+std::vector<CellBox> NavMesh::greedy_cover(const Layer& layer, const CellBox& region, bool columns) const {
+  // Works in (u, v) = (x, y), or (y, x) for a column-major scan, on a copy of the region's pending cells.
+  const int u1 = columns ? region.y1 - region.y0 : region.x1 - region.x0;
+  const int v1 = columns ? region.x1 - region.x0 : region.y1 - region.y0;
+  std::vector<char> open(static_cast<std::size_t>(u1) * static_cast<std::size_t>(v1), 0);
+  const auto at = [&](int u, int v) -> char& { return open[static_cast<std::size_t>(v) * static_cast<std::size_t>(u1) + static_cast<std::size_t>(u)]; };
+  for (int v = 0; v < v1; ++v) {
+    for (int u = 0; u < u1; ++u) {
+      const int x = region.x0 + (columns ? v : u);
+      const int y = region.y0 + (columns ? u : v);
+      at(u, v) = layer.owner[index(x, y)] == kPending;
+    }
+  }
+  const auto run = [&](int u, int v, int limit) {
     int n = 0;
-    while (x + n < limit && owner[index(x + n, y)] == kPending) ++n;
+    while (u + n < limit && at(u + n, v)) ++n;
     return n;
   };
-  for (int y = region.y0; y < region.y1; ++y) {
-    for (int x = region.x0; x < region.x1; ++x) {
-      if (owner[index(x, y)] != kPending) continue;
-      int width = run(x, y, region.x1);
+  // Each open cell, in scan order, seeds the largest-area rectangle of open cells that has it as its first
+  // corner (widths shrink line by line; the scan stops when no longer rectangle can win).
+  std::vector<CellBox> out;
+  for (int v = 0; v < v1; ++v) {
+    for (int u = 0; u < u1; ++u) {
+      if (!at(u, v)) continue;
+      int width = run(u, v, u1);
       int best_w = width;
       int best_h = 1;
-      for (int yy = y + 1; yy < region.y1 && width * (region.y1 - y) > best_w * best_h; ++yy) {
-        width = run(x, yy, x + width);
+      for (int vv = v + 1; vv < v1 && width * (v1 - v) > best_w * best_h; ++vv) {
+        width = run(u, vv, u + width);
         if (width == 0) break;
-        if (width * (yy - y + 1) > best_w * best_h) {
+        if (width * (vv - v + 1) > best_w * best_h) {
           best_w = width;
-          best_h = yy - y + 1;
+          best_h = vv - v + 1;
         }
       }
-      const auto id = static_cast<std::int32_t>(layer.rects.size());
-      for (int yy = y; yy < y + best_h; ++yy) std::fill_n(owner.begin() + static_cast<std::ptrdiff_t>(index(x, yy)), best_w, id);
-      const CellBox cells{x, y, x + best_w, y + best_h};
-      const double c = config_.cell_mm;
-      layer.rects.push_back({cells, {{cells.x0 * c, cells.y0 * c}, {cells.x1 * c, cells.y1 * c}}});
+      for (int vv = v; vv < v + best_h; ++vv) std::fill_n(&at(u, vv), best_w, 0);
+      out.push_back(columns ? CellBox{region.x0 + v, region.y0 + u, region.x0 + v + best_h, region.y0 + u + best_w}
+                            : CellBox{region.x0 + u, region.y0 + v, region.x0 + u + best_w, region.y0 + v + best_h});
     }
+  }
+  return out;
+}
+
+void NavMesh::merge_cells(Layer& layer, const CellBox& region) const {
+  // Both scan orders; the cover with fewer rectangles wins (ties: row-major). Fewer rectangles mean fewer
+  // search nodes, and the better order depends on the map (long one-cell strips beside curved obstacles
+  // appear in one order or the other).
+  const std::vector<CellBox> rows = greedy_cover(layer, region, false);
+  const std::vector<CellBox> cols = greedy_cover(layer, region, true);
+  const double c = config_.cell_mm;
+  for (const CellBox& b : cols.size() < rows.size() ? cols : rows) {
+    const auto id = static_cast<std::int32_t>(layer.rects.size());
+    for (int y = b.y0; y < b.y1; ++y) std::fill_n(layer.owner.begin() + static_cast<std::ptrdiff_t>(index(b.x0, y)), b.x1 - b.x0, id);
+    layer.rects.push_back({b, {{b.x0 * c, b.y0 * c}, {b.x1 * c, b.y1 * c}}});
   }
 }
 
@@ -208,9 +244,14 @@ void NavMesh::add_portals(Layer& layer, int rect, bool lower_sides, int first_ne
   }
 }
 
+bool NavMesh::reflex_vertex(int x, int y) const {
+  return cell_free(x - 1, y - 1) + cell_free(x, y - 1) + cell_free(x - 1, y) + cell_free(x, y) == 3;
+}
+
 void NavMesh::rebuild_links() {
   // Compressed adjacency: the links of rectangle r are links_[link_begin_[r] .. link_begin_[r + 1]), in
-  // portal order, so that searches visit neighbours in a deterministic order.
+  // portal order, so that searches visit neighbours in a deterministic order. A portal's two links point at
+  // each other (`back`).
   const std::size_t n = active_.rects.size();
   link_begin_.assign(n + 1, 0);
   for (const Portal& p : active_.portals) {
@@ -218,13 +259,38 @@ void NavMesh::rebuild_links() {
     ++link_begin_[static_cast<std::size_t>(p.rect_b) + 1];
   }
   for (std::size_t i = 0; i < n; ++i) link_begin_[i + 1] += link_begin_[i];
-  links_.resize(static_cast<std::size_t>(link_begin_[n]));
+  links_.assign(static_cast<std::size_t>(link_begin_[n]), {});
   std::vector<int> fill(link_begin_.begin(), link_begin_.end() - 1);
   for (int k = 0; k < static_cast<int>(active_.portals.size()); ++k) {
     const Portal& p = active_.portals[static_cast<std::size_t>(k)];
-    links_[static_cast<std::size_t>(fill[static_cast<std::size_t>(p.rect_a)]++)] = {p.rect_b, k};
-    links_[static_cast<std::size_t>(fill[static_cast<std::size_t>(p.rect_b)]++)] = {p.rect_a, k};
+    const int a = fill[static_cast<std::size_t>(p.rect_a)]++;
+    const int b = fill[static_cast<std::size_t>(p.rect_b)]++;
+    links_[static_cast<std::size_t>(a)] = describe_link(p.rect_a, p.rect_b, k, b);
+    links_[static_cast<std::size_t>(b)] = describe_link(p.rect_b, p.rect_a, k, a);
   }
+}
+
+NavLink NavMesh::describe_link(int rect, int neighbour, int portal, int back) const {
+  // Where the portal lies on `rect`'s perimeter, and whether its ends are corners a path may turn round.
+  const Rect& box = active_.rects[static_cast<std::size_t>(rect)].mm;
+  const Portal& p = active_.portals[static_cast<std::size_t>(portal)];
+  NavLink l;
+  l.rect = neighbour;
+  l.portal = portal;
+  l.back = back;
+  l.side = p.from.x == p.to.x ? (p.from.x == box.max.x ? 1 : 3) : (p.from.y == box.min.y ? 0 : 2);
+  const double sf = perimeter_position(box, p.from, l.side);
+  const double st = perimeter_position(box, p.to, l.side);
+  const Vec2 v0 = sf <= st ? p.from : p.to;
+  const Vec2 v1 = sf <= st ? p.to : p.from;
+  l.s0 = std::min(sf, st);
+  l.s1 = std::max(sf, st);
+  const auto grid = [&](double mm) { return static_cast<int>(std::lround(mm / config_.cell_mm)); };
+  l.vertex0 = grid(v0.y) * (nx_ + 1) + grid(v0.x);
+  l.vertex1 = grid(v1.y) * (nx_ + 1) + grid(v1.x);
+  l.reflex0 = reflex_vertex(grid(v0.x), grid(v0.y));
+  l.reflex1 = reflex_vertex(grid(v1.x), grid(v1.y));
+  return l;
 }
 
 int NavMesh::add_dynamic_obstacle(Disc disc) {

@@ -72,10 +72,24 @@ inline bool operator==(const Portal& a, const Portal& b) {
   return a.rect_a == b.rect_a && a.rect_b == b.rect_b && a.from == b.from && a.to == b.to;
 }
 
-/// A rectangle's neighbour and the portal leading to it.
+/// Position of point `p` on side `side` of `box`, counter-clockwise along the boundary from `box.min`:
+/// side 0 (bottom, y = min.y) covers [0, w], 1 (right) [w, w + h], 2 (top) [w + h, 2w + h], 3 (left)
+/// [2w + h, 2w + 2h], for w × h the box's size. [Units: mm]
+double perimeter_position(const Rect& box, Vec2 p, int side);
+
+/// A rectangle's neighbour, the portal leading to it, and where that portal lies on this rectangle's
+/// boundary (what path queries need per step, computed once per mesh change).
 struct NavLink {
-  int rect = -1;
+  int rect = -1;          ///< the neighbour
   int portal = -1;
+  int back = -1;          ///< the same portal's link from the neighbour (index into the link array)
+  int side = 0;           ///< side of this rectangle the portal lies on (see perimeter_position)
+  double s0 = 0.0;        ///< the portal's ends as perimeter positions, s0 < s1 [Units: mm]
+  double s1 = 0.0;
+  int vertex0 = -1;       ///< grid vertex of the end at s0: y·(width_cells + 1) + x
+  int vertex1 = -1;
+  bool reflex0 = false;   ///< that end is a reflex corner of the free space (exactly one of its 4 cells blocked)
+  bool reflex1 = false;
 };
 
 /// The links of one rectangle, iterable with range-for.
@@ -104,7 +118,12 @@ class NavMesh {
   /// Current rectangles and portals (static ones, re-merged where dynamic obstacles cut them).
   const std::vector<NavRect>& rects() const { return active_.rects; }
   const std::vector<Portal>& portals() const { return active_.portals; }
+  /// The rectangle's neighbours and the portals to them. All links lie in one array, rectangle by rectangle:
+  /// `links(r)` holds entries link_offset(r) .. link_offset(r + 1) - 1 of it, `link(k)` is entry k.
+  /// Rectangle, portal and link indices hold until the next dynamic obstacle change (see revision()).
   LinkRange links(int rect) const;
+  int link_offset(int rect) const { return link_begin_[static_cast<std::size_t>(rect)]; }
+  const NavLink& link(int k) const { return links_[static_cast<std::size_t>(k)]; }
 
   /// Index of the rectangle holding cell (x, y), or -1 when the cell is blocked or off the raster.
   int rect_of_cell(int x, int y) const;
@@ -141,10 +160,13 @@ class NavMesh {
   CellBox cells_near(const Rect& box, double grow_mm) const;
   template <typename Blocked>
   void block_cells(const Rect& box, double grow_mm, Blocked&& blocked);
+  std::vector<CellBox> greedy_cover(const Layer& layer, const CellBox& region, bool columns) const;
   void merge_cells(Layer& layer, const CellBox& region) const;
   void add_portals(Layer& layer, int rect, bool lower_sides, int first_new) const;
   void rebuild_dynamic();
   void rebuild_links();
+  bool reflex_vertex(int x, int y) const;
+  NavLink describe_link(int rect, int neighbour, int portal, int back) const;
 
   NavMeshConfig config_;
   double inflation_mm_ = 0.0;

@@ -4,13 +4,15 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <cstdlib>
 
 namespace eurosim::nav {
 namespace {
 
 constexpr double kOnLineTol = 1e-9;  // in cells, as in NavMesh::locate
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Euclidean distance without std::hypot's overflow care (field coordinates are small). [Units: mm]
+double dist(Vec2 a, Vec2 b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)); }
 
 /// Positive when b lies to the left of the ray o→a (counter-clockwise), negative to the right.
 double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
@@ -52,28 +54,14 @@ bool inside(const Rect& box, Vec2 p) {
 
 constexpr double kParamTol = 1e-9;  // mm along a perimeter
 
-/// Positions along the boundary of a rectangle, counter-clockwise from its min corner: bottom side [0, w],
-/// right [w, w + h], top [w + h, 2w + h], left [2w + h, 2w + 2h].
+/// Positions along the boundary of a rectangle (see perimeter_position): points at positions, rays.
 class Perimeter {
  public:
   explicit Perimeter(const Rect& box) : b_(box), w_(box.max.x - box.min.x), h_(box.max.y - box.min.y) {}
 
   double length() const { return 2.0 * (w_ + h_); }
 
-  /// 0 bottom, 1 right, 2 top, 3 left: the side of this rectangle a portal of it lies on.
-  int side_of(const Portal& p) const {
-    if (p.from.x == p.to.x) return p.from.x == b_.max.x ? 1 : 3;
-    return p.from.y == b_.min.y ? 0 : 2;
-  }
-
-  double position(Vec2 q, int side) const {
-    switch (side) {
-      case 0: return q.x - b_.min.x;
-      case 1: return w_ + (q.y - b_.min.y);
-      case 2: return w_ + h_ + (b_.max.x - q.x);
-      default: return 2.0 * w_ + h_ + (b_.max.y - q.y);
-    }
-  }
+  double position(Vec2 q, int side) const { return perimeter_position(b_, q, side); }
 
   /// The point at position `s` (taken modulo the length) on `side`.
   Vec2 point(double s, int side) const {
@@ -85,6 +73,22 @@ class Perimeter {
       case 2: return {b_.max.x - (s - w_ - h_), b_.max.y};
       default: return {b_.min.x, b_.max.y - (s - 2.0 * w_ - h_)};
     }
+  }
+
+  /// True when the ray from boundary point p in direction d runs along a side, counter-clockwise (`ccw`) or
+  /// clockwise: the boundary it covers is then in plain sight of the ray's origin.
+  bool runs_along(Vec2 p, Vec2 d, bool ccw) const {
+    // Counter-clockwise runs +x along the bottom, +y up the right, −x along the top, −y down the left.
+    const double sense = ccw ? 1.0 : -1.0;
+    if (d.y == 0.0 && (p.y == b_.min.y || p.y == b_.max.y)) {
+      const double along = (p.y == b_.min.y ? sense : -sense) * d.x;
+      return along > 0.0 && (d.x > 0.0 ? p.x < b_.max.x : p.x > b_.min.x);
+    }
+    if (d.x == 0.0 && (p.x == b_.min.x || p.x == b_.max.x)) {
+      const double along = (p.x == b_.max.x ? sense : -sense) * d.y;
+      return along > 0.0 && (d.y > 0.0 ? p.y < b_.max.y : p.y > b_.min.y);
+    }
+    return false;
   }
 
   /// Position where the ray from boundary point p in direction d leaves the rectangle.
@@ -190,7 +194,7 @@ void PathQuery::find_path(Vec2 start, Vec2 goal, PathResult& out) {
   if (out.start_snapped) out.waypoints.push_back(start);
   out.waypoints.insert(out.waypoints.end(), pulled_.begin(), pulled_.end());
   if (out.waypoints.size() == 1) out.waypoints.push_back(out.waypoints.front());
-  for (std::size_t i = 1; i < out.waypoints.size(); ++i) out.length_mm += distance(out.waypoints[i - 1], out.waypoints[i]);
+  for (std::size_t i = 1; i < out.waypoints.size(); ++i) out.length_mm += dist(out.waypoints[i - 1], out.waypoints[i]);
   out.status = PathStatus::Found;
 }
 
@@ -211,9 +215,9 @@ int PathQuery::endpoint_rect(Vec2 p, Vec2& snapped, bool& was_snapped) const {
     for (int x = x0; x <= x1; ++x) {
       if (!mesh_.cell_free(x, y)) continue;
       const Vec2 q{std::clamp(p.x, x * c, (x + 1) * c), std::clamp(p.y, y * c, (y + 1) * c)};
-      const double dist = distance(p, q);
-      if (dist < best) {
-        best = dist;
+      const double d = dist(p, q);
+      if (d < best) {
+        best = d;
         snapped = q;
       }
     }
@@ -248,7 +252,7 @@ bool PathQuery::search(int start_rect, int goal_rect, Vec2 start, Vec2 goal, int
   };
   Node& first = visit(start_rect);
   first = {0.0, start, -1, -1, stamp_, false};
-  push(distance(start, goal), start_rect);
+  push(dist(start, goal), start_rect);
   const auto& portals = mesh_.portals();
   while (!open_.empty()) {
     std::pop_heap(open_.begin(), open_.end(), std::greater<>());
@@ -263,13 +267,13 @@ bool PathQuery::search(int start_rect, int goal_rect, Vec2 start, Vec2 goal, int
       Node& nv = visit(link.rect);
       if (nv.closed) continue;
       const Vec2 q = crossing_point(portals[static_cast<std::size_t>(link.portal)], nu.pos, goal);
-      const double g = nu.g + distance(nu.pos, q);
+      const double g = nu.g + dist(nu.pos, q);
       if (g >= nv.g) continue;
       nv.g = g;
       nv.pos = q;
       nv.parent = u;
       nv.portal = link.portal;
-      push(g + distance(q, goal), link.rect);
+      push(g + dist(q, goal), link.rect);
     }
   }
   return false;
@@ -343,45 +347,36 @@ void PathQuery::smooth(std::vector<Vec2>& path) {
 
 // ---- Exact method --------------------------------------------------------------------------------------------
 
-bool PathQuery::corner(Vec2 p) const {
-  // A grid vertex is a corner of the free space when one of the four cells around it is blocked.
-  const double c = mesh_.config().cell_mm;
-  const int x = static_cast<int>(std::lround(p.x / c));
-  const int y = static_cast<int>(std::lround(p.y / c));
-  return !mesh_.cell_free(x - 1, y - 1) || !mesh_.cell_free(x, y - 1) || !mesh_.cell_free(x - 1, y) ||
-         !mesh_.cell_free(x, y);
-}
-
-int PathQuery::vertex_index(Vec2 p) const {
-  const double c = mesh_.config().cell_mm;
-  const int x = static_cast<int>(std::lround(p.x / c));
-  const int y = static_cast<int>(std::lround(p.y / c));
-  return y * (mesh_.width_cells() + 1) + x;
-}
-
 void PathQuery::push_interval(const IntervalNode& n, Vec2 goal) {
   // Prune: rectangles that lead nowhere else (and hold no goal); roots reached before by a shorter path.
-  static const bool no_dead = std::getenv("NO_DEAD"); static const bool no_root = std::getenv("NO_ROOT");
-  if (!no_dead && mesh_.links(n.rect).last - mesh_.links(n.rect).first <= 1 &&
+  if (mesh_.links(n.rect).last - mesh_.links(n.rect).first <= 1 &&
       !inside(mesh_.rects()[static_cast<std::size_t>(n.rect)].mm, goal)) {
     return;
   }
-  if (!no_root && n.root_vertex >= 0) {
+  if (n.root_vertex >= 0) {
     const auto v = static_cast<std::size_t>(n.root_vertex);
     if (root_stamp_[v] == stamp_ && n.g > root_g_[v] + kParamTol) return;
     if (root_stamp_[v] != stamp_ || n.g < root_g_[v]) root_g_[v] = n.g;
     root_stamp_[v] = stamp_;
   }
-  const Vec2 q = crossing_point(n.a, n.b, n.root, goal);
   pool_.push_back(n);
-  open_.emplace_back(n.g + distance(n.root, q) + distance(q, goal), static_cast<int>(pool_.size()) - 1);
+  const int index = static_cast<int>(pool_.size()) - 1;
+  const Vec2 q = crossing_point(n.a, n.b, n.root, goal);
+  const double f = n.g + dist(n.root, q) + dist(q, goal);
+  // Into a rectangle with a single other exit (a sliver along a staircase, a corridor) at the f being
+  // expanded: it would come out of the open list next anyway, so expand it at once and skip the heap.
+  if (f <= current_f_ + kParamTol && mesh_.links(n.rect).last - mesh_.links(n.rect).first == 2 &&
+      !inside(mesh_.rects()[static_cast<std::size_t>(n.rect)].mm, goal)) {
+    immediate_.push_back(index);
+    return;
+  }
+  open_.emplace_back(f, index);
   std::push_heap(open_.begin(), open_.end(), std::greater<>());
 }
 
 void PathQuery::expand(int index, Vec2 goal) {
   const IntervalNode n = pool_[static_cast<std::size_t>(index)];  // a copy: pushing may move the pool
   const Rect& box = mesh_.rects()[static_cast<std::size_t>(n.rect)].mm;
-  const auto& portals = mesh_.portals();
   // 1. The goal in this rectangle: a final node, straight from the root or round the interval's nearer end.
   if (inside(box, goal)) {
     bool turns = false;
@@ -389,58 +384,57 @@ void PathQuery::expand(int index, Vec2 goal) {
     IntervalNode last = n;
     last.rect = -1;
     last.parent = index;
+    last.root_vertex = -1;  // the goal node is never pruned
     if (turns) {
       last.root = q;
-      last.g = n.g + distance(n.root, q);
+      last.g = n.g + dist(n.root, q);
     }
     pool_.push_back(last);
-    open_.emplace_back(last.g + distance(last.root, goal), static_cast<int>(pool_.size()) - 1);
+    open_.emplace_back(last.g + dist(last.root, goal), static_cast<int>(pool_.size()) - 1);
     std::push_heap(open_.begin(), open_.end(), std::greater<>());
   }
   // 2. Where the rays from the root through the interval's ends (a before b counter-clockwise) leave the
   //    rectangle. Positions are unwrapped to [sb, sa + length]: the boundary beyond the interval.
   const Perimeter per(box);
   const double len = per.length();
-  const Portal& entry = portals[static_cast<std::size_t>(n.portal)];
-  const int entry_side = per.side_of(entry);
+  const NavLink& entry = mesh_.link(n.link);
   Vec2 pa = n.a;
   Vec2 pb = n.b;
-  double sa = per.position(pa, entry_side);
-  double sb = per.position(pb, entry_side);
+  double sa = per.position(pa, entry.side);
+  double sb = per.position(pb, entry.side);
   if (sa > sb) {
     std::swap(sa, sb);
     std::swap(pa, pb);
   }
-  const double e0 = std::min(per.position(entry.from, entry_side), per.position(entry.to, entry_side));
-  const double e1 = std::max(per.position(entry.from, entry_side), per.position(entry.to, entry_side));
   const double top = sa + len;
   const auto unwrap = [&](double s) { return s < sb - kParamTol ? s + len : s; };
   const Vec2 r = n.root;
-  const double sb_exit = pb == r ? sb : std::clamp(unwrap(per.exit(pb, {pb.x - r.x, pb.y - r.y})), sb, top);
-  const double sa_exit = pa == r ? top : std::clamp(unwrap(per.exit(pa, {pa.x - r.x, pa.y - r.y})), sb_exit, top);
-  // Behind an end the root cannot see; the path may turn there if the end is a corner of the free space
-  // (and the end of the portal: inside a portal, other nodes see that region).
-  static const bool all_turn = std::getenv("ALL_TURN");
-  const bool turn_a = !(pa == r) && std::abs(sa - e0) < kParamTol && (all_turn || corner(pa));
-  const bool turn_b = !(pb == r) && std::abs(sb - e1) < kParamTol && (all_turn || corner(pb));
+  // A ray running along a side (counter-clockwise from b, clockwise from a) sees the boundary it grazes.
+  const Vec2 db{pb.x - r.x, pb.y - r.y};
+  const Vec2 da{pa.x - r.x, pa.y - r.y};
+  const double sb_exit = pb == r || per.runs_along(pb, db, true) ? sb : std::clamp(unwrap(per.exit(pb, db)), sb, top);
+  const double sa_exit = pa == r || per.runs_along(pa, da, false) ? top : std::clamp(unwrap(per.exit(pa, da)), sb_exit, top);
+  // Behind an end the root cannot see; the path may turn there if the end is a reflex corner (and the end
+  // of the portal: inside a portal, other nodes see that region).
+  const bool turn_a = !(pa == r) && std::abs(sa - entry.s0) < kParamTol && entry.reflex0;
+  const bool turn_b = !(pb == r) && std::abs(sb - entry.s1) < kParamTol && entry.reflex1;
+  const double ga = turn_a ? n.g + dist(r, pa) : 0.0;
+  const double gb = turn_b ? n.g + dist(r, pb) : 0.0;
   // 3. Successors on every other portal: the part seen from the root, the parts seen round either end.
-  for (const NavLink& link : mesh_.links(n.rect)) {
-    if (link.portal == n.portal) continue;
-    const Portal& p = portals[static_cast<std::size_t>(link.portal)];
-    const int side = per.side_of(p);
-    double s0 = std::min(per.position(p.from, side), per.position(p.to, side));
-    double s1 = std::max(per.position(p.from, side), per.position(p.to, side));
-    if (s0 < sb - kParamTol) {
-      s0 += len;
-      s1 += len;
-    }
+  const int last_link = mesh_.link_offset(n.rect + 1);
+  for (int k = mesh_.link_offset(n.rect); k < last_link; ++k) {
+    if (k == n.link) continue;
+    const NavLink& li = mesh_.link(k);
+    const double shift = li.s0 < sb - kParamTol ? len : 0.0;
+    const double s0 = li.s0 + shift;
+    const double s1 = li.s1 + shift;
     const auto emit = [&](Vec2 root, int root_vertex, double g, double lo, double hi) {
       if (hi - lo <= kParamTol) return;
-      push_interval({root, per.point(lo, side), per.point(hi, side), link.rect, link.portal, g, root_vertex, index}, goal);
+      push_interval({root, per.point(lo, li.side), per.point(hi, li.side), li.rect, li.back, g, root_vertex, index}, goal);
     };
     emit(r, n.root_vertex, n.g, std::max(s0, sb_exit), std::min(s1, sa_exit));
-    if (turn_b) emit(pb, vertex_index(pb), n.g + distance(r, pb), std::max(s0, sb), std::min(s1, sb_exit));
-    if (turn_a) emit(pa, vertex_index(pa), n.g + distance(r, pa), std::max(s0, sa_exit), std::min(s1, top));
+    if (turn_b) emit(pb, entry.vertex1, gb, std::max(s0, sb), std::min(s1, sb_exit));
+    if (turn_a) emit(pa, entry.vertex0, ga, std::max(s0, sa_exit), std::min(s1, top));
   }
 }
 
@@ -455,6 +449,8 @@ bool PathQuery::search_exact(Vec2 start, Vec2 goal, std::vector<Vec2>& out, int&
   root_stamp_.resize(root_g_.size(), 0);
   pool_.clear();
   open_.clear();
+  immediate_.clear();
+  current_f_ = -kInf;
   // 1. The rectangles holding the start (several when it lies on an edge): the goal may be in sight at once;
   //    otherwise every portal of theirs starts a node.
   const double c = mesh_.config().cell_mm;
@@ -475,23 +471,31 @@ bool PathQuery::search_exact(Vec2 start, Vec2 goal, std::vector<Vec2>& out, int&
       return true;
     }
   }
-  for (int k = 0; k < count; ++k) {
-    if (!inside(all_rects[static_cast<std::size_t>(rects[k])].mm, start)) continue;
-    for (const NavLink& link : mesh_.links(rects[k])) {
+  for (int i = 0; i < count; ++i) {
+    if (!inside(all_rects[static_cast<std::size_t>(rects[i])].mm, start)) continue;
+    for (const NavLink& link : mesh_.links(rects[i])) {
       const Portal& p = mesh_.portals()[static_cast<std::size_t>(link.portal)];
       const bool on_line = p.from.x == p.to.x ? start.x == p.from.x && start.y > p.from.y && start.y < p.to.y
                                               : start.y == p.from.y && start.x > p.from.x && start.x < p.to.x;
       if (on_line) continue;  // the start lies inside this portal: the rectangle beyond holds it too
-      push_interval({start, p.from, p.to, link.rect, link.portal, 0.0, -1, -1}, goal);
+      push_interval({start, p.from, p.to, link.rect, link.back, 0.0, -1, -1}, goal);
     }
   }
   // 2. Best first until the goal node comes out.
-  while (!open_.empty()) {
+  for (;;) {
+    while (!immediate_.empty()) {
+      const int k = immediate_.back();
+      immediate_.pop_back();
+      ++expanded;
+      expand(k, goal);
+    }
+    if (open_.empty()) break;
     std::pop_heap(open_.begin(), open_.end(), std::greater<>());
     const int k = open_.back().second;
+    current_f_ = open_.back().first;
     open_.pop_back();
     const IntervalNode& n = pool_[static_cast<std::size_t>(k)];
-    if (!std::getenv("NO_ROOT") && n.root_vertex >= 0 && n.g > root_g_[static_cast<std::size_t>(n.root_vertex)] + kParamTol) continue;
+    if (n.root_vertex >= 0 && n.g > root_g_[static_cast<std::size_t>(n.root_vertex)] + kParamTol) continue;
     ++expanded;
     if (n.rect < 0) {
       // 3. The path: the roots along the parent chain, then the goal.

@@ -23,10 +23,13 @@ const char* to_string(PathStatus s);
 
 enum class PathMethod : std::uint8_t {
   /// The shortest path inside the free cells (any angle), by A* over (root, interval) nodes on the
-  /// rectangles' portals (Polyanya, Cui et al. 2017): paths bend only at corners of the free space.
+  /// rectangles' portals (Polyanya, Cui et al. 2017): paths bend only at reflex corners of the free space.
+  /// Work grows with the corners in reach: on eurobot2015 p95 ≈ 4 µs bare, ≈ 60 µs with every table element
+  /// blocked (bench/NavBench.cpp).
   Exact,
   /// A* over rectangles, each entered at the portal point best on the way to the goal; then string pulling
-  /// through the corridor (funnel) and line-of-sight smoothing. Near-shortest, may pick the longer way round.
+  /// through the corridor (funnel) and line-of-sight smoothing. Near-shortest (within 5 % on ≥ 95 % of
+  /// queries; may go round an obstacle the longer way), and about 3–4 times cheaper than Exact.
   Corridor,
 };
 
@@ -71,15 +74,15 @@ class PathQuery {
     bool closed = false;
   };
 
-  /// Exact search node: the region seen from `root` through `interval` (on portal `portal`) into `rect`.
+  /// Exact search node: the region seen from `root` through the interval a–b into `rect`.
   struct IntervalNode {
     Vec2 root;
     Vec2 a;                ///< interval ends, on the portal's line
     Vec2 b;
     int rect = -1;         ///< rectangle entered; -1 marks the goal node
-    int portal = -1;
+    int link = -1;         ///< the entry portal, as an index into the mesh's link array on `rect`'s side
     double g = 0.0;        ///< path length from the start to `root`
-    int root_vertex = -1;  ///< grid vertex index of `root`, -1 for the start
+    int root_vertex = -1;  ///< grid vertex index of `root`, -1 for the start and the goal node
     int parent = -1;       ///< node whose expansion made this one
   };
 
@@ -93,8 +96,6 @@ class PathQuery {
   bool search_exact(Vec2 start, Vec2 goal, std::vector<Vec2>& out, int& expanded);
   void expand(int node, Vec2 goal);
   void push_interval(const IntervalNode& n, Vec2 goal);
-  bool corner(Vec2 p) const;
-  int vertex_index(Vec2 p) const;
 
   const NavMesh& mesh_;
   PathQueryConfig config_;
@@ -105,6 +106,8 @@ class PathQuery {
   std::vector<Vec2> pulled_;
   std::vector<Vec2> scratch_;
   std::vector<IntervalNode> pool_;            ///< exact search nodes of the current query
+  std::vector<int> immediate_;                ///< nodes to expand before the next pop (single-exit rectangles)
+  double current_f_ = 0.0;                    ///< f of the node last taken from the open list
   std::vector<double> root_g_;                ///< per grid vertex: best g of a root there (this search)
   std::vector<std::uint32_t> root_stamp_;
 };

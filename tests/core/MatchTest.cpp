@@ -127,7 +127,7 @@ TEST(Match, GoldenHashOfAReferenceMatch) {
   Match m(field(), c, make_navmesh_navigator);
   m.run();
   const std::string hash = record_hash(record_to_jsonl(m, {"eurobot2015", 7, "rival", "golden"}));
-  EXPECT_EQ(hash, "c64d4d4825f7e53d") << hash;  // pinned: any change of the engine, planner or NavMesh shows here
+  EXPECT_EQ(hash, "a7e1bad9331a02b1") << hash;  // pinned: any change of the engine, planner or NavMesh shows here
 }
 
 TEST(Match, ThePlannersTimeEstimatesAgreeWithExecutionWithinOnePercent) {

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <iostream>
@@ -380,11 +379,11 @@ std::string clearance_problem(const NavInput& in, const std::vector<Vec2>& path,
   return "";
 }
 
-/// A point in a free raster cell that is also free for the reference.
-Vec2 random_free_point(Rng& rng, const NavInput& in, const Raster& raster, const VisibilityGraph& ref) {
+/// A point in a free raster cell that is also free for the reference, when one is given.
+Vec2 random_free_point(Rng& rng, const NavInput& in, const Raster& raster, const VisibilityGraph* ref) {
   for (;;) {
     const Vec2 p{in.field.width_mm * rng.uniform(), in.field.height_mm * rng.uniform()};
-    if (raster.component_of(p) >= 0 && ref.free_point(p)) return p;
+    if (raster.component_of(p) >= 0 && (!ref || ref->free_point(p))) return p;
   }
 }
 
@@ -421,8 +420,8 @@ void check_queries(const NavInput& in, int n, std::uint64_t seed, Tally& exact, 
   PathQuery corridor_query(mesh, method(PathMethod::Corridor));
   Rng rng(seed);
   for (int i = 0; i < n; ++i) {
-    const Vec2 s = random_free_point(rng, in, raster, ref);
-    const Vec2 g = random_free_point(rng, in, raster, ref);
+    const Vec2 s = random_free_point(rng, in, raster, &ref);
+    const Vec2 g = random_free_point(rng, in, raster, &ref);
     const std::optional<double> best = ref.shortest(s, g);
     for (PathQuery* query : {&exact_query, &corridor_query}) {
     Tally& tally = query == &exact_query ? exact : corridor;
@@ -443,11 +442,6 @@ void check_queries(const NavInput& in, int n, std::uint64_t seed, Tally& exact, 
     if (best) {
       const double ratio = r.length_mm / std::max(*best, 1e-9);
       if (ratio <= 1.05) ++tally.within_5_percent;
-      else if (std::getenv("NAV_DEBUG")) {
-        std::cout << "BAD seed " << seed << " i " << i << " " << at(s) << " -> " << at(g) << " mesh " << r.length_mm << " ref " << *best << " ratio " << ratio << " wp";
-        for (Vec2 w : r.waypoints) std::cout << " " << at(w);
-        std::cout << "\n";
-      }
       tally.worst_ratio = std::max(tally.worst_ratio, ratio);
     }
     }
@@ -622,6 +616,37 @@ TEST(NavMeshQuery, SnappingMovesABlockedStartOntoTheMesh) {
   EXPECT_EQ(snapping.find_path(goal, {1500.0, 1900.0}).status, PathStatus::GoalBlocked);  // 100 mm: too far
 }
 
+TEST(NavMeshQuery, ReplanningFromACornerWaypointContinuesThePath) {
+  // A robot that stops on a waypoint (a corner of the free space, on grid lines) and replans from there.
+  const NavInput in = eurobot_input(true);
+  const NavMesh mesh(in, test_config());
+  const Raster raster = rasterise(in);
+  Rng rng(21);
+  int corners = 0;
+  for (PathMethod m : {PathMethod::Exact, PathMethod::Corridor}) {
+    PathQuery query(mesh, method(m));
+    for (int i = 0; i < 200; ++i) {
+      const Vec2 s = random_free_point(rng, in, raster, nullptr);
+      Vec2 g = random_free_point(rng, in, raster, nullptr);
+      while (raster.component_of(g) != raster.component_of(s)) g = random_free_point(rng, in, raster, nullptr);
+      const PathResult first = query.find_path(s, g);
+      ASSERT_EQ(first.status, PathStatus::Found);
+      double done = 0.0;
+      for (std::size_t k = 1; k + 1 < first.waypoints.size(); ++k) {
+        done += distance(first.waypoints[k - 1], first.waypoints[k]);
+        const PathResult rest = query.find_path(first.waypoints[k], g);
+        ASSERT_EQ(rest.status, PathStatus::Found) << "from waypoint " << at(first.waypoints[k]);
+        EXPECT_EQ(clearance_problem(in, rest.waypoints), "");
+        if (m == PathMethod::Exact) {
+          EXPECT_NEAR(rest.length_mm, first.length_mm - done, 1e-6);  // the rest of a shortest path
+        }
+        ++corners;
+      }
+    }
+  }
+  EXPECT_GT(corners, 100);
+}
+
 TEST(NavMeshQuery, SegmentFreeIsSoundOnCellSamples) {
   // Whenever segment_free says yes, every sampled point lies in a free cell's closed square.
   const NavMesh mesh(eurobot_input(true), test_config());
@@ -645,11 +670,13 @@ TEST(NavMeshQuery, SegmentFreeIsSoundOnCellSamples) {
   EXPECT_TRUE(segment_free(mesh, r.mm.min, {r.mm.max.x, r.mm.min.y}));
 }
 
-TEST(NavMeshDynamic, OpponentBlocksTheWayAndRemovalRestoresThePath) {
+class NavMeshDynamic : public testing::TestWithParam<PathMethod> {};
+
+TEST_P(NavMeshDynamic, OpponentBlocksTheWayAndRemovalRestoresThePath) {
   const NavInput in = eurobot_input(false);
   NavMesh mesh(in, test_config());
   const NavMesh pristine(in, test_config());
-  PathQuery query(mesh);
+  PathQuery query(mesh, method(GetParam()));
   // Across the middle of the field: the opponent on the straight line forces a detour around it.
   const Vec2 s{300.0, 1000.0};
   const Vec2 g{2200.0, 1000.0};
@@ -681,7 +708,12 @@ TEST(NavMeshDynamic, OpponentBlocksTheWayAndRemovalRestoresThePath) {
   EXPECT_EQ(query.find_path(g, pocket).status, PathStatus::Found);
 }
 
-TEST(NavMeshDynamic, MeshDependsOnlyOnTheSetOfObstacles) {
+INSTANTIATE_TEST_SUITE_P(NavMesh, NavMeshDynamic, testing::Values(PathMethod::Exact, PathMethod::Corridor),
+                         [](const testing::TestParamInfo<PathMethod>& p) {
+                           return std::string(p.param == PathMethod::Exact ? "Exact" : "Corridor");
+                         });
+
+TEST(NavMeshDynamicSet, MeshDependsOnlyOnTheSetOfObstacles) {
   const NavInput in = eurobot_input(true);
   NavMesh a(in, test_config());
   NavMesh b(in, test_config());
