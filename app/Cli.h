@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "learn/PolicyFile.h"
 #include "world/Map.h"
 
 namespace eurosim::app {
@@ -40,6 +41,10 @@ std::optional<Map> load_map_reporting(const std::string& path);
 
 /// As load_map_reporting, and also rejects field maps (`command` names who needs a grid map).
 std::optional<Map> load_grid_map_reporting(const std::string& path, const std::string& command);
+
+/// Loads a policy file, or prints every problem as `FILE: WHERE: WHAT` and returns false; an empty path
+/// leaves `out` empty and succeeds.
+bool load_policy_reporting(const std::string& path, std::optional<learn::Policy>& out);
 
 /// Path of the default map (maps/eurobot2015.json of the source tree, or $EUROSIM_MAP when set).
 std::string default_map_path();

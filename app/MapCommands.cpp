@@ -59,6 +59,18 @@ std::optional<Map> load_map_reporting(const std::string& path) {
   return std::move(r.map);
 }
 
+bool load_policy_reporting(const std::string& path, std::optional<learn::Policy>& out) {
+  out.reset();
+  if (path.empty()) return true;
+  learn::PolicyLoadResult r = learn::load_policy_file(path);
+  if (!r.ok()) {
+    for (const std::string& line : r.problems.format(path)) std::cerr << line << "\n";
+    return false;
+  }
+  out = std::move(r.policy);
+  return true;
+}
+
 std::optional<Map> load_grid_map_reporting(const std::string& path, const std::string& command) {
   std::optional<Map> map = load_map_reporting(path);
   if (map && map->kind != MapKind::Grid) {

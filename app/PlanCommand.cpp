@@ -100,14 +100,7 @@ int run_plan(const PlanArgs& a) {
   std::optional<Map> map = load_map_reporting(a.map);
   if (!map) return kExitBadInput;
   std::optional<learn::Policy> policy;
-  if (!a.policy.empty()) {
-    learn::PolicyLoadResult pr = learn::load_policy_file(a.policy);
-    if (!pr.ok()) {
-      for (const std::string& line : pr.problems.format(a.policy)) std::cerr << line << "\n";
-      return kExitBadInput;
-    }
-    policy = std::move(pr.policy);
-  }
+  if (!load_policy_reporting(a.policy, policy)) return kExitBadInput;
   const std::string heuristic = a.heuristic.empty() ? (policy ? "policy" : "admissible") : a.heuristic;
   if ((heuristic == "policy" || a.explain) && !policy) {
     std::cerr << "eurosim plan: " << (a.explain ? "--explain" : "--heuristic policy") << " needs --policy\n";

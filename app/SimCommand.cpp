@@ -63,14 +63,7 @@ int run_sim(const SimArgs& a) {
     return kExitBadInput;
   }
   std::optional<learn::Policy> policy;
-  if (!a.policy.empty()) {
-    learn::PolicyLoadResult pr = learn::load_policy_file(a.policy);
-    if (!pr.ok()) {
-      for (const std::string& line : pr.problems.format(a.policy)) std::cerr << line << "\n";
-      return kExitBadInput;
-    }
-    policy = std::move(pr.policy);
-  }
+  if (!load_policy_reporting(a.policy, policy)) return kExitBadInput;
   match::MatchConfig config;
   config.opponent = *match::parse_opponent_kind(a.opponent);
   config.emergency_stop = !a.no_emergency_stop;

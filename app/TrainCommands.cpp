@@ -189,11 +189,8 @@ struct EvalArgs {
 };
 
 int eval(const EvalArgs& a) {
-  learn::PolicyLoadResult pr = learn::load_policy_file(a.policy);
-  if (!pr.ok()) {
-    for (const std::string& line : pr.problems.format(a.policy)) std::cerr << line << "\n";
-    return kExitBadInput;
-  }
+  std::optional<learn::Policy> loaded;
+  if (!load_policy_reporting(a.policy, loaded)) return kExitBadInput;
   std::vector<learn::TrainMap> maps;
   if (!load_grid_maps(a.maps, maps)) return kExitBadInput;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
@@ -203,8 +200,8 @@ int eval(const EvalArgs& a) {
               << "crash" << std::setw(12) << "optimum Pf" << std::setw(9) << "ratio" << "\n";
   }
   for (const learn::TrainMap& m : maps) {
-    const grid::GridEnv env(m.grid, pr.policy->rewards);
-    const grid::GridState s = learn::play_greedy(pr.policy->q, env, pr.policy->features);
+    const grid::GridEnv env(m.grid, loaded->rewards);
+    const grid::GridState s = learn::play_greedy(loaded->q, env, loaded->features);
     const grid::Solution best = grid::solve_best(env, grid::Objective::Performance);
     const double pf = performance(s.outcome);
     const double ratio = best.score != 0 ? pf / best.score : 0.0;

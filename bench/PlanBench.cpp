@@ -82,9 +82,9 @@ std::size_t bfs_plan(const goap::Domain& d, const goap::WorldState& start, const
   return 0;
 }
 
-template <typename F>
-void latency(benchmark::State& state, F&& plan_one) {
-  Fixture& f = large();
+/// Plans once from each of the fixture's states and reports the latency percentiles.
+template <typename Fx, typename F>
+void measure(benchmark::State& state, Fx& f, F&& plan_one) {
   std::vector<double> us;
   for (auto _ : state) {
     us.clear();
@@ -97,6 +97,11 @@ void latency(benchmark::State& state, F&& plan_one) {
   std::sort(us.begin(), us.end());
   state.counters["p50_us"] = us[us.size() / 2];
   state.counters["p99_us"] = us[us.size() * 99 / 100];
+}
+
+template <typename F>
+void latency(benchmark::State& state, F&& plan_one) {
+  measure(state, large(), plan_one);
 }
 
 void BM_ReplanPolicyWholeEpisode_large_1(benchmark::State& state) {
@@ -180,19 +185,7 @@ FieldFixture& eurobot() {
 
 template <typename F>
 void field_latency(benchmark::State& state, F&& plan_one) {
-  FieldFixture& f = eurobot();
-  std::vector<double> us;
-  for (auto _ : state) {
-    us.clear();
-    for (const goap::WorldState& s : f.states) {
-      const auto t0 = std::chrono::steady_clock::now();
-      plan_one(f, s);
-      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-    }
-  }
-  std::sort(us.begin(), us.end());
-  state.counters["p50_us"] = us[us.size() / 2];
-  state.counters["p99_us"] = us[us.size() * 99 / 100];
+  measure(state, eurobot(), plan_one);
 }
 
 void BM_ReplanPolicyWholeMatch_eurobot2015(benchmark::State& state) {
