@@ -38,6 +38,33 @@ double profile_position(double t, double d, double v, double a) {
   return d - 0.5 * a * left * left;
 }
 
+namespace {
+
+/// Steps 1–2 of every move, for each waypoint: rotate on the spot towards it, then drive straight to it.
+/// Calls `emit` with each segment in order and returns the final pose.
+template <typename Emit>
+Pose walk_segments(const MotionParams& p, const Pose& start, const std::vector<Vec2>& waypoints, Emit&& emit) {
+  Pose at = start;
+  for (const Vec2& w : waypoints) {
+    const double d = distance(at.position_mm, w);
+    if (d < kMinStepMm) continue;
+    const double heading = std::atan2(w.y - at.position_mm.y, w.x - at.position_mm.x);
+    const double turn = angle_between(at.theta_rad, heading);
+    if (std::abs(turn) > 1e-12) {
+      const Pose turned{at.position_mm, at.theta_rad + turn};
+      emit(MotionSegment{MotionSegment::Kind::Rotate, at, turned,
+                         profile_time(std::abs(turn), p.max_turn_rad_s, p.max_turn_accel_rad_s2)});
+      at = turned;
+    }
+    const Pose arrived{w, at.theta_rad};
+    emit(MotionSegment{MotionSegment::Kind::Drive, at, arrived, profile_time(d, p.max_speed_mm_s, p.max_accel_mm_s2)});
+    at = arrived;
+  }
+  return at;
+}
+
+}  // namespace
+
 double angle_between(double from_rad, double to_rad) {
   double a = std::fmod(to_rad - from_rad, 2.0 * kPi);
   if (a <= -kPi) a += 2.0 * kPi;
@@ -46,24 +73,7 @@ double angle_between(double from_rad, double to_rad) {
 }
 
 MotionPlan::MotionPlan(const MotionParams& p, const Pose& start, const std::vector<Vec2>& waypoints) : p_(p), end_(start) {
-  Pose at = start;
-  for (const Vec2& w : waypoints) {
-    const double d = distance(at.position_mm, w);
-    if (d < kMinStepMm) continue;
-    // Step 1. Rotate on the spot towards the waypoint.
-    const double heading = std::atan2(w.y - at.position_mm.y, w.x - at.position_mm.x);
-    const double turn = angle_between(at.theta_rad, heading);
-    if (std::abs(turn) > 1e-12) {
-      const Pose turned{at.position_mm, at.theta_rad + turn};
-      segments_.push_back({MotionSegment::Kind::Rotate, at, turned,
-                           profile_time(std::abs(turn), p.max_turn_rad_s, p.max_turn_accel_rad_s2)});
-      at = turned;
-    }
-    // Step 2. Drive straight to it.
-    const Pose arrived{w, at.theta_rad};
-    segments_.push_back({MotionSegment::Kind::Drive, at, arrived, profile_time(d, p.max_speed_mm_s, p.max_accel_mm_s2)});
-    at = arrived;
-  }
+  const Pose at = walk_segments(p, start, waypoints, [this](const MotionSegment& seg) { segments_.push_back(seg); });
   end_ = at;
   double t = 0.0;
   for (const MotionSegment& s : segments_) {
@@ -101,18 +111,9 @@ int MotionPlan::driving_at(double t) const {
 }
 
 double travel_time(const MotionParams& p, const Pose& start, const std::vector<Vec2>& waypoints) {
-  // The same sum as MotionPlan's segments, without building them (the planner calls this in its inner loop).
+  // The same segments as MotionPlan, summed without storing them (the planner calls this in its inner loop).
   double t = 0.0;
-  Pose at = start;
-  for (const Vec2& w : waypoints) {
-    const double d = distance(at.position_mm, w);
-    if (d < kMinStepMm) continue;
-    const double heading = std::atan2(w.y - at.position_mm.y, w.x - at.position_mm.x);
-    const double turn = angle_between(at.theta_rad, heading);
-    if (std::abs(turn) > 1e-12) t += profile_time(std::abs(turn), p.max_turn_rad_s, p.max_turn_accel_rad_s2);
-    t += profile_time(d, p.max_speed_mm_s, p.max_accel_mm_s2);
-    at = {w, at.theta_rad + turn};
-  }
+  walk_segments(p, start, waypoints, [&t](const MotionSegment& seg) { t += seg.duration_s; });
   return t;
 }
 
