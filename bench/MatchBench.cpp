@@ -41,6 +41,7 @@ class NoPaths final : public match::Navigator {
   match::NavPath path(Vec2, Vec2) override { return {}; }
   Vec2 nearest_free(Vec2 p) override { return p; }
   void set_opponent(std::optional<Disc>) override {}
+  std::vector<Disc> sync_elements(const BoardState&) override { return {}; }
 };
 
 void BM_BaselineTicksOnly(benchmark::State& state) {

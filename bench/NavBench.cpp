@@ -195,4 +195,34 @@ void BM_NavMeshMoveOpponent(benchmark::State& state) {
 }
 BENCHMARK(BM_NavMeshMoveOpponent)->ArgName("elements")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+/// Elements leaving the table: every removable element taken off a copy of the built mesh, one by one (the
+/// cells it alone blocked re-tested and merged), beside rebuilding the mesh from scratch after each removal.
+void BM_NavMeshRemoveElements(benchmark::State& state) {
+  const NavMesh built(input(true));
+  const auto n = static_cast<int>(built.removable_count());
+  for (auto _ : state) {
+    NavMesh mesh = built;
+    for (int i = 0; i < n; ++i) mesh.remove_obstacle(i);
+    benchmark::DoNotOptimize(mesh.rects().size());
+  }
+  state.counters["removals"] = n;
+  state.counters["us_per_removal"] = benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
+                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_NavMeshRemoveElements)->Unit(benchmark::kMicrosecond);
+
+void BM_BaselineRebuildPerRemoval(benchmark::State& state) {
+  const NavInput full = input(true);
+  for (auto _ : state) {
+    NavInput rest = full;
+    while (!rest.removable.empty()) {
+      rest.removable.pop_back();
+      NavMesh mesh(rest);
+      benchmark::DoNotOptimize(mesh.rects().size());
+    }
+  }
+  state.counters["removals"] = static_cast<double>(full.removable.size());
+}
+BENCHMARK(BM_BaselineRebuildPerRemoval)->Unit(benchmark::kMicrosecond);
+
 }  // namespace

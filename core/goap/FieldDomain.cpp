@@ -54,11 +54,50 @@ FieldDomain::FieldDomain(const Map& map, const RobotSpec& robot, FieldPlanningCo
   const auto approach = [&](Vec2 p) { return travel_ ? travel_->approach(p) : p; };
   for (const Zone* z : building_) depot_points_.push_back(approach(zone_point(*z, map.field, robot_.radius_mm)));
   for (const Zone* z : cinemas_) depot_points_.push_back(approach(zone_point(*z, map.field, robot_.radius_mm)));
-  for (ElementId id : stands_) stand_points_.push_back(approach(map.element(id).position_mm));
-  for (ElementId id : cups_) cup_points_.push_back(approach(map.element(id).position_mm));
-  for (std::size_t k = 0; k < clappers_.size(); ++k) {
-    clapper_points_.push_back(approach(raw_point({ActionKind::FlipClapper, static_cast<int>(k)})));
+  for (ElementId id : stands_) {
+    const Vec2 c = map.element(id).position_mm;
+    stand_points_.push_back(approach(c));
+    stand_finish_.push_back(grasp_point(stand_points_.back(), c));
   }
+  for (ElementId id : cups_) {
+    const Vec2 c = map.element(id).position_mm;
+    cup_points_.push_back(approach(c));
+    cup_finish_.push_back(grasp_point(cup_points_.back(), c));
+  }
+  // Clapperboards: the sweep runs past the board towards the nearer side border, the arm reaching back.
+  for (std::size_t k = 0; k < clappers_.size(); ++k) {
+    const Vec2 mid = raw_point({ActionKind::FlipClapper, static_cast<int>(k)});
+    const double outward = mid.x < map.field.width_mm / 2.0 ? -1.0 : 1.0;
+    const double half = config_.clapper_sweep_mm / 2.0;
+    clapper_points_.push_back(approach({mid.x - outward * half, mid.y}));
+    clapper_finish_.push_back(approach({mid.x + outward * half, mid.y}));
+  }
+}
+
+bool FieldDomain::footprint_clear(Vec2 p) const {
+  const double r = robot_.radius_mm;
+  if (p.x < r || p.y < r || p.x > map_.field.width_mm - r || p.y > map_.field.height_mm - r) return false;
+  for (const Obstacle& o : map_.obstacles) {
+    if (overlaps_disc(o.shape, p, r)) return false;
+  }
+  for (const Element& e : map_.elements) {
+    if (e.type == ElementType::PopcornMachine && overlaps_disc(footprint(e), p, r)) return false;
+  }
+  return true;
+}
+
+Vec2 FieldDomain::grasp_point(Vec2 approach, Vec2 element) const {
+  // Drive straight at the element until its centre is at the robot's front edge; stop short where the
+  // footprint would touch the border or a fixed obstacle (the grippers reach the rest).
+  const double d = distance(approach, element);
+  const double reach = robot_.radius_mm;
+  if (d <= reach) return approach;
+  const Vec2 dir{(element.x - approach.x) / d, (element.y - approach.y) / d};
+  for (double go = d - reach; go > 0.5; go -= std::max(1.0, go / 8.0)) {
+    const Vec2 p{approach.x + dir.x * go, approach.y + dir.y * go};
+    if (footprint_clear(p)) return p;
+  }
+  return approach;
 }
 
 void FieldDomain::sync(WorldState& s, const BoardState& board) const {
@@ -95,6 +134,34 @@ Vec2 FieldDomain::target_point(PlanAction a) const {
   return {};
 }
 
+Vec2 FieldDomain::finish_point(PlanAction a) const {
+  const auto t = static_cast<std::size_t>(a.target);
+  switch (a.kind) {
+    case ActionKind::PickBox: return stand_finish_.at(t);
+    case ActionKind::PickPopcorn: return cup_finish_.at(t);
+    case ActionKind::DeliverGoods: return depot_points_.at(t);
+    case ActionKind::FlipClapper: return clapper_finish_.at(t);
+  }
+  return {};
+}
+
+double FieldDomain::final_drive_s(PlanAction a, double heading_rad) const {
+  return straight_time(target_point(a), heading_rad, finish_point(a));  // one straight drive, no path
+}
+
+double FieldDomain::straight_time(Vec2 from, double heading_rad, Vec2 to) const {
+  const double d = distance(from, to);
+  if (d < 1e-9) return 0.0;
+  const double turn = std::abs(wrap_angle(std::atan2(to.y - from.y, to.x - from.x) - heading_rad));
+  return profile_time(turn, robot_.max_turn_rad_s, robot_.max_turn_accel_rad_s2) +
+         profile_time(d, robot_.max_speed_mm_s, robot_.max_accel_mm_s2);
+}
+
+double FieldDomain::arrival_heading(const WorldState& s, Vec2 to) const {
+  if (travel_ != nullptr) return travel_->arrival_heading(s.robot, s.heading_rad, to);
+  return distance(s.robot, to) > 1e-9 ? std::atan2(to.y - s.robot.y, to.x - s.robot.x) : s.heading_rad;
+}
+
 Vec2 FieldDomain::raw_point(PlanAction a) const {
   const auto t = static_cast<std::size_t>(a.target);
   switch (a.kind) {
@@ -111,11 +178,7 @@ Vec2 FieldDomain::raw_point(PlanAction a) const {
 
 double FieldDomain::travel_time(Vec2 from, double heading_rad, Vec2 to) const {
   if (travel_ != nullptr) return travel_->travel_time(from, heading_rad, to);
-  const double d = distance(from, to);
-  if (d < 1e-9) return 0.0;
-  const double turn = std::abs(wrap_angle(std::atan2(to.y - from.y, to.x - from.x) - heading_rad));
-  return profile_time(turn, robot_.max_turn_rad_s, robot_.max_turn_accel_rad_s2) +
-         profile_time(d, robot_.max_speed_mm_s, robot_.max_accel_mm_s2);
+  return straight_time(from, heading_rad, to);
 }
 
 double FieldDomain::duration(const WorldState& s, PlanAction a) const {
@@ -123,7 +186,8 @@ double FieldDomain::duration(const WorldState& s, PlanAction a) const {
   if (a.kind == ActionKind::PickBox) handling = config_.pick_stand_s;
   if (a.kind == ActionKind::PickPopcorn) handling = config_.pick_cup_s;
   if (a.kind == ActionKind::FlipClapper) handling = config_.flip_clapper_s;
-  return travel_time(s.robot, s.heading_rad, target_point(a)) + handling;
+  const Vec2 to = target_point(a);
+  return travel_time(s.robot, s.heading_rad, to) + final_drive_s(a, arrival_heading(s, to)) + handling;
 }
 
 double FieldDomain::points(const WorldState& s, PlanAction a) const {
@@ -174,12 +238,9 @@ ActionOutcome FieldDomain::apply(WorldState& s, PlanAction a) const {
   o.reward = points(s, a);
   o.cost = -o.reward;
   const Vec2 to = target_point(a);
-  if (travel_ != nullptr) {
-    s.heading_rad = travel_->arrival_heading(s.robot, s.heading_rad, to);
-  } else if (distance(s.robot, to) > 1e-9) {
-    s.heading_rad = std::atan2(to.y - s.robot.y, to.x - s.robot.x);
-  }
-  s.robot = to;
+  const Vec2 end = finish_point(a);
+  s.heading_rad = distance(to, end) > 1e-9 ? std::atan2(end.y - to.y, end.x - to.x) : arrival_heading(s, to);
+  s.robot = end;
   s.time += o.duration;
   const auto t = static_cast<std::size_t>(a.target);
   switch (a.kind) {

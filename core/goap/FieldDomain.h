@@ -4,6 +4,11 @@
 /// its clapperboards), with durations from the robot's travel (rotate, then drive, trapezoidal profiles)
 /// and handling times, and Eurobot 2015 points as rewards. Actions that would not finish before the end of
 /// the match do not apply.
+///
+/// Every action has two points: the approach point, where the path from anywhere ends (free of every
+/// obstacle, the target included), and the finish point, reached from there by one straight final drive:
+/// into the target until its centre sits at the robot's front edge (picks), or along the front border with
+/// the side arm out (clapperboards). Deliveries have no final drive.
 #include <string>
 #include <vector>
 
@@ -22,6 +27,7 @@ struct FieldPlanningConfig {
   double flip_clapper_s = 1.5;      ///< side arm out, sweep along the clapperboard, arm in [Units: s]
   int stand_capacity = 4;           ///< stands the grippers hold as one stack [Limit: >= 1]
   double clapper_offset_mm = 200.0; ///< how far from the front border the robot drives to flip [Units: mm]
+  double clapper_sweep_mm = 200.0;  ///< length of the drive past a clapperboard with the arm out [Units: mm]
 };
 
 /// Where the robot really goes and how long it takes: the match engine implements this on its NavMesh and
@@ -65,8 +71,12 @@ class FieldDomain final : public Domain {
   /// trapezoidal velocity profiles). [Units: s]
   double travel_time(Vec2 from, double heading_rad, Vec2 to) const;
 
-  /// Where the robot goes to perform `a`.
+  /// Where the robot's path ends before it performs `a` (the approach point).
   Vec2 target_point(PlanAction a) const;
+  /// Where the robot's final straight drive for `a` ends (target_point for deliveries).
+  Vec2 finish_point(PlanAction a) const;
+  /// Time of the final drive of `a` when the robot arrives at target_point(a) with `heading_rad`. [Units: s]
+  double final_drive_s(PlanAction a, double heading_rad) const;
   /// Eurobot points the action scores when done in `s`.
   double points(const WorldState& s, PlanAction a) const;
 
@@ -80,6 +90,10 @@ class FieldDomain final : public Domain {
 
  private:
   Vec2 raw_point(PlanAction a) const;
+  Vec2 grasp_point(Vec2 approach, Vec2 element) const;
+  double straight_time(Vec2 from, double heading_rad, Vec2 to) const;
+  bool footprint_clear(Vec2 p) const;
+  double arrival_heading(const WorldState& s, Vec2 to) const;
 
   const Map& map_;
   RobotSpec robot_;
@@ -93,6 +107,7 @@ class FieldDomain final : public Domain {
   const TravelModel* travel_ = nullptr;
   // Approach points per object, computed once (static obstacles do not move).
   std::vector<Vec2> stand_points_, cup_points_, clapper_points_;
+  std::vector<Vec2> stand_finish_, cup_finish_, clapper_finish_;
 };
 
 }  // namespace eurosim::goap

@@ -134,7 +134,9 @@ class Match::Robot final : public goap::TravelModel {
     s.state = state_;
     s.moving = phase_ == Phase::Travel && t - phase_start_ < motion_plan_.duration_s();
     s.gripper_closed = !carried_.empty();
-    s.arm_out = phase_ == Phase::Handling && current_action().kind == goap::ActionKind::FlipClapper;
+    const bool final_drive = phase_ == Phase::Travel && t - phase_start_ + kEpsS >= final_start_s_;
+    s.final_drive = final_drive;
+    s.arm_out = (phase_ == Phase::Handling || final_drive) && current_action().kind == goap::ActionKind::FlipClapper;
     if (state_ == ControllerState::PerformPlan && step_ < plan_.steps.size()) s.target = plan_.steps[step_].target;
     if (phase_ == Phase::Travel) s.path = remaining_path_;
     return s;
@@ -157,12 +159,38 @@ class Match::Robot final : public goap::TravelModel {
     ws_.heading_rad = pose_.theta_rad;
   }
 
+  void forget_legs_through(const std::vector<Disc>& freed) {
+    if (freed.empty()) return;
+    const auto near = [&](const CachedLeg& leg) {
+      Vec2 a = leg.from;
+      for (const Vec2& b : leg.waypoints) {
+        for (const Disc& d : freed) {
+          if (segment_point_distance(a, b, d.center) < d.radius) return true;
+        }
+        a = b;
+      }
+      return false;
+    };
+    for (auto it = path_cache_.begin(); it != path_cache_.end();) {
+      it = near(it->second) ? path_cache_.erase(it) : std::next(it);
+    }
+  }
+
+  static double segment_point_distance(Vec2 a, Vec2 b, Vec2 p) {
+    const Vec2 ab{b.x - a.x, b.y - a.y};
+    const double len2 = ab.x * ab.x + ab.y * ab.y;
+    const double u = len2 > 0.0 ? std::clamp(((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / len2, 0.0, 1.0) : 0.0;
+    return distance(p, {a.x + u * ab.x, a.y + u * ab.y});
+  }
+
   void set_avoidance(std::optional<Disc> opponent) {
     nav_->set_opponent(opponent);
     path_cache_.clear();
   }
 
   void calculate_plan(double t, const Disc& other) {
+    // Elements that left the table since the last plan are no longer in the way.
+    forget_legs_through(nav_->sync_elements(m_.board_));
     if (avoid_) set_avoidance(Disc{other.center, other.radius + m_.config_.opponent_margin_mm});
     refresh_world(t);
     plan_ = make_plan();
@@ -230,14 +258,19 @@ class Match::Robot final : public goap::TravelModel {
       return;
     }
     const Vec2 goal = domain_->target_point(a);
-    const NavPath path = nav_->path(pose_.position_mm, goal);
-    if (!path.found) {
+    const CachedLeg& path = cached_leg(pose_.position_mm, goal);
+    if (!path.reachable) {
       m_.events_.push_back({t, spec_.name, "no_path", plan_.steps[step_].target});
       transition(t, ControllerState::CalculatePlan, "no path");
       return;
     }
-    motion_plan_ = motion::MotionPlan(motion_, pose_, path.waypoints);
+    // The path ends at the approach point; the final straight drive (into the target, or along the border
+    // with the arm out) follows without stopping the plan.
     remaining_path_ = path.waypoints;
+    final_start_s_ = motion::travel_time(motion_, pose_, remaining_path_);
+    const Vec2 finish = domain_->finish_point(a);
+    if (distance(goal, finish) > 1e-9) remaining_path_.push_back(finish);
+    motion_plan_ = motion::MotionPlan(motion_, pose_, remaining_path_);
     phase_ = Phase::Travel;
     phase_start_ = t;
     action_start_ = t;
@@ -335,6 +368,8 @@ class Match::Robot final : public goap::TravelModel {
   }
 
   struct CachedLeg {
+    Vec2 from;
+    std::vector<Vec2> waypoints;  ///< the path after `from`, as execution drives it
     bool reachable = false;
     bool moves = false;
     double first_heading = 0.0;  ///< direction of the first drive
@@ -342,8 +377,10 @@ class Match::Robot final : public goap::TravelModel {
     double rest_s = 0.0;         ///< the leg's time after the first rotation
   };
 
-  /// Legs between the points the planner asks about (approach points, the robot's position) are cached
-  /// until the mesh changes; keys are the coordinates rounded to 0.1 mm.
+  /// Legs between the points the planner asks about (approach points, the robot's position) are cached,
+  /// keys rounded to 0.1 mm, and execution drives the cached path, so that estimate and execution agree.
+  /// The opponent added or removed clears the cache; an element leaving the table drops only the legs whose
+  /// path came near it (the others are still collision-free; they may miss a shortcut it opened).
   const CachedLeg& cached_leg(Vec2 from, Vec2 to) const {
     const auto q = [](double v) { return static_cast<std::uint64_t>(std::llround(v * 10.0)) & 0xFFFFu; };
     const std::uint64_t key = q(from.x) << 48 | q(from.y) << 32 | q(to.x) << 16 | q(to.y);
@@ -351,6 +388,8 @@ class Match::Robot final : public goap::TravelModel {
     if (it != path_cache_.end()) return it->second;
     CachedLeg leg;
     const NavPath p = nav_->path(from, to);
+    leg.from = from;
+    leg.waypoints = p.waypoints;
     leg.reachable = p.found || distance(from, to) < 1e-6;
     if (p.found) {
       for (const Vec2& w : p.waypoints) {
@@ -380,6 +419,7 @@ class Match::Robot final : public goap::TravelModel {
   std::size_t step_ = 0;
   Phase phase_ = Phase::None;
   double phase_start_ = 0.0;
+  double final_start_s_ = 0.0;  ///< when the final drive of the current action begins, from phase_start_
   motion::MotionPlan motion_plan_;
   std::vector<Vec2> remaining_path_;
   Pose pose_;
@@ -395,6 +435,7 @@ class Match::Robot final : public goap::TravelModel {
 Match::Match(const Map& map, MatchConfig config, const NavigatorFactory& navigators)
     : map_(map), config_(std::move(config)), board_(initial_board(map)), rng_(config_.seed) {
   const RobotSpec& our_spec = map.robots.at(0);
+  record_.reserve(static_cast<std::size_t>(config_.duration_s / config_.tick_s) + 2);
   ours_ = std::make_unique<Robot>(*this, our_spec, navigators(map, our_spec.radius_mm, our_spec.team));
   const OpponentSpec opp = map.opponent.value_or(OpponentSpec{});
   opp_pose_ = opp.start;
@@ -439,6 +480,7 @@ void Match::update_opponent() {
   } else {
     goal = opp_nav_->nearest_free({rng_.uniform() * map_.field.width_mm, rng_.uniform() * map_.field.height_mm});
   }
+  opp_nav_->sync_elements(board_);
   const NavPath p = opp_nav_->path(opp_pose_.position_mm, goal);
   motion::MotionParams mp;
   mp.max_speed_mm_s = opp.speed_mm_s;

@@ -76,6 +76,7 @@ struct RobotSnapshot {
   bool moving = false;
   bool gripper_closed = false;
   bool arm_out = false;
+  bool final_drive = false;            ///< on the last straight drive of an action (into the target, or a sweep)
 };
 
 struct TickRecord {

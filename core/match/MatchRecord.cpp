@@ -36,7 +36,8 @@ std::string record_to_jsonl(const Match& m, const RecordHeader& h) {
     out += line(r.t, "pose", pose_payload(r.ours));
     out += line(r.t, "pose", pose_payload(r.opponent));
     out += line(r.t, "controller", J{{"robot", r.ours.name}, {"state", to_string(r.ours.state)}, {"target", r.ours.target},
-                                     {"gripper_closed", r.ours.gripper_closed}, {"arm_out", r.ours.arm_out}});
+                                     {"gripper_closed", r.ours.gripper_closed}, {"arm_out", r.ours.arm_out},
+                                     {"final_drive", r.ours.final_drive}});
     out += line(r.t, "sensors", J{{"robot", r.ours.name}, {"front_mm", r.sensors[0]}, {"rear_left_mm", r.sensors[1]},
                                   {"rear_right_mm", r.sensors[2]}});
     out += line(r.t, "match", J{{"time_s", r.t}, {"score", r.score_ours}, {"opponent_score", r.score_opponent}});

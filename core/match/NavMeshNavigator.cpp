@@ -1,6 +1,7 @@
 #include "match/NavMeshNavigator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "nav/NavMesh.h"
@@ -14,8 +15,13 @@ constexpr double kSnapRadiusMm = 250.0;  // a start or goal inside the margin mo
 class NavMeshNavigator final : public Navigator {
  public:
   NavMeshNavigator(const Map& map, double radius_mm, Team team)
-      : mesh_(nav::nav_input_from_map(map, team, {}), make_config(radius_mm)), query_(mesh_, query_config()) {}
-  explicit NavMeshNavigator(const nav::NavMesh& built) : mesh_(built), query_(mesh_, query_config()) {}
+      : NavMeshNavigator(map, build(map, radius_mm, team)) {}
+  NavMeshNavigator(const Map& map, const nav::NavMesh& built)
+      : map_(map), elements_(obstacle_elements(map)), mesh_(built), query_(mesh_, query_config()) {}
+
+  static nav::NavMesh build(const Map& map, double radius_mm, Team team) {
+    return nav::NavMesh(nav::nav_input_from_map(map, team, obstacle_elements(map)), make_config(radius_mm));
+  }
 
   static nav::PathQueryConfig query_config() {
     nav::PathQueryConfig c;
@@ -58,6 +64,25 @@ class NavMeshNavigator final : public Navigator {
     return best;
   }
 
+  std::vector<Disc> sync_elements(const BoardState& board) override {
+    std::vector<Disc> freed;
+    for (std::size_t i = 0; i < elements_.size(); ++i) {
+      const int which = static_cast<int>(i);
+      if (mesh_.obstacle_removed(which)) continue;
+      const std::uint32_t e = elements_[i].index;
+      const ElementState& now = board.elements.at(e);
+      const bool in_place = now.on_table() && now.stack < 0 && !now.placed && now.position_mm == map_.elements[e].position_mm;
+      if (in_place || !mesh_.remove_obstacle(which)) continue;
+      // A disc round the footprint's bounds, grown by the inflation and a cell diagonal (cells are blocked
+      // by their centres).
+      const Rect b = bounds(footprint(map_.elements[e]));
+      const double half = std::max(b.max.x - b.min.x, b.max.y - b.min.y) * std::sqrt(0.5);
+      const Vec2 c{(b.min.x + b.max.x) / 2.0, (b.min.y + b.max.y) / 2.0};
+      freed.push_back({c, half + mesh_.inflation_mm() + mesh_.config().cell_mm * std::sqrt(2.0)});
+    }
+    return freed;
+  }
+
   void set_opponent(std::optional<Disc> opponent) override {
     if (opponent_id_ >= 0 && opponent) {
       mesh_.move_dynamic_obstacle(opponent_id_, *opponent);
@@ -70,6 +95,8 @@ class NavMeshNavigator final : public Navigator {
   }
 
  private:
+  const Map& map_;
+  std::vector<ElementId> elements_;  // the mesh's removable obstacles, in order
   nav::NavMesh mesh_;
   nav::PathQuery query_;
   nav::PathResult result_;
@@ -77,6 +104,16 @@ class NavMeshNavigator final : public Navigator {
 };
 
 }  // namespace
+
+std::vector<ElementId> obstacle_elements(const Map& map) {
+  std::vector<ElementId> ids;
+  for (std::uint32_t i = 0; i < map.elements.size(); ++i) {
+    const Element& e = map.elements[i];
+    const bool kind = e.type == ElementType::Stand || e.type == ElementType::Cup || e.type == ElementType::Bulb;
+    if (kind && e.held_by.empty()) ids.push_back({i});
+  }
+  return ids;
+}
 
 std::unique_ptr<Navigator> make_navmesh_navigator(const Map& map, double radius_mm, Team team) {
   return std::make_unique<NavMeshNavigator>(map, radius_mm, team);
@@ -99,11 +136,10 @@ NavMeshNavigatorFactory& NavMeshNavigatorFactory::operator=(NavMeshNavigatorFact
 
 std::unique_ptr<Navigator> NavMeshNavigatorFactory::operator()(const Map& map, double radius_mm, Team team) {
   for (const Cache::Entry& e : cache_->entries) {
-    if (e.map == &map && e.radius_mm == radius_mm && e.team == team) return std::make_unique<NavMeshNavigator>(e.mesh);
+    if (e.map == &map && e.radius_mm == radius_mm && e.team == team) return std::make_unique<NavMeshNavigator>(map, e.mesh);
   }
-  cache_->entries.push_back(
-      {&map, radius_mm, team, nav::NavMesh(nav::nav_input_from_map(map, team, {}), NavMeshNavigator::make_config(radius_mm))});
-  return std::make_unique<NavMeshNavigator>(cache_->entries.back().mesh);
+  cache_->entries.push_back({&map, radius_mm, team, NavMeshNavigator::build(map, radius_mm, team)});
+  return std::make_unique<NavMeshNavigator>(map, cache_->entries.back().mesh);
 }
 
 }  // namespace eurosim::match

@@ -1,12 +1,17 @@
 #pragma once
 /// The match engine's Navigator on the NavMesh (core/nav): built once per robot radius and team, queried
-/// with a reusable PathQuery, the opponent added and removed as a dynamic obstacle.
+/// with a reusable PathQuery. The stands, cups and bulbs lying on the table at the start are removable
+/// obstacles, taken off the mesh when they leave their place; the opponent is a dynamic obstacle.
 #include <memory>
 
 #include "match/Navigator.h"
 #include "world/Map.h"
 
 namespace eurosim::match {
+
+/// The game elements a robot drives around: stands, cups and bulbs on the table at the start (clapperboards
+/// stand on the border, carpets start on the robots, popcorn machines are fixed obstacles anyway).
+std::vector<ElementId> obstacle_elements(const Map& map);
 
 /// Builds a navigator for a robot of `radius_mm` playing for `team` on `map` (matches the Match factory).
 std::unique_ptr<Navigator> make_navmesh_navigator(const Map& map, double radius_mm, Team team);

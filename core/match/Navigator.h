@@ -1,10 +1,12 @@
 #pragma once
 /// What the match engine needs from path planning: a collision-free path for our robot's footprint between
-/// two points, the nearest point the robot's centre may occupy, and the opponent as a dynamic obstacle.
-/// Implemented on the NavMesh (NavMeshNavigator.h); tests may supply their own.
+/// two points, the nearest point the robot's centre may occupy, the game elements still lying on the table
+/// as obstacles, and the opponent as a dynamic obstacle. Implemented on the NavMesh (NavMeshNavigator.h);
+/// tests may supply their own.
 #include <optional>
 #include <vector>
 
+#include "world/BoardState.h"
 #include "world/Geometry.h"
 
 namespace eurosim::match {
@@ -24,6 +26,11 @@ class Navigator {
   virtual Vec2 nearest_free(Vec2 p) = 0;
   /// Adds (or with nullopt removes) the opponent as a disc to avoid; the margin is the navigator's.
   virtual void set_opponent(std::optional<Disc> opponent) = 0;
+  /// Stops avoiding the game elements that have left their place on the table (picked, stacked, placed);
+  /// they never come back as obstacles. Returns, as discs, where space was freed: each such element's
+  /// footprint grown by the clearance paths keep: a path that stays outside all of them never touched the
+  /// space those elements blocked (it may still miss a shortcut through it).
+  virtual std::vector<Disc> sync_elements(const BoardState& board) = 0;
 };
 
 }  // namespace eurosim::match

@@ -39,7 +39,7 @@ NavInput nav_input_from_map(const Map& map, Team team, const std::vector<Element
   }
   for (ElementId id : blocked_elements) {
     const Element& e = map.element(id);
-    if (e.type != ElementType::PopcornMachine && e.held_by.empty()) in.obstacles.push_back(footprint(e));
+    if (e.type != ElementType::PopcornMachine && e.held_by.empty()) in.removable.push_back(footprint(e));
   }
   for (const Zone& z : map.zones) {
     if (z.forbidden_to == team) in.forbidden.insert(in.forbidden.end(), z.shapes.begin(), z.shapes.end());
@@ -57,7 +57,8 @@ std::vector<ElementId> table_elements_except(const Map& map, ElementId except) {
 }
 
 NavMesh::NavMesh(const NavInput& input, const NavMeshConfig& config)
-    : config_(config), inflation_mm_(config.robot_radius_mm + config.margin_mm) {
+    : config_(config), input_(input), removed_(input.removable.size(), 0),
+      inflation_mm_(config.robot_radius_mm + config.margin_mm) {
   assert(config.cell_mm > 0.0 && config.robot_radius_mm > 0.0 && config.margin_mm >= 0.0);
   const double cell = config.cell_mm;
   // Step 1. Rasterise the field at cell_mm; every cell starts free, waiting to be merged.
@@ -74,8 +75,8 @@ NavMesh::NavMesh(const NavInput& input, const NavMeshConfig& config)
   block_cells(field, 0.0, [&](Vec2 c) {
     return c.x < r || c.y < r || c.x > field.max.x - r || c.y > field.max.y - r;
   });
-  for (const Shape& s : input.obstacles) {
-    block_cells(bounds(s), r, [&](Vec2 c) { return signed_distance(s, c) < r; });
+  for (const std::vector<Shape>* list : {&input.obstacles, &input.removable}) {
+    for (const Shape& s : *list) block_cells(bounds(s), r, [&](Vec2 c) { return signed_distance(s, c) < r; });
   }
   const double half_diagonal = cell * std::sqrt(0.5) + kZoneTolMm;
   for (const Shape& s : input.forbidden) {
@@ -285,12 +286,72 @@ NavLink NavMesh::describe_link(int rect, int neighbour, int portal, int back) co
   const Vec2 v1 = sf <= st ? p.to : p.from;
   l.s0 = std::min(sf, st);
   l.s1 = std::max(sf, st);
-  const auto grid = [&](double mm) { return static_cast<int>(std::lround(mm / config_.cell_mm)); };
+  // Portal ends lie on grid lines (non-negative): adding one half and truncating rounds them, several times
+  // faster than std::lround.
+  const auto grid = [&](double mm) { return static_cast<int>(mm / config_.cell_mm + 0.5); };
   l.vertex0 = grid(v0.y) * (nx_ + 1) + grid(v0.x);
   l.vertex1 = grid(v1.y) * (nx_ + 1) + grid(v1.x);
   l.reflex0 = reflex_vertex(grid(v0.x), grid(v0.y));
   l.reflex1 = reflex_vertex(grid(v1.x), grid(v1.y));
   return l;
+}
+
+bool NavMesh::blocked_by_input(Vec2 c, const std::vector<const Shape*>& solid, const std::vector<const Shape*>& forbidden) const {
+  // The same tests as build step 2, for one cell centre, against the shapes that remain near it.
+  const double r = inflation_mm_;
+  if (c.x < r || c.y < r || c.x > input_.field.width_mm - r || c.y > input_.field.height_mm - r) return true;
+  for (const Shape* s : solid) {
+    if (signed_distance(*s, c) < r) return true;
+  }
+  const double half_diagonal = config_.cell_mm * std::sqrt(0.5) + kZoneTolMm;
+  for (const Shape* s : forbidden) {
+    if (signed_distance(*s, c) < half_diagonal) return true;
+  }
+  return false;
+}
+
+bool NavMesh::obstacle_removed(int which) const {
+  return which >= 0 && static_cast<std::size_t>(which) < removed_.size() && removed_[static_cast<std::size_t>(which)];
+}
+
+bool NavMesh::remove_obstacle(int which) {
+  if (which < 0 || static_cast<std::size_t>(which) >= removed_.size() || removed_[static_cast<std::size_t>(which)]) return false;
+  removed_[static_cast<std::size_t>(which)] = 1;
+  // 1. Only cells near the removed shape can change: re-test the blocked ones against what remains.
+  const Rect gone = bounds(input_.removable[static_cast<std::size_t>(which)]);
+  const CellBox region = cells_near(gone, inflation_mm_);
+  const double c = config_.cell_mm;
+  const Rect area{{region.x0 * c, region.y0 * c}, {region.x1 * c, region.y1 * c}};  // the cells' centres lie inside
+  const auto near = [&](const Shape& s, double grow) {
+    const Rect b = bounds(s);
+    return b.min.x - grow <= area.max.x && b.max.x + grow >= area.min.x && b.min.y - grow <= area.max.y &&
+           b.max.y + grow >= area.min.y;
+  };
+  std::vector<const Shape*> solid;
+  std::vector<const Shape*> forbidden;
+  for (const Shape& s : input_.obstacles) {
+    if (near(s, inflation_mm_)) solid.push_back(&s);
+  }
+  for (std::size_t i = 0; i < input_.removable.size(); ++i) {
+    if (!removed_[i] && near(input_.removable[i], inflation_mm_)) solid.push_back(&input_.removable[i]);
+  }
+  for (const Shape& s : input_.forbidden) {
+    if (near(s, c)) forbidden.push_back(&s);
+  }
+  for (int y = region.y0; y < region.y1; ++y) {
+    for (int x = region.x0; x < region.x1; ++x) {
+      std::int32_t& o = static_.owner[index(x, y)];
+      if (o == kBlocked && !blocked_by_input(centre(x, y), solid, forbidden)) o = kPending;
+    }
+  }
+  // 2. Merge the freed cells into new rectangles (the old ones keep their cells) and connect them: their
+  //    upper sides to any neighbour, their lower sides to old ones (new pairs meet on an upper side).
+  const int first_new = static_cast<int>(static_.rects.size());
+  merge_cells(static_, region);
+  for (int i = first_new; i < static_cast<int>(static_.rects.size()); ++i) add_portals(static_, i, true, first_new);
+  // 3. Dynamic obstacles on top, links, revision.
+  rebuild_dynamic();
+  return true;
 }
 
 int NavMesh::add_dynamic_obstacle(Disc disc) {

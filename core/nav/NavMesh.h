@@ -31,11 +31,15 @@ struct NavInput {
   FieldSpec field;               ///< the border is an obstacle too
   std::vector<Shape> obstacles;  ///< the footprint must stay clear: stairs, popcorn machines, blocked elements
   std::vector<Shape> forbidden;  ///< the centre must stay out: the shapes of zones forbidden to our team
+  /// Obstacles like `obstacles` that may be taken away later with NavMesh::remove_obstacle (game elements on
+  /// the table: a robot picks them up). Indices into this list identify them.
+  std::vector<Shape> removable;
 };
 
 /// The input for `team` on `map`: the map's obstacles, every popcorn machine, the shapes of zones forbidden to
-/// the team, and the footprints of `blocked_elements` at their map positions (the game elements that are not
-/// the current target). Elements that moved during a match: push their footprints onto `obstacles` instead.
+/// the team, and the footprints of `blocked_elements` at their map positions as `removable` obstacles, in the
+/// order given (the game elements that are not the current target). Elements that moved during a match: push
+/// their footprints onto `obstacles` instead.
 NavInput nav_input_from_map(const Map& map, Team team, const std::vector<ElementId>& blocked_elements);
 
 /// The elements lying on the table at the map's start (not held, not popcorn machines, which are always
@@ -141,6 +145,14 @@ class NavMesh {
   /// Removes it; the mesh is then exactly as if it had never been added. False when `id` is unknown.
   bool remove_dynamic_obstacle(int id);
   std::size_t dynamic_obstacle_count() const { return dynamic_.size(); }
+
+  /// Takes removable obstacle `which` (NavInput::removable) off the static mesh for good: the cells it alone
+  /// blocked become free and are merged into new rectangles joined to their neighbours, without rebuilding
+  /// the rest. The free cells are then exactly those of a mesh built without it (rectangles may differ).
+  /// False when `which` is out of range or already removed. Counts as a mesh change (revision()).
+  bool remove_obstacle(int which);
+  bool obstacle_removed(int which) const;
+  std::size_t removable_count() const { return input_.removable.size(); }
   /// Increases whenever the mesh changes (a dynamic obstacle added, moved or removed): a cheap replan trigger.
   std::uint64_t revision() const { return revision_; }
 
@@ -166,9 +178,12 @@ class NavMesh {
   void rebuild_dynamic();
   void rebuild_links();
   bool reflex_vertex(int x, int y) const;
+  bool blocked_by_input(Vec2 c, const std::vector<const Shape*>& solid, const std::vector<const Shape*>& forbidden) const;
   NavLink describe_link(int rect, int neighbour, int portal, int back) const;
 
   NavMeshConfig config_;
+  NavInput input_;              ///< kept to re-test cells when a removable obstacle goes
+  std::vector<char> removed_;   ///< per removable obstacle
   double inflation_mm_ = 0.0;
   int nx_ = 0;
   int ny_ = 0;

@@ -203,23 +203,18 @@ int PathQuery::endpoint_rect(Vec2 p, Vec2& snapped, bool& was_snapped) const {
   was_snapped = false;
   const int r = mesh_.locate(p);
   if (r >= 0 || config_.snap_radius_mm <= 0.0) return r;
-  // The nearest point of any free cell within the snap radius (first in row-major order on ties).
-  const double c = mesh_.config().cell_mm;
+  // The nearest point of any free cell within the snap radius: the nearest point of the nearest rectangle
+  // (a rectangle's closed area is the union of its cells' closed squares; the first rectangle wins ties).
   const double reach = config_.snap_radius_mm;
-  const int x0 = static_cast<int>(std::floor((p.x - reach) / c));
-  const int x1 = static_cast<int>(std::floor((p.x + reach) / c));
-  const int y0 = static_cast<int>(std::floor((p.y - reach) / c));
-  const int y1 = static_cast<int>(std::floor((p.y + reach) / c));
   double best = kInf;
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      if (!mesh_.cell_free(x, y)) continue;
-      const Vec2 q{std::clamp(p.x, x * c, (x + 1) * c), std::clamp(p.y, y * c, (y + 1) * c)};
-      const double d = dist(p, q);
-      if (d < best) {
-        best = d;
-        snapped = q;
-      }
+  for (const NavRect& rect : mesh_.rects()) {
+    const Rect& b = rect.mm;
+    if (b.min.x > p.x + reach || b.max.x < p.x - reach || b.min.y > p.y + reach || b.max.y < p.y - reach) continue;
+    const Vec2 q{std::clamp(p.x, b.min.x, b.max.x), std::clamp(p.y, b.min.y, b.max.y)};
+    const double d = dist(p, q);
+    if (d < best) {
+      best = d;
+      snapped = q;
     }
   }
   if (best > reach) return -1;

@@ -55,7 +55,12 @@ bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 }  // namespace
 
-double distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double distance(Vec2 a, Vec2 b) {
+  // Field coordinates are small: no need for std::hypot's care about overflow, which costs several times more.
+  const double dx = a.x - b.x;
+  const double dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
 
 bool contains(const Shape& shape, Vec2 p) { return signed_distance(shape, p) <= 1e-9; }
 

@@ -41,28 +41,71 @@ bool inside_forbidden(const Map& m, Team team, Vec2 p) {
   return false;
 }
 
+/// Fixed things our footprint must never touch: the map's obstacles, the popcorn machines and the border.
+bool touches_fixed_obstacle(const Map& m, Vec2 p, double radius, std::string& what) {
+  const double r = radius - 1.0;  // 1 mm of slack for the raster
+  if (p.x < r || p.y < r || p.x > m.field.width_mm - r || p.y > m.field.height_mm - r) {
+    what = "the border";
+    return true;
+  }
+  for (const Obstacle& o : m.obstacles) {
+    if (overlaps_disc(o.shape, p, r)) {
+      what = o.name;
+      return true;
+    }
+  }
+  for (const Element& e : m.elements) {
+    if (e.type == ElementType::PopcornMachine && overlaps_disc(footprint(e), p, r)) {
+      what = e.name;
+      return true;
+    }
+  }
+  return false;
+}
+
 void check_invariants(const Map& map, OpponentKind kind, int runs) {
   NavMeshNavigatorFactory navigators;
   MatchConfig c;
   c.opponent = kind;
   int collisions = 0;
+  std::vector<ElementId> avoided;  // stands, cups and bulbs lying on the table at the start
+  for (std::uint32_t i = 0; i < map.elements.size(); ++i) {
+    const Element& e = map.elements[i];
+    const bool pickable = e.type == ElementType::Stand || e.type == ElementType::Cup || e.type == ElementType::Bulb;
+    if (pickable && e.held_by.empty()) avoided.push_back({i});
+  }
+  ASSERT_EQ(avoided.size(), 25u);
   for (int seed = 1; seed <= runs; ++seed) {
     c.seed = static_cast<std::uint64_t>(seed);
     Match m(map, c, std::ref(navigators));
-    m.run();
-    ASSERT_TRUE(m.finished());
+    // Game elements in their place on the table that our robot touches (checked tick by tick: the board
+    // changes as robots pick).
+    std::vector<char> touching(avoided.size(), 0);
+    std::string what;
+    while (!m.finished()) {
+      m.step();
+      const TickRecord& r = m.record().back();
+      const Vec2 p = r.ours.pose.position_mm;
+      ASSERT_FALSE(inside_forbidden(map, r.ours.team, p)) << "seed " << seed << " t " << r.t;
+      ASSERT_FALSE(touches_fixed_obstacle(map, p, r.ours.radius_mm, what)) << "seed " << seed << " t " << r.t << " " << what;
+      ASSERT_GE(r.score_ours, 0);
+      ASSERT_GE(r.score_opponent, 0);
+      // Paths go round the elements: a new contact begins only on the final drive into a target.
+      for (std::size_t i = 0; i < avoided.size(); ++i) {
+        const Element& e = map.element(avoided[i]);
+        const ElementState& now = m.board().elements[avoided[i].index];
+        const bool in_place = now.on_table() && now.stack < 0 && !now.placed && now.position_mm == e.position_mm;
+        const bool touch = in_place && overlaps_disc(footprint(e), p, r.ours.radius_mm - 1.0);
+        if (touch && !touching[i] && r.ours.moving) {
+          ASSERT_TRUE(r.ours.final_drive) << "seed " << seed << " t " << r.t << ": drove into " << e.name
+                                          << " on the way to " << r.ours.target;
+        }
+        touching[i] = touch;
+      }
+    }
     const auto& rec = m.record();
     ASSERT_FALSE(rec.empty());
     EXPECT_DOUBLE_EQ(rec.back().t, 90.0);
-    for (const TickRecord& r : rec) {
-      const Vec2 p = r.ours.pose.position_mm;
-      ASSERT_FALSE(inside_forbidden(map, r.ours.team, p)) << "seed " << seed << " t " << r.t;
-      for (const Obstacle& o : map.obstacles) {
-        ASSERT_FALSE(overlaps_disc(o.shape, p, r.ours.radius_mm - 1.0)) << "seed " << seed << " t " << r.t << " " << o.name;
-      }
-      ASSERT_GE(r.score_ours, 0);
-      ASSERT_GE(r.score_opponent, 0);
-    }
     // Nothing moves after 90 s: the last record is the end state with every robot done.
     EXPECT_EQ(rec.back().ours.state, ControllerState::Done);
     EXPECT_FALSE(rec.back().ours.moving);
@@ -102,6 +145,73 @@ TEST(Match, TheControllerGoesThroughItsStatesAndScores) {
   EXPECT_GT(m.score(Team::Yellow).total, 5);  // more than the non-forfeit bonus
 }
 
+TEST(Match, ClapperboardsAreFlippedByDrivingAlongTheBorderWithTheArmOut) {
+  // Without stands and cups left to take, the planner turns to the clapperboards.
+  static const Map only_clappers = [] {
+    Map m = field();
+    std::vector<Element> kept;
+    for (const Element& e : m.elements) {
+      if (e.type != ElementType::Stand && e.type != ElementType::Cup) kept.push_back(e);
+    }
+    m.elements = kept;
+    return m;
+  }();
+  Match m(only_clappers, MatchConfig{}, make_navmesh_navigator);
+  const double sweep_y = only_clappers.field.height_mm - goap::FieldPlanningConfig{}.clapper_offset_mm;
+  int sweep_ticks = 0;
+  double swept_mm = 0.0;
+  Vec2 last{};
+  bool was_sweeping = false;
+  while (!m.finished()) {
+    m.step();
+    const RobotSnapshot& r = m.record().back().ours;
+    const bool sweeping = r.arm_out && r.moving;
+    if (sweeping) {
+      ++sweep_ticks;
+      EXPECT_NEAR(r.pose.position_mm.y, sweep_y, 1.0) << "t " << m.time();  // along the border
+      const double step = was_sweeping ? distance(last, r.pose.position_mm) : 0.0;
+      if (step > 0.1) {
+        EXPECT_NEAR(std::abs(std::cos(r.pose.theta_rad)), 1.0, 1e-6);  // driving along it (it turns first)
+      }
+      swept_mm += step;
+    }
+    EXPECT_TRUE(!r.arm_out || r.target.rfind("clapperboard", 0) == 0) << r.target;
+    last = r.pose.position_mm;
+    was_sweeping = sweeping;
+  }
+  int flips = 0;
+  for (const MatchEvent& e : m.events()) flips += e.kind == "flip";
+  EXPECT_EQ(flips, 3);
+  EXPECT_GT(sweep_ticks, 3);
+  EXPECT_GT(swept_mm, 250.0);  // three sweeps of up to 200 mm, partly between ticks
+  EXPECT_EQ(m.score(Team::Yellow).clapperboards, 15);
+}
+
+TEST(Match, NavigatorAvoidsElementsOnTheTableUntilTheyLeave) {
+  const Map& map = field();
+  const std::unique_ptr<Navigator> nav = make_navmesh_navigator(map, 150.0, Team::Yellow);
+  // stand.yellow.6 lies on the straight line between these two points.
+  const Vec2 a{1300.0, 1150.0};
+  const Vec2 b{1280.0, 1650.0};
+  ASSERT_EQ(nav->nearest_free(a), a);
+  ASSERT_EQ(nav->nearest_free(b), b);
+  BoardState board = initial_board(map);
+  EXPECT_TRUE(nav->sync_elements(board).empty());  // nothing moved yet
+  const NavPath around = nav->path(a, b);
+  ASSERT_TRUE(around.found);
+  EXPECT_GT(around.length_mm, distance(a, b) + 5.0);
+  const ElementId stand = map.find_element("stand.yellow.6");
+  board.elements[stand.index].held_by = "main";
+  const std::vector<Disc> freed = nav->sync_elements(board);
+  ASSERT_EQ(freed.size(), 1u);
+  EXPECT_EQ(freed[0].center, map.element(stand).position_mm);
+  EXPECT_GE(freed[0].radius, 30.0 + 170.0);  // the stand's radius and the inflation at least
+  const NavPath straight = nav->path(a, b);
+  ASSERT_TRUE(straight.found);
+  EXPECT_NEAR(straight.length_mm, distance(a, b), 0.5);  // the corridor method: straight up to portal rounding
+  EXPECT_TRUE(nav->sync_elements(board).empty());  // removed once
+}
+
 TEST(Match, TwoMatchesWithTheSameSeedSideBySideAreIdentical) {
   MatchConfig c;
   c.opponent = OpponentKind::RandomWalk;
@@ -127,7 +237,7 @@ TEST(Match, GoldenHashOfAReferenceMatch) {
   Match m(field(), c, make_navmesh_navigator);
   m.run();
   const std::string hash = record_hash(record_to_jsonl(m, {"eurobot2015", 7, "rival", "golden"}));
-  EXPECT_EQ(hash, "a7e1bad9331a02b1") << hash;  // pinned: any change of the engine, planner or NavMesh shows here
+  EXPECT_EQ(hash, "eeaa51a1de6acd43") << hash;  // pinned: any change of the engine, planner or NavMesh shows here
 }
 
 TEST(Match, ThePlannersTimeEstimatesAgreeWithExecutionWithinOnePercent) {

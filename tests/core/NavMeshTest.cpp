@@ -44,6 +44,13 @@ std::string at(Vec2 p) {
   return s.str();
 }
 
+/// Everything the footprint must keep clear of: the fixed obstacles and the removable ones still there.
+std::vector<Shape> solid(const NavInput& in) {
+  std::vector<Shape> all = in.obstacles;
+  all.insert(all.end(), in.removable.begin(), in.removable.end());
+  return all;
+}
+
 bool near_box(const Shape& s, Vec2 p, double reach) {
   const Rect b = bounds(s);
   return p.x >= b.min.x - reach && p.x <= b.max.x + reach && p.y >= b.min.y - reach && p.y <= b.max.y + reach;
@@ -105,7 +112,7 @@ bool cell_blocked(const NavInput& in, Vec2 c) {
       c.y > in.field.height_mm - kInflation) {
     return true;
   }
-  for (const Shape& s : in.obstacles) {
+  for (const Shape& s : solid(in)) {
     if (near_box(s, c, kInflation) && signed_distance(s, c) < kInflation) return true;
   }
   const double half_diagonal = kCell * std::sqrt(0.5) + 1e-6;
@@ -344,7 +351,7 @@ class VisibilityGraph {
 
 VisibilityGraph reference_for(const NavInput& in) {
   std::vector<ConvexPoly> polys;
-  for (const Shape& s : in.obstacles) polys.push_back(grow_shape(s, kInflation));
+  for (const Shape& s : solid(in)) polys.push_back(grow_shape(s, kInflation));
   for (const Shape& s : in.forbidden) polys.push_back(grow_shape(s, kCell * std::sqrt(0.5)));
   const Rect box{{kInflation, kInflation}, {in.field.width_mm - kInflation, in.field.height_mm - kInflation}};
   return VisibilityGraph(std::move(polys), box);
@@ -365,7 +372,7 @@ std::string clearance_problem(const NavInput& in, const std::vector<Vec2>& path,
       if (p.x < kRadius || p.y < kRadius || p.x > in.field.width_mm - kRadius || p.y > in.field.height_mm - kRadius) {
         return "footprint crosses the border at " + at(p);
       }
-      for (const Shape& s : in.obstacles) {
+      for (const Shape& s : solid(in)) {
         if (near_box(s, p, kRadius) && signed_distance(s, p) < kRadius) return "footprint hits an obstacle at " + at(p);
       }
       for (const Shape& s : in.forbidden) {
@@ -541,7 +548,73 @@ TEST(NavMeshBuild, InputFromMapHoldsObstaclesMachinesForbiddenZonesAndBlockedEle
     EXPECT_NE(map.element(id).type, ElementType::PopcornMachine);
     EXPECT_NE(map.element(id).name, "stand.yellow.1");
   }
-  EXPECT_EQ(nav_input_from_map(map, Team::Yellow, others).obstacles.size(), bare.obstacles.size() + others.size());
+  const NavInput blocked = nav_input_from_map(map, Team::Yellow, others);
+  EXPECT_EQ(blocked.obstacles.size(), bare.obstacles.size());
+  EXPECT_EQ(blocked.removable.size(), others.size());
+}
+
+TEST(NavMeshBuild, RemovingObstaclesFreesExactlyTheirCellsAndKeepsTheMeshConnected) {
+  // Game elements leave the table one by one, in a random order: after each removal the free cells are those
+  // of a mesh built from scratch without the removed ones, the rectangles still partition them, every pair
+  // of neighbouring free cells in different rectangles is joined by a portal, and paths use the new space.
+  const NavInput full = eurobot_input(true);
+  Rng rng(5);
+  std::vector<int> order(full.removable.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+  NavMesh mesh(full, test_config());
+  ASSERT_GT(mesh.removable_count(), 10u);
+  std::vector<char> gone(full.removable.size(), 0);
+  for (std::size_t step = 0; step < order.size(); ++step) {
+    const int which = order[step];
+    const std::uint64_t before = mesh.revision();
+    ASSERT_TRUE(mesh.remove_obstacle(which));
+    ASSERT_FALSE(mesh.remove_obstacle(which));  // only once
+    EXPECT_TRUE(mesh.obstacle_removed(which));
+    EXPECT_GT(mesh.revision(), before);
+    gone[static_cast<std::size_t>(which)] = 1;
+    if (step % 4 != 3 && step + 1 != order.size()) continue;  // compare every few removals (and at the end)
+    NavInput rest = full;
+    rest.removable.clear();
+    for (std::size_t i = 0; i < full.removable.size(); ++i) {
+      if (!gone[i]) rest.removable.push_back(full.removable[i]);
+    }
+    const NavMesh fresh(rest, test_config());
+    for (int y = 0; y < mesh.height_cells(); ++y) {
+      for (int x = 0; x < mesh.width_cells(); ++x) {
+        ASSERT_EQ(mesh.cell_free(x, y), fresh.cell_free(x, y)) << "after " << step + 1 << " removals, cell " << x << ", " << y;
+      }
+    }
+    expect_partition(mesh);
+    if (HasFatalFailure()) return;
+    for (int y = 0; y < mesh.height_cells(); ++y) {
+      for (int x = 0; x < mesh.width_cells(); ++x) {
+        const int a = mesh.rect_of_cell(x, y);
+        for (const auto& [nx, ny] : {std::pair{x + 1, y}, std::pair{x, y + 1}}) {
+          const int b = mesh.rect_of_cell(nx, ny);
+          if (a < 0 || b < 0 || a == b) continue;
+          bool linked = false;
+          for (const NavLink& l : mesh.links(a)) linked = linked || l.rect == b;
+          ASSERT_TRUE(linked) << "cells " << x << ", " << y << " and " << nx << ", " << ny << " share no portal";
+        }
+      }
+    }
+  }
+  // With every element gone the free space is that of the bare field, and so are the path lengths.
+  const NavMesh bare(eurobot_input(false), test_config());
+  PathQuery on_removed(mesh);
+  PathQuery on_bare(bare);
+  Rng points(9);
+  for (int i = 0; i < 200; ++i) {
+    const Vec2 a{3000.0 * points.uniform(), 2000.0 * points.uniform()};
+    const Vec2 b{3000.0 * points.uniform(), 2000.0 * points.uniform()};
+    const PathResult p = on_removed.find_path(a, b);
+    const PathResult q = on_bare.find_path(a, b);
+    ASSERT_EQ(p.status, q.status) << at(a) << " -> " << at(b);
+    if (p.status == PathStatus::Found) {
+      EXPECT_NEAR(p.length_mm, q.length_mm, 1e-6 * q.length_mm + 1e-6);
+    }
+  }
 }
 
 void expect_near_shortest(const Tally& exact, const Tally& corridor, const std::string& what) {
