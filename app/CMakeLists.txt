@@ -12,7 +12,8 @@ add_executable(eurosim
 find_package(Threads REQUIRED)
 target_link_libraries(eurosim PRIVATE eurosim::core CLI11::CLI11 Threads::Threads)
 target_compile_definitions(eurosim PRIVATE
-  EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json")
+  EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json"
+  EUROSIM_DEFAULT_POLICY="${CMAKE_SOURCE_DIR}/policies/default.json")
 if(EUROSIM_GUI)
   target_link_libraries(eurosim PRIVATE eurosim::render)
   target_compile_definitions(eurosim PRIVATE EUROSIM_HAS_GUI=1)

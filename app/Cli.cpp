@@ -24,6 +24,11 @@ std::string default_map_path() {
   return EUROSIM_DEFAULT_MAP;
 }
 
+std::string default_policy_path() {
+  if (const char* env = std::getenv("EUROSIM_POLICY"); env != nullptr && *env != '\0') return env;
+  return EUROSIM_DEFAULT_POLICY;
+}
+
 int run_cli(int argc, char** argv) {
   CLI::App app{kDescription, "eurosim"};
   app.footer(kFooter);

@@ -48,5 +48,7 @@ bool load_policy_reporting(const std::string& path, std::optional<learn::Policy>
 
 /// Path of the default map (maps/eurobot2015.json of the source tree, or $EUROSIM_MAP when set).
 std::string default_map_path();
+/// The policy the workbench opens with: $EUROSIM_POLICY, else policies/default.json of the source tree.
+std::string default_policy_path();
 
 }  // namespace eurosim::app

@@ -11,11 +11,9 @@
 
 #include "Cli.h"
 #include "ExitCodes.h"
-#include "Version.h"
-#include "common/Random.h"
 #include "grid/GridSolver.h"
 #include "learn/PolicyFile.h"
-#include "world/MapFile.h"
+#include "workbench/TrainingJob.h"
 
 namespace eurosim::app {
 namespace {
@@ -37,9 +35,12 @@ struct TrainArgs {
 
 bool load_grid_maps(const std::vector<std::string>& paths, std::vector<learn::TrainMap>& out) {
   for (const std::string& path : paths) {
-    std::optional<Map> map = load_grid_map_reporting(path, "training and evaluation");
-    if (!map) return false;
-    out.push_back({map->name, learn::content_hash(serialize_map(*map)), map->grid});
+    workbench::Loaded<learn::TrainMap> map = workbench::load_train_map(path);
+    if (!map.ok()) {
+      std::cerr << map.error << "\n";
+      return false;
+    }
+    out.push_back(std::move(*map.value));
   }
   return true;
 }
@@ -66,12 +67,6 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
-struct RunOutcome {
-  learn::TrainResult result;
-  std::uint64_t seed = 0;
-  double mean_pf = 0.0;  // greedy policy on the training maps
-};
-
 int train(const TrainArgs& a) {
   std::vector<learn::TrainMap> maps;
   if (!load_grid_maps(a.maps, maps)) return kExitBadInput;
@@ -94,79 +89,47 @@ int train(const TrainArgs& a) {
   config.rewards.crash_penalty = a.crash_penalty;
   config.rewards.full_stand_bonus = a.full_stand_bonus;
 
+  config.seed = a.seed;
+
   // Each run is an independent job with its own seed derived from --seed, so results do not depend on --jobs.
   const int jobs = std::max(1, std::min(a.runs, a.jobs > 0 ? a.jobs : static_cast<int>(std::thread::hardware_concurrency())));
-  std::vector<RunOutcome> outcomes(static_cast<std::size_t>(a.runs));
-  std::atomic<int> next{0};
   ProgressBar bar(a.runs * a.episodes);
   // The trainer reports every `every` episodes; the bar counts episodes over all runs.
-  struct Shared {
-    ProgressBar* bar;
-    std::atomic<std::uint64_t> done{0};
-    int every = 1;
-  } shared{&bar, {}, std::max(1, a.episodes / 50)};
-  const auto start = std::chrono::steady_clock::now();
-  const auto worker = [&] {
-    for (int r = next++; r < a.runs; r = next++) {
-      learn::TrainConfig c = config;
-      c.seed = Rng::derive(a.seed, static_cast<std::uint64_t>(r));
-      learn::TrainProgress p;
-      p.every = shared.every;
-      p.user = &shared;
-      p.callback = [](void* user, int, int, double recent_pf) {
-        auto* sh = static_cast<Shared*>(user);
-        const std::uint64_t done = sh->done += static_cast<std::uint64_t>(sh->every);
-        sh->bar->update(static_cast<int>(done), recent_pf, done);
-      };
-      RunOutcome& o = outcomes[static_cast<std::size_t>(r)];
-      o.seed = c.seed;
-      o.result = learn::train_sarsa(maps, c, p);
-      shared.done += static_cast<std::uint64_t>(o.result.episodes_run % shared.every);
-      double sum = 0.0;
-      for (const learn::TrainMap& m : maps) {
-        const grid::GridEnv env(m.grid);
-        sum += performance(learn::play_greedy(o.result.q, env, config.features).outcome);
-      }
-      o.mean_pf = sum / static_cast<double>(maps.size());
-    }
+  std::atomic<std::uint64_t> done{0};
+  workbench::RunCallbacks callbacks;
+  callbacks.every = std::max(1, a.episodes / 50);
+  callbacks.on_progress = [&](int, int, double recent_pf) {
+    const std::uint64_t now = done += static_cast<std::uint64_t>(callbacks.every);
+    bar.update(static_cast<int>(now), recent_pf, now);
   };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
-  bar.update(static_cast<int>(shared.done.load()), outcomes.empty() ? 0.0 : outcomes[0].mean_pf, shared.done.load());
+  callbacks.on_finished = [&](const workbench::RunResult& r) {
+    done += static_cast<std::uint64_t>(r.result.episodes_run % callbacks.every);
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<workbench::RunResult> outcomes = workbench::train_runs(maps, config, a.runs, jobs, callbacks);
+  bar.update(static_cast<int>(done.load()), outcomes.empty() ? 0.0 : outcomes[0].greedy_pf, done.load());
   bar.finish();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::cout << "run  seed                   episodes  greedy Pf  status\n";
   std::size_t best = 0;
   for (std::size_t r = 0; r < outcomes.size(); ++r) {
-    const RunOutcome& o = outcomes[r];
+    const workbench::RunResult& o = outcomes[r];
     std::cout << std::setw(3) << r << "  " << std::setw(20) << o.seed << "  " << std::setw(9) << o.result.episodes_run
-              << "  " << std::setw(9) << std::fixed << std::setprecision(1) << o.mean_pf << std::defaultfloat << "  "
+              << "  " << std::setw(9) << std::fixed << std::setprecision(1) << o.greedy_pf << std::defaultfloat << "  "
               << (o.result.diverged ? "diverged: " + o.result.message : std::string("ok")) << "\n";
-    if (o.mean_pf > outcomes[best].mean_pf) best = r;
+    if (o.greedy_pf > outcomes[best].greedy_pf) best = r;
   }
   std::cout << "trained " << a.runs << " run(s) x " << a.episodes << " episodes in " << std::fixed
             << std::setprecision(2) << secs << " s with " << jobs << " job(s)\n" << std::defaultfloat;
 
-  const auto to_policy = [&](const RunOutcome& o) {
-    learn::Policy p;
-    p.features = config.features;
-    p.q = o.result.q;
-    p.params_name = config.params_name;
-    p.params = config.params;
-    p.rewards = config.rewards;
-    p.seed = o.seed;
-    p.episodes = o.result.episodes_run;
-    for (const learn::TrainMap& m : maps) p.maps.push_back({m.name, m.hash});
-    p.curve = o.result.curve;
-    p.program_version = version_string();
-    p.status = o.result.diverged ? "diverged" : "ok";
-    p.message = o.result.message;
-    return p;
+  const auto to_policy = [&](const workbench::RunResult& o) {
+    learn::TrainConfig c = config;
+    c.seed = o.seed;
+    return workbench::make_policy(c, maps, o.result);
   };
   const auto save = [](const std::string& path, const learn::Policy& p) {
-    const WriteResult w = learn::save_policy_file(path, p);
+    const WriteResult w = workbench::save_policy(path, p);
     if (!w.ok) std::cerr << w.error << "\n";
     return w.ok;
   };
@@ -199,11 +162,13 @@ int eval(const EvalArgs& a) {
               << std::setw(9) << "updates" << std::setw(8) << "picked" << std::setw(11) << "delivered" << std::setw(7)
               << "crash" << std::setw(12) << "optimum Pf" << std::setw(9) << "ratio" << "\n";
   }
-  for (const learn::TrainMap& m : maps) {
-    const grid::GridEnv env(m.grid, loaded->rewards);
-    const grid::GridState s = learn::play_greedy(loaded->q, env, loaded->features);
-    const grid::Solution best = grid::solve_best(env, grid::Objective::Performance);
-    const double pf = performance(s.outcome);
+  const workbench::Evaluation evaluation = workbench::evaluate_policies({*loaded}, maps);
+  for (std::size_t j = 0; j < maps.size(); ++j) {
+    const learn::TrainMap& m = maps[j];
+    const workbench::PolicyOnMap& cell = evaluation.policies[0].maps[j];
+    const grid::GridState& s = cell.final_state;
+    const grid::Solution& best = cell.optimum;
+    const double pf = cell.score;
     const double ratio = best.score != 0 ? pf / best.score : 0.0;
     if (a.json) {
       rows.push_back({{"map", m.name}, {"gs", game_score(s.outcome)}, {"pf", pf}, {"updates", s.outcome.updates},

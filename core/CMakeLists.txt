@@ -34,9 +34,15 @@ add_library(eurosim_core
   match/Sensors.cpp
   match/MatchRecord.cpp
   match/NavMeshNavigator.cpp
+  workbench/MapEditor.cpp
+  workbench/TrainingJob.cpp
+  workbench/MatchSession.cpp
+  workbench/WorkbenchModel.cpp
+  workbench/Settings.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
 target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eurosim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)  # background jobs (workbench/TrainingJob)
+target_link_libraries(eurosim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(eurosim_core PRIVATE EUROSIM_VERSION="${PROJECT_VERSION}")
 eurosim_warnings(eurosim_core)

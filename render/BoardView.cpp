@@ -69,6 +69,7 @@ void DrawListSink::polygon(const Polygon& poly, DrawRole role, Team team, bool f
   screen.points.reserve(poly.points.size());
   for (const Vec2& p : poly.points) screen.points.push_back(view_.to_screen(p));
   if (screen.points.size() < 3 || !visible(screen)) return;
+  if (filled && role == DrawRole::Table && table_cleared_) return;
   const ImU32 colour = im_colour(colour_for(role, team));
   const float width = line_width_px(role);
   if (!filled) {
@@ -173,16 +174,24 @@ std::optional<HoverTarget> pick(const Map& map, Vec2 field_point, double toleran
 // ---- BoardView -------------------------------------------------------------------------------------------------
 
 void BoardView::frame(const Map& map, const Viewport& viewport, bool accept_input) {
+  frame(map, viewport, accept_input, {}, true);
+}
+
+void BoardView::frame(const Map& map, const Viewport& viewport, bool accept_input, const Painter& paint, bool hover_map) {
   update_fit(map, viewport);
   if (accept_input) {
     handle_input(viewport);
   } else {
     panning_ = false;
     cursor_field_.reset();
+    mouse_field_.reset();
+    left_ = {};
   }
   std::optional<HoverTarget> hover;
-  if (cursor_field_ && !panning_) hover = pick(map, *cursor_field_, kPickTolerancePx / view_.scale_px_per_unit());
-  draw(map, viewport, hover);
+  if (hover_map && cursor_field_ && !panning_ && !left_.down) {
+    hover = pick(map, *cursor_field_, kPickTolerancePx / view_.scale_px_per_unit());
+  }
+  draw(map, viewport, hover, paint);
   if (hover) {
     ImGui::BeginTooltip();
     ImGui::TextUnformatted(hover->title.c_str());
@@ -210,6 +219,11 @@ void BoardView::handle_input(const Viewport& viewport) {
   const Vec2 mouse{io.MousePos.x, io.MousePos.y};
   const bool over = !io.WantCaptureMouse && ImGui::IsMousePosValid() && viewport.contains(mouse);
   cursor_field_ = over ? std::optional<Vec2>(view_.to_field(mouse)) : std::nullopt;
+  mouse_field_ = ImGui::IsMousePosValid() ? std::optional<Vec2>(view_.to_field(mouse)) : std::nullopt;
+  const bool was_down = left_.down;
+  left_.pressed = over && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  left_.down = (was_down || left_.pressed) && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+  left_.released = was_down && !left_.down;
   if (over && io.MouseWheel != 0.0f) {
     const double scale = view_.scale_px_per_unit();
     const double wanted = scale * std::pow(kWheelZoomStep, static_cast<double>(io.MouseWheel));
@@ -228,14 +242,37 @@ void BoardView::handle_input(const Viewport& viewport) {
   }
 }
 
-void BoardView::draw(const Map& map, const Viewport& viewport, const std::optional<HoverTarget>& hover) const {
+void BoardView::draw(const Map& map, const Viewport& viewport, const std::optional<HoverTarget>& hover,
+                     const Painter& paint) const {
   ImDrawList& list = *ImGui::GetBackgroundDrawList();
   const ImVec2 lo = im({viewport.x_px, viewport.y_px});
   const ImVec2 hi = im({viewport.x_px + viewport.width_px, viewport.y_px + viewport.height_px});
   list.PushClipRect(lo, hi, true);
-  list.AddRectFilled(lo, hi, im_colour(kBackground));
+  // The frame is cleared to the table's colour (kFrameClear): a field map's table needs no fill, only the
+  // board around it gets the background. Every full-size layer costs a software rasteriser (llvmpipe, CI)
+  // about 2 ms per frame.
   DrawListSink sink(list, view_, viewport);
-  draw_map(map, sink);
+  if (map.kind == MapKind::Field) {
+    const Vec2 a = view_.to_screen({0.0, 0.0});
+    const Vec2 b = view_.to_screen({map.field.width_mm, map.field.height_mm});
+    const ImVec2 t0 = im({std::clamp(std::min(a.x, b.x), static_cast<double>(lo.x), static_cast<double>(hi.x)),
+                          std::clamp(std::min(a.y, b.y), static_cast<double>(lo.y), static_cast<double>(hi.y))});
+    const ImVec2 t1 = im({std::clamp(std::max(a.x, b.x), static_cast<double>(lo.x), static_cast<double>(hi.x)),
+                          std::clamp(std::max(a.y, b.y), static_cast<double>(lo.y), static_cast<double>(hi.y))});
+    const ImU32 bg = im_colour(kBackground);
+    list.AddRectFilled(lo, ImVec2(hi.x, t0.y), bg);    // above the table
+    list.AddRectFilled(ImVec2(lo.x, t1.y), hi, bg);    // below
+    list.AddRectFilled(ImVec2(lo.x, t0.y), ImVec2(t0.x, t1.y), bg);  // left
+    list.AddRectFilled(ImVec2(t1.x, t0.y), ImVec2(hi.x, t1.y), bg);  // right
+    sink.set_table_cleared(true);
+  } else {
+    list.AddRectFilled(lo, hi, im_colour(kBackground));
+  }
+  if (paint) {
+    paint(sink);
+  } else {
+    draw_map(map, sink);
+  }
   if (hover) {
     Polygon screen = outline(hover->outline);
     for (Vec2& p : screen.points) p = view_.to_screen(p);

@@ -2,6 +2,7 @@
 /// The board: the map drawn through the core's DrawSink onto an ImGui draw list, with zoom, pan, fit and
 /// hover tooltips. Mouse input is taken only when ImGui does not want it (no window under the cursor).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -18,6 +19,8 @@ namespace eurosim::render {
 class DrawListSink final : public DrawSink {
  public:
   DrawListSink(ImDrawList& list, const ViewTransform& view, const Viewport& clip);
+  /// Skips filling the table (DrawRole::Table): the frame was cleared to its colour (see BoardView::draw).
+  void set_table_cleared(bool cleared) { table_cleared_ = cleared; }
 
   void polygon(const Polygon& poly, DrawRole role, Team team, bool filled) override;
   void circle(Vec2 centre, double radius, DrawRole role, Team team, bool filled) override;
@@ -33,6 +36,7 @@ class DrawListSink final : public DrawSink {
   ImDrawList& list_;
   ViewTransform view_;
   Viewport clip_;
+  bool table_cleared_ = false;
 };
 
 /// What lies under the cursor: an element or a robot, with the lines its tooltip shows.
@@ -53,6 +57,20 @@ class BoardView {
   /// `accept_input`, handles wheel zoom about the cursor, right/middle-drag pan and hover tooltips.
   /// Call once per frame between ImGui::NewFrame() and ImGui::Render().
   void frame(const Map& map, const Viewport& viewport, bool accept_input);
+  /// Same, with `paint` describing the board instead of draw_map (a match in progress); hover tooltips
+  /// still come from `map`'s elements only when `hover_map` is set.
+  using Painter = std::function<void(DrawSink&)>;
+  void frame(const Map& map, const Viewport& viewport, bool accept_input, const Painter& paint, bool hover_map);
+
+  /// The left button over the board during the last frame (for selecting and dragging in the editor).
+  struct LeftButton {
+    bool pressed = false;   ///< went down this frame over the board
+    bool down = false;      ///< held (a drag continues even off the board)
+    bool released = false;  ///< went up this frame
+  };
+  const LeftButton& left() const { return left_; }
+  /// Field position of the mouse during the last frame, even off the board (for drags); none without a mouse.
+  std::optional<Vec2> mouse_field() const { return mouse_field_; }
 
   /// Shows the whole map again on the next frame.
   void request_fit() { fit_requested_ = true; }
@@ -66,7 +84,7 @@ class BoardView {
  private:
   void update_fit(const Map& map, const Viewport& viewport);
   void handle_input(const Viewport& viewport);
-  void draw(const Map& map, const Viewport& viewport, const std::optional<HoverTarget>& hover) const;
+  void draw(const Map& map, const Viewport& viewport, const std::optional<HoverTarget>& hover, const Painter& paint) const;
 
   ViewTransform view_;
   Viewport fitted_to_{};
@@ -76,6 +94,8 @@ class BoardView {
   bool fit_requested_ = false;
   bool panning_ = false;
   std::optional<Vec2> cursor_field_;
+  std::optional<Vec2> mouse_field_;
+  LeftButton left_;
 };
 
 }  // namespace eurosim::render

@@ -10,6 +10,8 @@ add_library(eurosim_render
   BoardView.cpp
   Gui.cpp
   PolygonFill.cpp
+  Plots.cpp
+  WorkbenchWindow.cpp
 )
 add_library(eurosim::render ALIAS eurosim_render)
 target_include_directories(eurosim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -18,4 +20,5 @@ target_include_directories(eurosim_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(eurosim_render
   PUBLIC eurosim::core
   PRIVATE SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL ${CMAKE_DL_LIBS})
+target_compile_definitions(eurosim_render PRIVATE EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json")
 eurosim_warnings(eurosim_render)

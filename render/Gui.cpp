@@ -7,15 +7,16 @@
 #include <imgui.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cfloat>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
-#include "BoardView.h"
 #include "Layout.h"
 #include "Theme.h"
+#include "WorkbenchWindow.h"
 #include "common/AtomicFile.h"
-#include "world/MapSummary.h"
 
 namespace eurosim::render {
 namespace {
@@ -84,13 +85,17 @@ class ImGuiSession {
     if (context_ != nullptr) ImGui::DestroyContext(context_);
   }
 
-  bool open(const GlWindow& w, bool save_settings, std::string& error) {
+  /// `ini_path` empty: nothing is saved (headless runs leave no files behind); else ImGui keeps its window
+  /// placement there (the user's config directory).
+  bool open(const GlWindow& w, const std::string& ini_path, std::string& error) {
     IMGUI_CHECKVERSION();
     context_ = ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
-    // Headless runs leave no files behind; interactive runs remember window placement in imgui.ini.
-    if (!save_settings) io.IniFilename = nullptr;
+    ini_path_ = ini_path;
+    io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
     ImGui::StyleColorsDark();
+    // Opaque windows: the frame is cleared to the table's colour, which must not show through the panels.
+    ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;
     platform_ = ImGui_ImplSDL2_InitForOpenGL(w.window(), w.context());
     if (!platform_) return fail("cannot initialise ImGui's SDL2 backend", error);
     renderer_ = ImGui_ImplOpenGL3_Init(kGlslVersion);
@@ -105,6 +110,7 @@ class ImGuiSession {
   }
 
   ImGuiContext* context_ = nullptr;
+  std::string ini_path_;  // ImGui keeps the pointer
   bool platform_ = false;
   bool renderer_ = false;
 };
@@ -134,143 +140,6 @@ void hide_input(ImGuiIO& io) {
   io.MouseWheel = 0.0f;
   io.MouseWheelH = 0.0f;
 }
-
-/// Key presses by SDL scancode: the ImGui 1.86 SDL backend indexes io.KeysDown by scancode.
-bool key_pressed(SDL_Scancode key) { return ImGui::IsKeyPressed(static_cast<int>(key), false); }
-
-// ---- The workbench UI -------------------------------------------------------------------------------------------
-
-ImVec2 im(double x, double y) { return ImVec2(static_cast<float>(x), static_cast<float>(y)); }
-
-/// What the window shows around the board, and the per-window UI state (never game state).
-class Workbench {
- public:
-  explicit Workbench(const GuiOptions& options) : options_(options), summary_(summarize_map(options.map)) {}
-
-  /// Builds one frame of UI for a window of `width_px` × `height_px`. [Units: px]
-  void frame(double width_px, double height_px, bool interactive) {
-    const GuiLayout layout = layout_for(width_px, height_px);
-    if (interactive) shortcuts();
-    menu_bar();
-    side_panel(layout.side_panel);
-    board_.frame(options_.map, layout.board, interactive);
-    if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);
-    if (show_metrics_) ImGui::ShowMetricsWindow(&show_metrics_);
-  }
-
-  bool quit_requested() const { return quit_; }
-
- private:
-  void shortcuts() {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantCaptureKeyboard) return;
-    if (key_pressed(SDL_SCANCODE_F)) board_.request_fit();
-    if (io.KeyCtrl && key_pressed(SDL_SCANCODE_Q)) quit_ = true;
-  }
-
-  void menu_bar() {
-    if (!ImGui::BeginMainMenuBar()) return;
-    if (ImGui::BeginMenu("File")) {
-      if (ImGui::MenuItem("Quit", "Ctrl+Q")) quit_ = true;
-      ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("View")) {
-      if (ImGui::MenuItem("Fit board", "F")) board_.request_fit();
-      ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("Debug")) {
-      ImGui::MenuItem("ImGui demo window", nullptr, &show_demo_);
-      ImGui::MenuItem("ImGui metrics", nullptr, &show_metrics_);
-      ImGui::EndMenu();
-    }
-    ImGui::EndMainMenuBar();
-  }
-
-  void side_panel(const Viewport& area) {
-    ImGui::SetNextWindowPos(im(area.x_px, area.y_px));
-    ImGui::SetNextWindowSize(im(area.width_px, area.height_px));
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
-    if (ImGui::Begin("Map", nullptr, flags)) {
-      map_header();
-      ImGui::Separator();
-      if (options_.map.kind == MapKind::Field) {
-        field_counts();
-      } else {
-        grid_counts();
-      }
-      ImGui::Separator();
-      view_status();
-    }
-    ImGui::End();
-  }
-
-  void map_header() {
-    ImGui::TextUnformatted(options_.map.name.c_str());
-    if (!options_.map_path.empty()) ImGui::TextDisabled("%s", options_.map_path.c_str());
-    ImGui::Text("%s map, rules %s", to_string(summary_.kind), to_string(summary_.rules));
-    if (!options_.map.description.empty()) ImGui::TextWrapped("%s", options_.map.description.c_str());
-  }
-
-  void field_counts() {
-    ImGui::Text("%d elements, %d obstacles, %zu zones", summary_.total_elements,
-                static_cast<int>(summary_.obstacles.size()), options_.map.zones.size());
-    if (ImGui::BeginTable("elements", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
-      for (const char* head : {"element", "yellow", "green", "common"}) ImGui::TableSetupColumn(head);
-      ImGui::TableHeadersRow();
-      for (int t = 0; t < kElementTypeCount; ++t) element_row(static_cast<ElementType>(t));
-      ImGui::EndTable();
-    }
-    for (const std::string& r : summary_.robots) bullet(r);
-    if (!summary_.opponent.empty()) bullet(summary_.opponent);
-    ImGui::Text("max score: yellow %d, green %d", summary_.max_score[0].total, summary_.max_score[1].total);
-  }
-
-  static void bullet(const std::string& line) {
-    ImGui::Bullet();
-    ImGui::TextWrapped("%s", line.c_str());
-  }
-
-  void element_row(ElementType type) {
-    if (summary_.elements(type) == 0) return;
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted(to_string(type));
-    for (Team team : {Team::Yellow, Team::Green, Team::Common}) {
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", summary_.elements(type, team));
-    }
-  }
-
-  void grid_counts() {
-    const GridSpec& g = options_.map.grid;
-    ImGui::Text("%d x %d cells, %zu blocked", g.width_cells, g.height_cells, g.blocked.size());
-    ImGui::Text("%zu boxes, %zu stands, capacity %d", g.boxes.size(), g.stands.size(), g.capacity);
-    if (g.time_limit_updates) ImGui::Text("time limit %d updates", *g.time_limit_updates);
-    if (g.opponent) ImGui::Text("opponent, threat distance %d", g.opponent->threat_distance_cells);
-    ImGui::Text("best Gs %.0f, best Pf %.1f", summary_.grid_bound.game_score, summary_.grid_bound.performance);
-  }
-
-  void view_status() {
-    ImGui::Text("zoom %.0f %%", board_.zoom() * 100.0);
-    if (const auto p = board_.cursor_field()) {
-      ImGui::Text(options_.map.kind == MapKind::Field ? "cursor (%.0f, %.0f) mm" : "cursor (%.1f, %.1f) cells",
-                  p->x, p->y);
-    } else {
-      ImGui::TextDisabled("cursor off the board");
-    }
-    if (ImGui::Button("Fit (F)")) board_.request_fit();
-    ImGui::TextDisabled("wheel: zoom, right/middle drag: pan");
-  }
-
-  const GuiOptions& options_;
-  MapSummary summary_;
-  BoardView board_;
-  bool show_demo_ = false;
-  bool show_metrics_ = false;
-  bool quit_ = false;
-};
 
 // ---- Screenshot ------------------------------------------------------------------------------------------------
 
@@ -338,38 +207,106 @@ bool check_drawable_size(SDL_Window* window, const GuiOptions& o, std::string& e
 }
 
 void render_frame(SDL_Window* window) {
-  ImGui::Render();
   int w = 0;
   int h = 0;
   SDL_GL_GetDrawableSize(window, &w, &h);
   glViewport(0, 0, w, h);
-  glClearColor(kBackground.r / 255.0f, kBackground.g / 255.0f, kBackground.b / 255.0f, 1.0f);
+  glClearColor(kFrameClear.r / 255.0f, kFrameClear.g / 255.0f, kFrameClear.b / 255.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
+/// p50 and p99 of frame times, for `--frame-stats`. [Units: ms]
+std::string frame_stats(std::vector<double> ms) {
+  if (ms.empty()) return "no frames";
+  std::sort(ms.begin(), ms.end());
+  const auto at = [&](double q) { return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))]; };
+  char line[128];
+  std::snprintf(line, sizeof line, "p50 %.2f ms, p99 %.2f ms, max %.2f ms over %zu frames", at(0.5), at(0.99), ms.back(), ms.size());
+  return line;
+}
+
+/// One frame: events, UI, render. `ui` builds the frame's UI. Returns the frame's duration with the GPU
+/// work finished (glFinish), for frame statistics. [Units: ms]
+/// `ui_ms`, when given, receives the part spent building the UI (our code and ImGui, on the CPU).
+template <typename Ui>
+double timed_frame(SDL_Window* window, bool interactive, Ui&& ui, double* ui_ms = nullptr) {
+  const auto ms_since = [](Uint64 t) {
+    return 1000.0 * static_cast<double>(SDL_GetPerformanceCounter() - t) / static_cast<double>(SDL_GetPerformanceFrequency());
+  };
+  const Uint64 start = SDL_GetPerformanceCounter();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplSDL2_NewFrame();
+  ImGuiIO& io = ImGui::GetIO();
+  if (!interactive) hide_input(io);
+  ImGui::NewFrame();
+  ui(io);
+  ImGui::Render();
+  if (ui_ms != nullptr) *ui_ms = ms_since(start);
+  render_frame(window);
+  glFinish();
+  return ms_since(start);
+}
+
 /// Runs frames until the user quits or, in screenshot mode, until the PNG of the last frame is written.
 int main_loop(const GuiOptions& options, SDL_Window* window, std::string& error) {
-  const bool interactive = options.screenshot_path.empty();
-  Workbench workbench(options);
+  const bool interactive = options.screenshot_path.empty() && options.measure_frames == 0;
+  workbench::WorkbenchModel model(options.map, options.map_path, options.policy_path);
+  for (const workbench::UserMessage& m : model.messages()) {
+    if (m.error && !interactive) {
+      error = m.text;
+      return 2;
+    }
+  }
+  if (!options.script.empty()) {
+    const std::string failed = model.run_script(options.script, options.script_source);
+    if (!failed.empty()) {
+      error = failed;
+      return 2;
+    }
+  }
+  WorkbenchWindow workbench(model, interactive ? options.settings_path : std::string());
+  std::vector<double> frame_ms;
+  std::vector<double> build_ms;
+  const double fixed_dt = 1.0 / 60.0;  // screenshots and measurements advance playback by exactly one frame
+  Uint64 last = SDL_GetPerformanceCounter();
   for (int frame = 1;; ++frame) {
     if (!pump_events(window, interactive)) {
-      if (interactive) return 0;
-      error = "the window was closed before the screenshot was taken";
-      return 1;
+      if (!interactive) {
+        error = "the window was closed before the screenshot was taken";
+        return 1;
+      }
+      workbench.request_quit();
     }
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplSDL2_NewFrame();
-    ImGuiIO& io = ImGui::GetIO();
-    if (!interactive) hide_input(io);
-    ImGui::NewFrame();
-    workbench.frame(io.DisplaySize.x, io.DisplaySize.y, interactive);
-    render_frame(window);
-    if (!interactive && frame >= options.frames) {
+    const Uint64 now = SDL_GetPerformanceCounter();
+    const double dt = interactive ? static_cast<double>(now - last) / static_cast<double>(SDL_GetPerformanceFrequency()) : fixed_dt;
+    last = now;
+    double ui_ms = 0.0;
+    const double ms = timed_frame(window, interactive, [&](ImGuiIO& io) {
+      workbench.frame(io.DisplaySize.x, io.DisplaySize.y, std::min(dt, 0.25), interactive);
+    }, &ui_ms);
+    if (frame > 10) {  // the first frames build fonts and shaders
+      frame_ms.push_back(ms);
+      build_ms.push_back(ui_ms);
+    }
+    if (!interactive && options.measure_frames > 0 && frame >= options.measure_frames + 10) {
+      std::vector<double> empty_ms;
+      for (int i = 0; i < options.measure_frames; ++i) {
+        empty_ms.push_back(timed_frame(window, false, [](ImGuiIO&) {}));
+        SDL_GL_SwapWindow(window);
+      }
+      std::printf("workbench frame: %s\n  of which UI:  %s\nempty frame:     %s\n", frame_stats(frame_ms).c_str(),
+                  frame_stats(build_ms).c_str(), frame_stats(empty_ms).c_str());
+      return 0;
+    }
+    if (!options.screenshot_path.empty() && frame >= options.frames) {
       return write_screenshot(options.screenshot_path, options.width_px, options.height_px, error) ? 0 : 1;
     }
     SDL_GL_SwapWindow(window);
-    if (interactive && workbench.quit_requested()) return 0;
+    if (interactive && workbench.quit_confirmed()) {
+      workbench.save_settings();
+      return 0;
+    }
   }
 }
 
@@ -384,7 +321,7 @@ bool display_available() {
 }
 
 int run_gui(const GuiOptions& options, std::string& error) {
-  const bool interactive = options.screenshot_path.empty();
+  const bool interactive = options.screenshot_path.empty() && options.measure_frames == 0;
   if (!check_options(options, error)) return 1;
   if (!display_available()) {
     error = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set";
@@ -394,7 +331,7 @@ int run_gui(const GuiOptions& options, std::string& error) {
   if (!window.open(window_title(options), options.width_px, options.height_px, interactive, error)) return 1;
   if (!interactive && !check_drawable_size(window.window(), options, error)) return 1;
   ImGuiSession imgui;
-  if (!imgui.open(window, interactive, error)) return 1;
+  if (!imgui.open(window, interactive ? options.imgui_ini_path : std::string(), error)) return 1;
   return main_loop(options, window.window(), error);
 }
 

@@ -14,13 +14,21 @@ struct GuiOptions {
                                   ///< last one (RGBA, exactly width_px × height_px) and exit; the board then
                                   ///< shows `board_view_for(map, width_px, height_px)`
   int frames = 3;                 ///< frames to render before the screenshot [Limit: >= 1]
+  std::string policy_path;        ///< policy for the match ("" for none: A* goal by goal)
+  std::string script;             ///< commands run before the first frame (WorkbenchModel::run_script)
+  std::string script_source = "script";  ///< the script's name in error messages
+  /// When > 0: render this many workbench frames headless, then as many empty frames, print the p50/p99
+  /// frame times of both and exit (the frame-time measurement of docs/workbench.md).
+  int measure_frames = 0;
+  std::string settings_path;      ///< interactive runs: workbench.json to load and save ("" for none)
+  std::string imgui_ini_path;     ///< interactive runs: ImGui's window layout ("" for none)
   int width_px = 1280;            ///< window size [Limit: 320..8192]
   int height_px = 800;            ///< [Limit: 240..8192]
 };
 
 /// Opens the window and runs until the user closes it (or, with a screenshot path, until the PNG is
 /// written). Returns a process exit code: 0 success, 1 runtime failure (no display, GL error, cannot
-/// write the PNG); `error` then says what failed.
+/// write the PNG), 2 bad input (a script line or the policy file); `error` then says what failed.
 int run_gui(const GuiOptions& options, std::string& error);
 
 /// True when a display is available for a window (X11 or Wayland environment variables are set).

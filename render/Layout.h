@@ -13,7 +13,7 @@ namespace eurosim::render {
 /// padding of 3 px (what ImGui::GetFrameHeight() gives with the default style). [Units: px]
 inline constexpr double kMenuBarHeightPx = 19.0;
 /// Width of the map panel on the right of the board. [Units: px]
-inline constexpr double kSidePanelWidthPx = 280.0;
+inline constexpr double kSidePanelWidthPx = 420.0;
 /// Free space kept around the table when the board is fitted. [Units: px]
 inline constexpr double kBoardMarginPx = 16.0;
 

@@ -49,6 +49,7 @@ inline constexpr Rgba kZoneCommon{214, 84, 72};  ///< the red common building ar
 
 inline constexpr Rgba kBackground{54, 58, 66};    ///< window area outside the table
 inline constexpr Rgba kTable{196, 208, 220};      ///< the table surface, light blue-grey
+inline constexpr Rgba kFrameClear = kTable;       ///< what every frame starts as (BoardView leaves the table unfilled)
 inline constexpr Rgba kBorderLine{36, 38, 44};
 inline constexpr Rgba kObstacle{148, 150, 156};
 inline constexpr Rgba kCup{236, 238, 244};
@@ -63,6 +64,15 @@ inline constexpr Rgba kGridBlocked{88, 90, 100};
 inline constexpr Rgba kGridBox{198, 128, 52};
 inline constexpr Rgba kThreatArea{244, 186, 186};
 inline constexpr Rgba kHover{255, 255, 255};      ///< outline of the element under the cursor
+// Match layers.
+inline constexpr Rgba kPath{30, 110, 230};        ///< the path being driven
+inline constexpr Rgba kRoute{235, 120, 20};       ///< the rest of the plan, target to target
+inline constexpr Rgba kTrail{90, 96, 110};        ///< where a robot has been
+inline constexpr Rgba kSensorRay{214, 60, 60};
+inline constexpr Rgba kNavRect{40, 170, 190};     ///< NavMesh rectangles (outlines)
+inline constexpr Rgba kNavPortal{200, 40, 200};   ///< NavMesh portals
+inline constexpr Rgba kTarget{255, 255, 255};
+inline constexpr Rgba kPreview{150, 60, 220};     ///< a candidate's path in the plan stepper
 
 /// The solid colour of a team (Common: neutral grey).
 constexpr Rgba team_colour(Team team) {
@@ -114,6 +124,16 @@ constexpr Rgba colour_for(DrawRole role, Team team) {
     case DrawRole::GridOpponent: return dark_team_colour(team);
     case DrawRole::ThreatArea: return kThreatArea;
     case DrawRole::Label: return kLabel;
+    case DrawRole::Path: return kPath;
+    case DrawRole::Route: return kRoute;
+    case DrawRole::Trail: return team == Team::Common ? kTrail : dark_team_colour(team);
+    case DrawRole::SensorRay: return kSensorRay;
+    case DrawRole::SensorHit: return kSensorRay;
+    case DrawRole::NavRect: return kNavRect;
+    case DrawRole::NavPortal: return kNavPortal;
+    case DrawRole::Target: return kTarget;
+    case DrawRole::Arm: return kHeading;
+    case DrawRole::Preview: return kPreview;
   }
   return kNeutral;
 }
@@ -126,6 +146,15 @@ constexpr float line_width_px(DrawRole role) {
     case DrawRole::ForbiddenZone: return 1.5f;
     case DrawRole::GridCell: return 1.0f;
     case DrawRole::Waypoint: return 1.5f;
+    case DrawRole::Path: return 3.0f;
+    case DrawRole::Preview: return 3.0f;
+    case DrawRole::Route: return 2.0f;
+    case DrawRole::Trail: return 1.5f;
+    case DrawRole::SensorRay: return 1.0f;
+    case DrawRole::NavRect: return 1.0f;
+    case DrawRole::NavPortal: return 1.0f;
+    case DrawRole::Target: return 2.5f;
+    case DrawRole::Arm: return 4.0f;
     default: return 1.5f;
   }
 }

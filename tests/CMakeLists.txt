@@ -19,6 +19,10 @@ add_executable(eurosim_tests
   core/NavMeshTest.cpp
   core/MotionTest.cpp
   core/MatchTest.cpp
+  core/MapEditorTest.cpp
+  core/TrainingJobTest.cpp
+  core/MatchSessionTest.cpp
+  core/WorkbenchModelTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)

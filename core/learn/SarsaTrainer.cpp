@@ -1,5 +1,6 @@
 #include "learn/SarsaTrainer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -73,19 +74,29 @@ grid::GridState play_greedy(const LinearQ& q, const grid::GridEnv& env, const Fe
   return s;
 }
 
+int curve_bucket_episodes(const TrainConfig& config) {
+  return std::max(1, config.episodes / std::max(1, config.curve_points));
+}
+
 TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& config, TrainProgress progress) {
   TrainResult result;
   result.q = LinearQ(config.features.size(), config.weights);
   std::vector<std::unique_ptr<MapContext>> contexts;
   for (const TrainMap& m : maps) contexts.push_back(std::make_unique<MapContext>(m, config));
   Rng rng(config.seed);
-  const int bucket = std::max(1, config.episodes / std::max(1, config.curve_points));
+  const int bucket = curve_bucket_episodes(config);
   double bucket_sum = 0.0;
   int bucket_count = 0;
   std::vector<double> f(static_cast<std::size_t>(config.features.size()));
   std::vector<double> f_next(f.size());
   std::vector<grid::GridAction> legal;
   for (int e = 0; e < config.episodes; ++e) {
+    // Step 0. Cancellation is checked between episodes only, so a cancelled run stops with whole episodes.
+    if (progress.cancel && progress.cancel->load(std::memory_order_relaxed)) {
+      result.cancelled = true;
+      result.message = "cancelled after " + std::to_string(e) + " of " + std::to_string(config.episodes) + " episodes";
+      break;
+    }
     // Step 1. The episode's map: the only one, or a uniformly random one of several.
     const MapContext& ctx = *contexts[maps.size() == 1 ? 0 : rng.below(maps.size())];
     const double alpha = config.params.alpha / (1.0 + config.params.alpha_decay * e);

@@ -1,6 +1,7 @@
 #pragma once
 /// SARSA(0) with ε-greedy exploration and linear value-function approximation (thesis sections 2.2.4,
 /// 4.3, 5.2.5), on one map or a random map per episode from several.
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -41,6 +42,9 @@ struct TrainConfig {
   int curve_points = 100;              ///< learning-curve resolution: averages over episodes / curve_points
 };
 
+/// Episodes averaged into one learning-curve point: max(1, episodes / curve_points).
+int curve_bucket_episodes(const TrainConfig& config);
+
 struct TrainResult {
   LinearQ q{0, WeightsMode::Single};
   std::vector<double> curve;           ///< mean Pf of the episodes in each learning-curve bucket
@@ -48,14 +52,20 @@ struct TrainResult {
   std::uint64_t decisions = 0;
   bool diverged = false;               ///< non-finite weights stopped the run; `q` then holds the weights
                                        ///< from the start of the episode in which it happened
-  std::string message;                 ///< why training stopped early (non-finite weights), else empty
+  bool cancelled = false;              ///< `TrainProgress::cancel` stopped the run after `episodes_run`
+                                       ///< episodes; `q` and `curve` hold what was learnt until then
+  std::string message;                 ///< why training stopped early (non-finite weights, cancelled), else empty
 };
 
 /// Called after every `every` episodes with (episodes done, mean Pf of the last ones); for progress bars.
+/// `recent_pf` is the last complete learning-curve point (0 before the first).
 struct TrainProgress {
   int every = 0;
   void (*callback)(void* user, int done, int total, double recent_pf) = nullptr;
   void* user = nullptr;
+  /// Read before every episode; when it holds true, training stops there and the result is `cancelled`.
+  /// Another thread may set it at any time. Null: never cancelled.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Trains one policy. Deterministic: the same config and seed give the same weights bit for bit.

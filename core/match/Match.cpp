@@ -93,6 +93,7 @@ class Match::Robot final : public goap::TravelModel {
   }
 
   const std::string& name() const { return spec_.name; }
+  const goap::FieldDomain& domain() const { return *domain_; }
   Team team() const { return spec_.team; }
   double radius() const { return spec_.radius_mm; }
   Pose pose() const { return pose_; }
@@ -137,7 +138,11 @@ class Match::Robot final : public goap::TravelModel {
     const bool final_drive = phase_ == Phase::Travel && t - phase_start_ + kEpsS >= final_start_s_;
     s.final_drive = final_drive;
     s.arm_out = (phase_ == Phase::Handling || final_drive) && current_action().kind == goap::ActionKind::FlipClapper;
-    if (state_ == ControllerState::PerformPlan && step_ < plan_.steps.size()) s.target = plan_.steps[step_].target;
+    if (state_ == ControllerState::PerformPlan && step_ < plan_.steps.size()) {
+      s.target = plan_.steps[step_].target;
+      s.decision = decision_;
+      s.plan_step = static_cast<int>(step_);
+    }
     if (phase_ == Phase::Travel) s.path = remaining_path_;
     return s;
   }
@@ -201,6 +206,16 @@ class Match::Robot final : public goap::TravelModel {
     }
     m_.events_.push_back({t, spec_.name, "replan", std::to_string(plan_.steps.size()) + " steps, " +
                                                        goap::to_string(plan_.status)});
+    decision_ = -1;
+    if (m_.config_.record_decisions) {
+      MatchDecision d{t, spec_.name, plan_, pose_, std::nullopt};
+      if (rater_) {
+        goap::PlanExplanation e = goap::explain(*domain_, *rater_, ws_, plan_);
+        if (!e.decisions.empty()) d.explanation = std::move(e.decisions.front());
+      }
+      decision_ = static_cast<int>(m_.decisions_.size());
+      m_.decisions_.push_back(std::move(d));
+    }
     transition(t, ControllerState::PerformPlan, "plan ready");
   }
 
@@ -429,6 +444,7 @@ class Match::Robot final : public goap::TravelModel {
   double action_start_ = 0.0;
   double estimate_s_ = 0.0;
   bool avoid_ = false;
+  int decision_ = -1;  ///< index into the match's decisions of the current plan (when recorded)
   mutable std::unordered_map<std::uint64_t, CachedLeg> path_cache_;
 };
 
@@ -451,6 +467,10 @@ Match::Match(const Map& map, MatchConfig config, const NavigatorFactory& navigat
 Match::~Match() = default;
 
 bool Match::finished() const { return ended_; }
+
+const goap::FieldDomain& Match::domain_of(const std::string& robot) const {
+  return rival_ && robot == rival_->name() ? rival_->domain() : ours_->domain();
+}
 
 Disc Match::disc_of(const Robot& r) const { return Disc{r.pose().position_mm, r.radius()}; }
 

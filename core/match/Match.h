@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "goap/Explanation.h"
 #include "goap/FieldDomain.h"
 #include "goap/Planner.h"
 #include "learn/LinearQ.h"
@@ -46,6 +47,18 @@ struct MatchConfig {
   SensorConfig sensors;
   PolicyRef policy;                     ///< our robot's policy; the rival uses the same
   std::uint64_t plan_budget = 20000;    ///< nodes per planning call
+  bool record_decisions = false;        ///< keep every plan and its explanation (the workbench's plan stepper)
+};
+
+/// One CalculatePlan of a robot, kept when MatchConfig::record_decisions is set.
+struct MatchDecision {
+  double t = 0.0;
+  std::string robot;
+  goap::PlanResult plan;
+  Pose pose;                                    ///< where the robot was when it planned
+  /// The policy's view of the first decision: every candidate with its Q-value and feature terms (only
+  /// with a policy; the A* planner without one has no values to show).
+  std::optional<goap::DecisionExplanation> explanation;
 };
 
 struct MatchEvent {
@@ -77,6 +90,8 @@ struct RobotSnapshot {
   bool gripper_closed = false;
   bool arm_out = false;
   bool final_drive = false;            ///< on the last straight drive of an action (into the target, or a sweep)
+  int decision = -1;                   ///< index into Match::decisions() of the plan being performed
+  int plan_step = -1;                  ///< its step being performed
 };
 
 struct TickRecord {
@@ -111,6 +126,12 @@ class Match {
   int collisions() const { return collisions_; }
   int emergency_stops() const { return emergency_stops_; }
   const std::vector<ActionTiming>& action_timings() const { return timings_; }
+  const std::vector<MatchDecision>& decisions() const { return decisions_; }
+  /// Increases whenever a robot changes the board (pick, delivery, flip).
+  std::uint64_t board_revision() const { return board_revision_; }
+  const MatchConfig& config() const { return config_; }
+  /// The planning domain of our robot (approach and finish points of its actions) and of the rival.
+  const goap::FieldDomain& domain_of(const std::string& robot) const;
   const Map& map() const { return map_; }
 
  private:
@@ -137,6 +158,7 @@ class Match {
   std::vector<MatchEvent> events_;
   std::vector<TickRecord> record_;
   std::vector<ActionTiming> timings_;
+  std::vector<MatchDecision> decisions_;
   int collisions_ = 0;
   bool in_contact_ = false;
   int emergency_stops_ = 0;

@@ -15,8 +15,10 @@ enum class DrawRole : std::uint8_t {
   Robot, Opponent, Heading, Waypoint,
   GridCell, GridBlocked, GridBox, GridStand, GridStart, GridOpponent, ThreatArea,
   Label,
+  // Match layers (the workbench): paths, the plan's route, trails, sensor rays, NavMesh overlay, targets.
+  Path, Route, Trail, SensorRay, SensorHit, NavRect, NavPortal, Target, Arm, Preview,
 };
-inline constexpr int kDrawRoleCount = static_cast<int>(DrawRole::Label) + 1;
+inline constexpr int kDrawRoleCount = static_cast<int>(DrawRole::Preview) + 1;
 
 class DrawSink {
  public:
@@ -32,5 +34,12 @@ Rect map_extent(const Map& map);
 
 /// Describes the whole map in painter's order: table, zones, obstacles, elements, robots and opponent.
 void draw_map(const Map& map, DrawSink& sink);
+
+struct BoardState;
+/// A field map during a match: table, zones and obstacles, and the elements where `board` has them (held
+/// ones ride on a robot and are not drawn). No robots.
+void draw_board(const Map& map, const BoardState& board, DrawSink& sink);
+/// A robot: its footprint in `role` (Robot or Opponent) and its heading.
+void draw_robot_pose(Vec2 centre, double theta_rad, double radius, DrawRole role, Team team, DrawSink& sink);
 
 }  // namespace eurosim

@@ -1,5 +1,7 @@
 #include "world/DrawSink.h"
 
+#include "world/BoardState.h"
+
 #include <cmath>
 
 namespace eurosim {
@@ -32,7 +34,7 @@ void draw_robot(Vec2 c, double theta, double radius, DrawRole role, Team team, D
   sink.segment(c, {c.x + radius * std::cos(theta), c.y + radius * std::sin(theta)}, DrawRole::Heading, team);
 }
 
-void draw_field(const Map& map, DrawSink& sink) {
+void draw_table(const Map& map, DrawSink& sink) {
   sink.polygon(outline(Rect{{0, 0}, {map.field.width_mm, map.field.height_mm}}), DrawRole::Table, Team::Common, true);
   // Zones that are forbidden to someone are drawn first so that the owner's colour stays visible on top.
   for (const Zone& z : map.zones) {
@@ -49,10 +51,24 @@ void draw_field(const Map& map, DrawSink& sink) {
     for (const Shape& s : z.shapes) draw_shape(s, DrawRole::Border, z.team, false, sink);
   }
   sink.polygon(outline(Rect{{0, 0}, {map.field.width_mm, map.field.height_mm}}), DrawRole::Border, Team::Common, false);
-  for (const Element& e : map.elements) {
-    if (!e.held_by.empty()) continue;
-    draw_shape(footprint(e), element_role(e.type), e.team, true, sink);
+}
+
+/// Elements where `board` has them; held ones ride on a robot and are not drawn here. Closed clapperboards
+/// and knocked-over elements are drawn as outlines.
+void draw_elements(const Map& map, const BoardState& board, DrawSink& sink) {
+  for (std::size_t i = 0; i < map.elements.size() && i < board.elements.size(); ++i) {
+    const ElementState& s = board.elements[i];
+    if (!s.on_table()) continue;
+    Element e = map.elements[i];
+    e.position_mm = s.position_mm;
+    const bool solid = s.upright && !s.closed;
+    draw_shape(footprint(e), element_role(e.type), e.team, solid, sink);
   }
+}
+
+void draw_field(const Map& map, DrawSink& sink) {
+  draw_table(map, sink);
+  draw_elements(map, initial_board(map), sink);
   for (const RobotSpec& r : map.robots) {
     draw_robot(r.start.position_mm, r.start.theta_rad, r.radius_mm, DrawRole::Robot, r.team, sink);
   }
@@ -98,6 +114,15 @@ void draw_grid(const Map& map, DrawSink& sink) {
 Rect map_extent(const Map& map) {
   if (map.kind == MapKind::Grid) return {{0, 0}, {double(map.grid.width_cells), double(map.grid.height_cells)}};
   return {{0, 0}, {map.field.width_mm, map.field.height_mm}};
+}
+
+void draw_board(const Map& map, const BoardState& board, DrawSink& sink) {
+  draw_table(map, sink);
+  draw_elements(map, board, sink);
+}
+
+void draw_robot_pose(Vec2 centre, double theta_rad, double radius, DrawRole role, Team team, DrawSink& sink) {
+  draw_robot(centre, theta_rad, radius, role, team, sink);
 }
 
 void draw_map(const Map& map, DrawSink& sink) {

@@ -17,10 +17,7 @@ using namespace eurosim::goap;
 
 namespace {
 
-const Map& field() {
-  static const Map m = test::load_valid(test::maps_dir() + "/eurobot2015.json");
-  return m;
-}
+const Map& field() { return test::eurobot2015(); }
 
 WorldState random_state(const FieldDomain& d, Rng& rng, int k) {
   WorldState s = d.initial_state();

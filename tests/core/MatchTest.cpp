@@ -14,10 +14,7 @@ using namespace eurosim::match;
 
 namespace {
 
-const Map& field() {
-  static const Map m = test::load_valid(test::maps_dir() + "/eurobot2015.json");
-  return m;
-}
+const Map& field() { return test::eurobot2015(); }
 
 /// The field with a patrolling opponent (the map's own opponent is static).
 const Map& patrol_field() {

@@ -28,6 +28,12 @@ inline Map load_valid(const std::string& path) {
   return r.ok() ? *r.map : Map{};
 }
 
+/// The real 2015 field (maps/eurobot2015.json), loaded once.
+inline const Map& eurobot2015() {
+  static const Map m = load_valid(maps_dir() + "/eurobot2015.json");
+  return m;
+}
+
 inline std::string all_problems(const MapLoadResult& r) {
   std::string out;
   for (const auto& line : r.problems.format("map")) out += line + "\n";

@@ -7,6 +7,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # BoardViewTest drives 
 
 add_executable(eurosim_gui_tests
   ScreenshotTest.cpp
+  WorkbenchScreenshotTest.cpp
   ViewTransformTest.cpp
   PolygonFillTest.cpp
   PickTest.cpp
@@ -14,6 +15,7 @@ add_executable(eurosim_gui_tests
 )
 target_link_libraries(eurosim_gui_tests PRIVATE eurosim::render eurosim::core GTest::gtest_main
   PkgConfig::STB PkgConfig::IMGUI)
-target_compile_definitions(eurosim_gui_tests PRIVATE EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}")
+target_compile_definitions(eurosim_gui_tests PRIVATE EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
+  EUROSIM_DEFAULT_POLICY="${CMAKE_SOURCE_DIR}/policies/default.json")
 eurosim_warnings(eurosim_gui_tests)
 gtest_discover_tests(eurosim_gui_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,123 @@
+#pragma once
+/// The workbench's match player: one Match on a field map, simulated on demand and kept tick by tick, so that
+/// the view can play, pause, step one tick or to the next decision, step back through the history, seek and
+/// restart with another seed, opponent or policy. Everything the GUI shows of a match comes from here; the
+/// GUI only draws it. No SDL, ImGui or GL: scripts and tests drive it without a window.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "match/Match.h"
+#include "match/NavMeshNavigator.h"
+#include "nav/NavMesh.h"
+#include "world/DrawSink.h"
+
+namespace eurosim::workbench {
+
+/// Which match layers the board shows.
+struct MatchLayers {
+  bool sensors = true;   ///< rays of the three distance sensors, ending at their readings
+  bool path = true;      ///< the path being driven and the current target
+  bool route = true;     ///< the rest of the plan: target to target
+  bool trails = true;    ///< where each robot has been over the last `trail_s`
+  bool navmesh = false;  ///< our robot's NavMesh: rectangles and portals, as at the shown tick
+  double trail_s = 10.0; ///< [Units: s]
+};
+
+class MatchSession {
+ public:
+  /// Plays `map` (a field map; it must outlive the session) with `config`; the match starts at t = 0.
+  MatchSession(const Map& map, match::MatchConfig config);
+  ~MatchSession();
+  MatchSession(const MatchSession&) = delete;
+  MatchSession& operator=(const MatchSession&) = delete;
+
+  /// A new match with `config` (seed, opponent, policy...): history cleared, shown tick 0, paused.
+  void restart(match::MatchConfig config);
+  const match::MatchConfig& config() const { return config_; }
+
+  // ---- Playback ----------------------------------------------------------------------------------------------
+  void play() { playing_ = true; }
+  void pause() { playing_ = false; }
+  void toggle_play() { playing_ = !playing_; }
+  bool playing() const { return playing_; }
+  /// Match seconds per wall second, [0.1, 100]; 0 plays as fast as possible (a tick budget per update).
+  void set_speed(double speed);
+  double speed() const { return speed_; }
+  /// Advances the shown tick by `wall_s` × speed of match time while playing (pauses at the end).
+  void update(double wall_s);
+  /// One tick forward (simulating it when it is new); false at the end of the match.
+  bool step();
+  /// One tick back through the history; false at tick 0.
+  bool step_back();
+  /// Forward to the next tick on which a robot decided (a plan was made); false when there is none.
+  bool step_to_next_decision();
+  /// Shows the last tick at or before `t_s` (simulating up to it when needed).
+  void seek(double t_s);
+  /// Simulates to the end (the shown tick stays where it is).
+  void finish();
+
+  // ---- What is shown -----------------------------------------------------------------------------------------
+  std::size_t cursor() const { return cursor_; }       ///< index of the shown tick
+  std::size_t recorded() const { return ticks().size(); }
+  bool at_end() const { return match_->finished() && cursor_ + 1 == recorded(); }
+  const match::TickRecord& tick() const { return ticks()[cursor_]; }
+  double time() const { return tick().t; }
+  /// The board at the shown tick (held elements' positions are not meaningful: they ride on a robot).
+  const BoardState& board() const { return *boards_[board_of_tick_[cursor_]]; }
+  ScoreBreakdown score(Team team) const { return score_eurobot2015(map_, board(), team); }
+  /// Events up to the shown tick: [0, events_shown()) of events().
+  std::size_t events_shown() const;
+  const std::vector<match::MatchEvent>& events() const { return match_->events(); }
+  /// Decisions made up to the shown tick: [0, decisions_shown()) of decisions().
+  std::size_t decisions_shown() const;
+  const std::vector<match::MatchDecision>& decisions() const { return match_->decisions(); }
+  /// The decision our robot is carrying out at the shown tick (or its last one), -1 before the first.
+  int current_decision() const;
+  const Map& map() const { return map_; }
+  const match::Match& match() const { return *match_; }
+
+  /// The rest of decision `d`'s plan from step `from_step`, as the points the robot drives to (each step's
+  /// approach and finish points, in order).
+  std::vector<Vec2> route(int d, int from_step) const;
+  /// The path our robot would drive from where decision `d` was made to candidate `c` of its explanation,
+  /// with the board as it was then. Empty when there is no such candidate or no path.
+  std::vector<Vec2> preview(int d, int c) const;
+  /// Our robot's NavMesh as at the shown tick (elements that had left the table removed).
+  const nav::NavMesh& navmesh() const;
+
+  /// The overlay's lines: every rectangle edge of navmesh() once, merged into straight runs (cached).
+  const std::vector<std::pair<Vec2, Vec2>>& navmesh_edges() const;
+
+  /// Describes the shown tick: the board, both robots (gripper and arm state), and the enabled layers;
+  /// `preview` (from preview()) is drawn on top when not empty.
+  void draw(const MatchLayers& layers, const std::vector<Vec2>& preview, DrawSink& sink) const;
+
+ private:
+  const std::vector<match::TickRecord>& ticks() const { return match_->record(); }
+  bool simulate_one();
+  void keep_board();
+
+  const Map& map_;
+  match::MatchConfig config_;
+  match::NavMeshNavigatorFactory navigators_;
+  std::unique_ptr<match::Match> match_;
+  std::vector<std::shared_ptr<const BoardState>> boards_;  ///< one per board revision
+  std::vector<std::size_t> board_of_tick_;                 ///< per recorded tick: index into boards_
+  std::uint64_t kept_revision_ = 0;
+  std::size_t cursor_ = 0;
+  bool playing_ = false;
+  double speed_ = 1.0;
+  double pending_s_ = 0.0;  ///< match time owed to playback, less than a tick
+  // The overlay's mesh, synced forward to the shown board (rebuilt from `pristine_` when going back).
+  mutable std::unique_ptr<nav::NavMesh> mesh_;
+  mutable std::unique_ptr<nav::NavMesh> pristine_;
+  mutable std::size_t mesh_board_ = SIZE_MAX;
+  mutable std::vector<ElementId> mesh_elements_;
+  mutable std::vector<std::pair<Vec2, Vec2>> edges_;
+  mutable std::size_t edges_board_ = SIZE_MAX;
+  mutable std::uint64_t edges_revision_ = UINT64_MAX;
+};
+
+}  // namespace eurosim::workbench

@@ -1,0 +1,427 @@
+#include "workbench/WorkbenchModel.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "world/MapFile.h"
+
+namespace eurosim::workbench {
+namespace {
+
+constexpr Panel kPanels[] = {Panel::Map, Panel::Match, Panel::Plan, Panel::Editor, Panel::Training};
+
+/// The words of a script line, and the arguments read off them one by one with clear errors.
+class Args {
+ public:
+  explicit Args(const std::string& line) {
+    std::istringstream in(line);
+    for (std::string w; in >> w;) words_.push_back(w);
+  }
+  bool empty() const { return next_ >= words_.size(); }
+  std::size_t left() const { return words_.size() - next_; }
+  const std::string& command() const { return words_.front(); }
+
+  std::string word(const char* what) {
+    if (empty()) {
+      error_ = std::string("missing ") + what;
+      return {};
+    }
+    return words_[next_++];
+  }
+  double number(const char* what) {
+    const std::string w = word(what);
+    if (!error_.empty()) return 0.0;
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (end == w.c_str() || *end != '\0' || !std::isfinite(v)) error_ = std::string(what) + ": expected a number, got \"" + w + "\"";
+    return v;
+  }
+  int integer(const char* what) {
+    const double v = number(what);
+    if (error_.empty() && (v != std::floor(v) || std::abs(v) > 1e9)) error_ = std::string(what) + ": expected a whole number";
+    return static_cast<int>(v);
+  }
+  /// An optional whole number (`fallback` when the line ends here).
+  int integer_or(const char* what, int fallback) { return empty() ? fallback : integer(what); }
+  bool on_off(const char* what) {
+    const std::string w = word(what);
+    if (error_.empty() && w != "on" && w != "off") error_ = std::string(what) + ": expected on or off, got \"" + w + "\"";
+    return w == "on";
+  }
+  void fail(std::string message) {
+    if (error_.empty()) error_ = std::move(message);
+  }
+  /// The error so far, or "unexpected ..." when words are left over.
+  std::string finish() {
+    if (error_.empty() && !empty()) error_ = "unexpected \"" + words_[next_] + "\" after the command";
+    return error_;
+  }
+  bool ok() const { return error_.empty(); }
+
+ private:
+  std::vector<std::string> words_;
+  std::size_t next_ = 1;  // after the command
+  std::string error_;
+};
+
+std::optional<ElementType> parse_element_type(const std::string& s) {
+  for (int t = 0; t < kElementTypeCount; ++t) {
+    if (s == to_string(static_cast<ElementType>(t))) return static_cast<ElementType>(t);
+  }
+  return std::nullopt;
+}
+
+std::optional<Team> parse_team(const std::string& s) {
+  for (Team t : {Team::Yellow, Team::Green, Team::Common}) {
+    if (s == to_string(t)) return t;
+  }
+  return std::nullopt;
+}
+
+std::optional<GridCellKind> parse_cell_kind(const std::string& s) {
+  if (s == "free") return GridCellKind::Free;
+  if (s == "blocked") return GridCellKind::Blocked;
+  if (s == "box") return GridCellKind::Box;
+  if (s == "stand") return GridCellKind::Stand;
+  return std::nullopt;
+}
+
+std::string edit_result(const EditResult& r) { return r.ok ? std::string() : r.message; }
+
+}  // namespace
+
+const char* to_string(Panel p) {
+  switch (p) {
+    case Panel::Map: return "map";
+    case Panel::Match: return "match";
+    case Panel::Plan: return "plan";
+    case Panel::Editor: return "editor";
+    case Panel::Training: return "training";
+  }
+  return "?";
+}
+
+std::optional<Panel> parse_panel(const std::string& name) {
+  for (Panel p : kPanels) {
+    if (name == to_string(p)) return p;
+  }
+  return std::nullopt;
+}
+
+WorkbenchModel::WorkbenchModel(Map map, std::string path, std::string policy_path) {
+  editor_.reset(std::move(map), std::move(path));
+  if (!policy_path.empty()) load_policy(policy_path);
+  sync();
+}
+
+WorkbenchModel::~WorkbenchModel() = default;
+
+void WorkbenchModel::report(bool error, std::string text) { messages_.push_back({error, std::move(text)}); }
+
+match::MatchConfig WorkbenchModel::base_config() const {
+  match::MatchConfig c = session_ ? session_->config() : match::MatchConfig{};
+  c.policy = policy_ ? match::PolicyRef{&policy_->q, policy_->features} : match::PolicyRef{};
+  if (!session_ && match_map_.opponent && match_map_.opponent->behaviour == OpponentBehaviour::Patrol) {
+    c.opponent = match::OpponentKind::Patrol;
+  }
+  return c;
+}
+
+void WorkbenchModel::start_session(const match::MatchConfig& config) {
+  selected_decision = -1;
+  selected_candidate = -1;
+  if (match_map_.kind != MapKind::Field) {
+    session_.reset();
+    return;
+  }
+  if (session_) {
+    session_->restart(config);
+  } else {
+    session_ = std::make_unique<MatchSession>(match_map_, config);
+  }
+}
+
+void WorkbenchModel::sync() {
+  const std::string& text = editor_.text();
+  if (text == match_text_) return;
+  stale_ = !editor_.diagnostics().items().empty();
+  if (stale_ && !match_text_.empty()) return;  // keep playing the last valid map
+  // The session refers to match_map_: drop it before the map changes under it.
+  const match::MatchConfig config = base_config();
+  session_.reset();
+  match_map_ = editor_.map();
+  match_text_ = text;
+  start_session(config);
+}
+
+bool WorkbenchModel::open_map(const std::string& path) {
+  const EditResult r = editor_.open(path);
+  if (!r.ok) {
+    report(true, r.message);
+    return false;
+  }
+  sync();
+  return true;
+}
+
+bool WorkbenchModel::load_policy(const std::string& path) {
+  if (path.empty() || path == "none") {
+    policy_.reset();
+    policy_path_.clear();
+  } else {
+    learn::PolicyLoadResult r = learn::load_policy_file(path);
+    if (!r.ok()) {
+      std::string all;
+      for (const std::string& line : r.problems.format(path)) all += (all.empty() ? "" : "\n") + line;
+      report(true, all);
+      return false;
+    }
+    policy_ = std::move(*r.policy);
+    policy_path_ = path;
+  }
+  if (session_) start_session(base_config());
+  return true;
+}
+
+void WorkbenchModel::restart(std::uint64_t seed, match::OpponentKind opponent) {
+  match::MatchConfig c = base_config();
+  c.seed = seed;
+  c.opponent = opponent;
+  start_session(c);
+}
+
+int WorkbenchModel::shown_decision() const {
+  if (!session_) return -1;
+  if (selected_decision >= 0 && static_cast<std::size_t>(selected_decision) < session_->decisions_shown()) {
+    return selected_decision;
+  }
+  return session_->current_decision();
+}
+
+std::vector<Vec2> WorkbenchModel::preview() const {
+  if (!session_ || selected_candidate < 0) return {};
+  return session_->preview(shown_decision(), selected_candidate);
+}
+
+std::string WorkbenchModel::command(const std::string& line) {
+  Args a(line);
+  if (a.empty() && line.find_first_not_of(" \t\r") == std::string::npos) return {};
+  const std::string cmd = a.command();
+  const auto need_session = [&]() -> bool {
+    if (!session_) a.fail("\"" + cmd + "\" needs a match: the map is not a field map");
+    return session_ != nullptr;
+  };
+  if (cmd == "map") {
+    const std::string path = a.word("map file");
+    if (a.ok() && !open_map(path)) a.fail(messages_.back().text);
+  } else if (cmd == "policy") {
+    const std::string path = a.word("policy file (or none)");
+    if (a.ok() && !load_policy(path)) a.fail(messages_.back().text);
+  } else if (cmd == "seed" || cmd == "opponent" || cmd == "restart") {
+    std::uint64_t seed = session_ ? session_->config().seed : 1;
+    match::OpponentKind kind = session_ ? session_->config().opponent : match::OpponentKind::Static;
+    if (cmd == "seed") {
+      const int s = a.integer("seed");
+      if (a.ok() && s < 0) a.fail("seed: expected a non-negative number");
+      seed = static_cast<std::uint64_t>(s);
+    } else if (cmd == "opponent") {
+      const std::string k = a.word("opponent (static, patrol, random, rival)");
+      const auto parsed = match::parse_opponent_kind(k);
+      if (a.ok() && !parsed) a.fail("opponent: expected static, patrol, random or rival, got \"" + k + "\"");
+      if (parsed) kind = *parsed;
+    }
+    if (a.ok() && need_session()) restart(seed, kind);
+  } else if (cmd == "play" || cmd == "seek") {
+    const double t = a.number("time in seconds");
+    if (a.ok() && need_session()) session_->seek(t);
+  } else if (cmd == "step" || cmd == "back") {
+    const int n = a.integer_or("tick count", 1);
+    if (a.ok() && need_session()) {
+      for (int i = 0; i < n; ++i) {
+        if (!(cmd == "step" ? session_->step() : session_->step_back())) break;
+      }
+    }
+  } else if (cmd == "playing") {
+    const bool on = a.on_off("state");
+    if (a.ok() && need_session()) {
+      if (on) session_->play();
+      else session_->pause();
+    }
+  } else if (cmd == "next-decision") {
+    if (need_session() && !session_->step_to_next_decision()) a.fail("no decision after t = " + std::to_string(session_->time()) + " s");
+  } else if (cmd == "end") {
+    if (need_session()) {
+      session_->finish();
+      session_->seek(session_->config().duration_s);
+    }
+  } else if (cmd == "speed") {
+    const std::string w = a.word("speed (0.1 to 100, or max)");
+    if (a.ok() && need_session()) {
+      if (w == "max") {
+        session_->set_speed(0.0);
+      } else {
+        char* end = nullptr;
+        const double v = std::strtod(w.c_str(), &end);
+        if (*end != '\0' || !(v >= 0.1 && v <= 100.0)) a.fail("speed: expected 0.1 to 100 or max, got \"" + w + "\"");
+        else session_->set_speed(v);
+      }
+    }
+  } else if (cmd == "select-decision") {
+    const std::string w = a.word("decision index (or current)");
+    if (a.ok() && need_session()) {
+      if (w == "current") {
+        selected_decision = -1;
+      } else {
+        char* end = nullptr;
+        const long d = std::strtol(w.c_str(), &end, 10);
+        if (*end != '\0' || d < 0 || static_cast<std::size_t>(d) >= session_->decisions_shown()) {
+          a.fail("select-decision: expected current or 0.." + std::to_string(static_cast<long>(session_->decisions_shown()) - 1) + ", got \"" + w + "\"");
+        } else {
+          selected_decision = static_cast<int>(d);
+        }
+      }
+      selected_candidate = -1;
+    }
+  } else if (cmd == "select-candidate") {
+    const std::string w = a.word("candidate index (or none)");
+    if (a.ok() && need_session()) {
+      const int d = shown_decision();
+      const auto* e = d >= 0 && session_->decisions()[static_cast<std::size_t>(d)].explanation
+                          ? &*session_->decisions()[static_cast<std::size_t>(d)].explanation
+                          : nullptr;
+      if (w == "none") {
+        selected_candidate = -1;
+      } else if (e == nullptr) {
+        a.fail("select-candidate: the shown decision has no candidates (no policy, or no decision yet)");
+      } else {
+        char* end = nullptr;
+        const long c = std::strtol(w.c_str(), &end, 10);
+        if (*end != '\0' || c < 0 || static_cast<std::size_t>(c) >= e->candidates.size()) {
+          a.fail("select-candidate: expected none or 0.." + std::to_string(e->candidates.size() - 1) + ", got \"" + w + "\"");
+        } else {
+          selected_candidate = static_cast<int>(c);
+        }
+      }
+    }
+  } else if (cmd == "layer") {
+    const std::string name = a.word("layer (sensors, path, route, trails, navmesh)");
+    const bool on = a.on_off("state");
+    bool* flag = name == "sensors" ? &layers.sensors : name == "path" ? &layers.path : name == "route" ? &layers.route
+                 : name == "trails" ? &layers.trails : name == "navmesh" ? &layers.navmesh : nullptr;
+    if (a.ok() && flag == nullptr) a.fail("layer: expected sensors, path, route, trails or navmesh, got \"" + name + "\"");
+    if (a.ok()) *flag = on;
+  } else if (cmd == "panel") {
+    const std::string name = a.word("panel (map, match, plan, editor, training)");
+    const auto p = parse_panel(name);
+    if (a.ok() && !p) a.fail("panel: expected map, match, plan, editor or training, got \"" + name + "\"");
+    if (p) panel = *p;
+  } else if (cmd == "help") {
+    help_open = a.on_off("state");
+  } else if (cmd == "undo" || cmd == "redo") {
+    const int n = a.integer_or("step count", 1);
+    for (int i = 0; a.ok() && i < n; ++i) {
+      if (!(cmd == "undo" ? editor_.undo() : editor_.redo())) a.fail("nothing to " + cmd);
+    }
+    sync();
+  } else if (cmd == "save") {
+    const EditResult r = a.empty() ? editor_.save() : editor_.save_as(a.word("path"));
+    if (!r.ok) a.fail(r.message);
+  } else if (cmd == "snap") {
+    const double mm = a.number("snap step in mm");
+    if (a.ok()) editor_.set_snap_step_mm(mm);
+  } else if (cmd == "edit") {
+    const std::string what = a.word("edit command");
+    const auto xy = [&] {
+      const double x = a.number("x");
+      const double y = a.number("y");
+      return Vec2{x, y};
+    };
+    const auto cell = [&] {
+      const int x = a.integer("cell x");
+      const int y = a.integer("cell y");
+      return Cell{x, y};
+    };
+    std::string failed;
+    if (what == "move") {
+      const std::string id = a.word("element id");
+      const Vec2 p = xy();
+      if (a.ok()) failed = edit_result(editor_.move_element(id, p));
+    } else if (what == "add") {
+      const std::string type = a.word("element type");
+      const std::string team = a.word("team");
+      const Vec2 p = xy();
+      const auto t = parse_element_type(type);
+      const auto tm = parse_team(team);
+      if (a.ok() && !t) a.fail("edit add: unknown element type \"" + type + "\"");
+      if (a.ok() && !tm) a.fail("edit add: expected yellow, green or common, got \"" + team + "\"");
+      if (a.ok()) failed = edit_result(editor_.add_element(*t, *tm, p));
+    } else if (what == "delete") {
+      const std::string id = a.word("element id");
+      if (a.ok()) failed = edit_result(editor_.delete_element(id));
+    } else if (what == "obstacle-move" || what == "zone-move") {
+      const std::string name = a.word("name");
+      const Vec2 p = xy();
+      if (a.ok()) failed = edit_result(what == "obstacle-move" ? editor_.move_obstacle(name, p) : editor_.move_zone(name, p));
+    } else if (what == "obstacle-delete") {
+      const std::string name = a.word("obstacle name");
+      if (a.ok()) failed = edit_result(editor_.delete_obstacle(name));
+    } else if (what == "start" || what == "opponent") {
+      const std::string robot = what == "start" ? a.word("robot id") : std::string();
+      const Vec2 p = xy();
+      const double theta = a.empty() ? 0.0 : a.number("theta in rad");
+      if (a.ok()) {
+        failed = edit_result(what == "start" ? editor_.set_robot_start(robot, {p, theta})
+                                             : editor_.set_opponent_start({p, theta}));
+      }
+    } else if (what == "behaviour") {
+      const std::string b = a.word("behaviour (static, patrol)");
+      if (a.ok() && b != "static" && b != "patrol") a.fail("edit behaviour: expected static or patrol, got \"" + b + "\"");
+      if (a.ok()) failed = edit_result(editor_.set_opponent_behaviour(b == "patrol" ? OpponentBehaviour::Patrol : OpponentBehaviour::Static));
+    } else if (what == "waypoint-add") {
+      const Vec2 p = xy();
+      const std::optional<int> at = a.empty() ? std::nullopt : std::optional<int>(a.integer("index"));
+      if (a.ok()) failed = edit_result(editor_.add_waypoint(p, at));
+    } else if (what == "waypoint-move") {
+      const int i = a.integer("waypoint index");
+      const Vec2 p = xy();
+      if (a.ok()) failed = edit_result(editor_.move_waypoint(i, p));
+    } else if (what == "waypoint-delete") {
+      const int i = a.integer("waypoint index");
+      if (a.ok()) failed = edit_result(editor_.delete_waypoint(i));
+    } else if (what == "cell") {
+      const Cell c = cell();
+      const std::string kind = a.word("cell kind (free, blocked, box, stand)");
+      const auto k = parse_cell_kind(kind);
+      if (a.ok() && !k) a.fail("edit cell: expected free, blocked, box or stand, got \"" + kind + "\"");
+      if (a.ok()) failed = edit_result(editor_.paint_cell(c, *k));
+    } else if (what == "start-cell") {
+      const Cell c = cell();
+      if (a.ok()) failed = edit_result(editor_.set_start_cell(c));
+    } else if (what == "grid-opponent") {
+      const Cell c = cell();
+      if (a.ok()) failed = edit_result(editor_.set_grid_opponent(c));
+    } else if (a.ok()) {
+      a.fail("edit: unknown edit command \"" + what + "\"");
+    }
+    if (!failed.empty()) a.fail(failed);
+    sync();
+  } else {
+    a.fail("unknown command \"" + cmd + "\"");
+  }
+  return a.finish();
+}
+
+std::string WorkbenchModel::run_script(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::string error = command(line);
+    if (!error.empty()) return source + ":" + std::to_string(n) + ": " + error;
+  }
+  return {};
+}
+
+}  // namespace eurosim::workbench

@@ -1,0 +1,95 @@
+#pragma once
+/// Everything the workbench window shows and every command a user has, without the window: the map being
+/// edited (MapEditor), the match being watched (MatchSession), the policy, layers, the selected decision and
+/// candidate, the open panel and the messages for the user. The GUI draws this model and turns clicks and
+/// keys into its commands; scripts (`eurosim gui --script`) and tests call the same commands by name.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "learn/PolicyFile.h"
+#include "workbench/MapEditor.h"
+#include "workbench/MatchSession.h"
+
+namespace eurosim::workbench {
+
+enum class Panel : std::uint8_t { Map, Match, Plan, Editor, Training };
+const char* to_string(Panel p);
+std::optional<Panel> parse_panel(const std::string& name);
+
+/// A line for the user: what failed (bad file, failed training) or what happened (saved).
+struct UserMessage {
+  bool error = false;
+  std::string text;
+};
+
+class WorkbenchModel {
+ public:
+  /// Opens `map` (already loaded; `path` may be empty) with `policy_path` ("" for none) for the match.
+  WorkbenchModel(Map map, std::string path, std::string policy_path = {});
+  ~WorkbenchModel();
+  WorkbenchModel(const WorkbenchModel&) = delete;
+  WorkbenchModel& operator=(const WorkbenchModel&) = delete;
+
+  // ---- Documents --------------------------------------------------------------------------------------------
+  MapEditor& editor() { return editor_; }
+  const MapEditor& editor() const { return editor_; }
+  /// Opens a map file (the editor and the match switch to it); false with a message on failure.
+  bool open_map(const std::string& path);
+  /// Loads the policy our robot (and the rival) plans with; "" removes it (A* goal by goal). The match restarts.
+  bool load_policy(const std::string& path);
+  const std::string& policy_path() const { return policy_path_; }
+  const learn::Policy* policy() const { return policy_ ? &*policy_ : nullptr; }
+
+  // ---- The match ----------------------------------------------------------------------------------------------
+  /// The match on the last valid version of the edited field map; null for grid maps.
+  MatchSession* session() { return session_.get(); }
+  const MatchSession* session() const { return session_.get(); }
+  /// Starts the match again with `config`'s seed and opponent (the policy stays).
+  void restart(std::uint64_t seed, match::OpponentKind opponent);
+  /// Call once per frame (and after edits): restarts the match when the edited map changed and is valid.
+  void sync();
+  /// True when the match shows an older map than the editor because the edited one has problems.
+  bool match_is_stale() const { return stale_; }
+
+  MatchLayers layers;
+  Panel panel = Panel::Match;
+  bool help_open = false;
+  /// The decision whose candidates the plan stepper shows: -1 follows the one being carried out.
+  int selected_decision = -1;
+  /// The candidate whose path is previewed on the board, -1 for none.
+  int selected_candidate = -1;
+  /// The decision the plan stepper shows now (selected or current), -1 before the first.
+  int shown_decision() const;
+  /// The previewed path of the selected candidate (empty when none).
+  std::vector<Vec2> preview() const;
+
+  // ---- Messages -----------------------------------------------------------------------------------------------
+  const std::vector<UserMessage>& messages() const { return messages_; }
+  void report(bool error, std::string text);
+  void clear_messages() { messages_.clear(); }
+
+  // ---- Commands by name (scripts) -----------------------------------------------------------------------------
+  /// Runs one script line ("play 12", "layer navmesh on", "edit move stand.yellow.1 400 300", ...; see
+  /// docs/workbench.md). Returns an empty string on success, else what was wrong with the line.
+  std::string command(const std::string& line);
+  /// Runs a script: every non-empty line not starting with '#'. Stops at the first failing line and returns
+  /// `SOURCE:LINE: message`; empty when all lines ran.
+  std::string run_script(const std::string& text, const std::string& source);
+
+ private:
+  void start_session(const match::MatchConfig& config);
+  match::MatchConfig base_config() const;
+
+  MapEditor editor_;
+  std::string policy_path_;
+  std::optional<learn::Policy> policy_;
+  Map match_map_;                     ///< the map the session plays (a copy: editing does not disturb it)
+  std::string match_text_;            ///< its canonical text
+  std::unique_ptr<MatchSession> session_;
+  bool stale_ = false;
+  std::vector<UserMessage> messages_;
+};
+
+}  // namespace eurosim::workbench

@@ -1,0 +1,61 @@
+#pragma once
+/// The workbench window's UI: menu bar, the board, and the side panel with its tabs (Map, Match, Plan,
+/// Editor, Training), the help overlay, messages and the unsaved-changes prompt. It draws the WorkbenchModel
+/// and turns clicks and keys into the model's commands; it owns no game state.
+#include <memory>
+#include <string>
+
+#include "BoardView.h"
+#include "workbench/Settings.h"
+#include "workbench/TrainingJob.h"
+#include "workbench/WorkbenchModel.h"
+
+namespace eurosim::render {
+
+class WorkbenchWindow {
+ public:
+  /// `settings_path` empty: nothing is remembered (screenshots and tests).
+  WorkbenchWindow(workbench::WorkbenchModel& model, std::string settings_path);
+  ~WorkbenchWindow();
+
+  /// Builds one frame of UI for a window of `width_px` × `height_px`; `dt_s` is the wall time since the
+  /// last frame (playback). [Units: px, s]
+  void frame(double width_px, double height_px, double dt_s, bool interactive);
+
+  /// The user (or the window manager) asked to close: prompts when the map has unsaved changes.
+  void request_quit();
+  /// True once quitting is decided (saved, discarded, or nothing to save).
+  bool quit_confirmed() const { return quit_confirmed_; }
+
+  const BoardView& board() const { return board_; }
+  /// Saves the remembered settings (on exit); errors become messages.
+  void save_settings();
+
+ private:
+  struct Ui;
+  void shortcuts();
+  void menu_bar();
+  void side_panel(const Viewport& area);
+  void map_tab();
+  void match_tab();
+  void plan_tab();
+  void editor_tab();
+  void training_tab();
+  void board_frame(const Viewport& area, bool interactive);
+  void editor_mouse();
+  void help_overlay();
+  void messages_overlay(const Viewport& area);
+  void prompts();
+  void open_dialog();
+  void remember_map(const std::string& path);
+
+  workbench::WorkbenchModel& model_;
+  std::string settings_path_;
+  workbench::WorkbenchSettings settings_;
+  BoardView board_;
+  std::unique_ptr<Ui> ui_;
+  bool quit_requested_ = false;
+  bool quit_confirmed_ = false;
+};
+
+}  // namespace eurosim::render

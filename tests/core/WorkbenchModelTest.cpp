@@ -1,0 +1,111 @@
+// The workbench's model driven by script commands, without a window: the match follows the edited map,
+// selections and previews, layers and panels, and errors that name the line and what was wrong.
+#include <gtest/gtest.h>
+
+#include "TestUtil.h"
+#include "workbench/WorkbenchModel.h"
+
+using namespace eurosim;
+using namespace eurosim::workbench;
+
+namespace {
+
+std::string map_path() { return test::maps_dir() + "/eurobot2015.json"; }
+std::string policy_path() { return std::string(EUROSIM_TEST_DATA_DIR) + "/../../policies/default.json"; }
+
+WorkbenchModel open_field(bool with_policy = true) {
+  return WorkbenchModel(test::load_valid(map_path()), map_path(), with_policy ? policy_path() : std::string());
+}
+
+}  // namespace
+
+TEST(WorkbenchModel, OpensTheMatchWithThePolicy) {
+  WorkbenchModel w = open_field();
+  ASSERT_TRUE(w.messages().empty()) << w.messages().front().text;
+  ASSERT_NE(w.policy(), nullptr);
+  ASSERT_NE(w.session(), nullptr);
+  EXPECT_EQ(w.session()->cursor(), 0u);
+  EXPECT_EQ(w.run_script("play 20\n", "s"), "");
+  EXPECT_NEAR(w.session()->time(), 19.98, 1e-9);
+  EXPECT_GT(w.session()->decisions_shown(), 0u);
+}
+
+TEST(WorkbenchModel, ScriptErrorsNameTheLineAndTheProblem) {
+  WorkbenchModel w = open_field(false);
+  EXPECT_EQ(w.run_script("# a comment\n\nplay 1\njump 3\nplay 2\n", "test.script"),
+            "test.script:4: unknown command \"jump\"");
+  EXPECT_NEAR(w.session()->time(), 0.96, 1e-9);  // line 5 never ran
+  EXPECT_EQ(w.command("play soon"), "time in seconds: expected a number, got \"soon\"");
+  EXPECT_EQ(w.command("layer lasers on"), "layer: expected sensors, path, route, trails or navmesh, got \"lasers\"");
+  EXPECT_EQ(w.command("layer navmesh maybe"), "state: expected on or off, got \"maybe\"");
+  EXPECT_EQ(w.command("speed 500"), "speed: expected 0.1 to 100 or max, got \"500\"");
+  EXPECT_EQ(w.command("opponent ghost"), "opponent: expected static, patrol, random or rival, got \"ghost\"");
+  EXPECT_EQ(w.command("step 2 3"), "unexpected \"3\" after the command");
+  EXPECT_EQ(w.command("edit move stand.nowhere 100 100").find("stand.nowhere") != std::string::npos, true);
+  EXPECT_EQ(w.command("select-candidate 0"),
+            "select-candidate: the shown decision has no candidates (no policy, or no decision yet)");
+  EXPECT_EQ(w.command("undo"), "nothing to undo");
+  const std::string missing = w.command("policy /nonexistent/p.json");
+  EXPECT_NE(missing.find("/nonexistent/p.json"), std::string::npos) << missing;
+  EXPECT_TRUE(w.messages().back().error);
+}
+
+TEST(WorkbenchModel, LayersPanelsAndPlaybackCommands) {
+  WorkbenchModel w = open_field();
+  EXPECT_EQ(w.command("layer navmesh on"), "");
+  EXPECT_TRUE(w.layers.navmesh);
+  EXPECT_EQ(w.command("layer sensors off"), "");
+  EXPECT_FALSE(w.layers.sensors);
+  EXPECT_EQ(w.command("panel plan"), "");
+  EXPECT_EQ(w.panel, Panel::Plan);
+  EXPECT_EQ(w.command("step 10"), "");
+  EXPECT_EQ(w.session()->cursor(), 10u);
+  EXPECT_EQ(w.command("back 4"), "");
+  EXPECT_EQ(w.session()->cursor(), 6u);
+  EXPECT_EQ(w.command("speed max"), "");
+  EXPECT_EQ(w.session()->speed(), 0.0);
+  EXPECT_EQ(w.command("end"), "");
+  EXPECT_TRUE(w.session()->at_end());
+  EXPECT_EQ(w.command("seed 7"), "");
+  EXPECT_EQ(w.session()->config().seed, 7u);
+  EXPECT_EQ(w.session()->cursor(), 0u);
+  EXPECT_EQ(w.command("opponent rival"), "");
+  EXPECT_EQ(w.session()->config().opponent, match::OpponentKind::Rival);
+  EXPECT_EQ(w.session()->config().seed, 7u);  // kept
+}
+
+TEST(WorkbenchModel, SelectingACandidatePreviewsItsPath) {
+  WorkbenchModel w = open_field();
+  ASSERT_EQ(w.run_script("next-decision\nselect-decision 0\n", "s"), "");
+  EXPECT_EQ(w.shown_decision(), 0);
+  EXPECT_TRUE(w.preview().empty());
+  ASSERT_EQ(w.command("select-candidate 2"), "");
+  const std::vector<Vec2> p = w.preview();
+  ASSERT_GE(p.size(), 2u);
+  EXPECT_EQ(p.front(), w.session()->decisions()[0].pose.position_mm);
+  EXPECT_EQ(w.command("select-candidate 999").rfind("select-candidate: expected none or 0..", 0), 0u);
+  EXPECT_EQ(w.command("select-candidate none"), "");
+  EXPECT_TRUE(w.preview().empty());
+}
+
+TEST(WorkbenchModel, TheMatchFollowsTheEditedMapAndKeepsTheLastValidOne) {
+  WorkbenchModel w = open_field();
+  ASSERT_EQ(w.command("play 5"), "");
+  const Vec2 before = w.session()->map().element(w.session()->map().find_element("stand.yellow.6")).position_mm;
+  ASSERT_EQ(w.command("edit move stand.yellow.6 1300 1200"), "");
+  // The match restarted on the edited map.
+  EXPECT_EQ(w.session()->cursor(), 0u);
+  const Vec2 after = w.session()->map().element(w.session()->map().find_element("stand.yellow.6")).position_mm;
+  EXPECT_FALSE(before == after);
+  EXPECT_EQ(after, (Vec2{1300, 1200}));
+  EXPECT_FALSE(w.match_is_stale());
+  // An edit that makes the map invalid (a stand on the stairs) keeps the match on the last valid map.
+  ASSERT_EQ(w.command("edit move stand.yellow.6 1500 1700"), "");
+  EXPECT_FALSE(w.editor().diagnostics().items().empty());
+  EXPECT_TRUE(w.match_is_stale());
+  EXPECT_EQ(w.session()->map().element(w.session()->map().find_element("stand.yellow.6")).position_mm, after);
+  ASSERT_EQ(w.command("undo 2"), "");
+  EXPECT_FALSE(w.match_is_stale());
+  EXPECT_EQ(w.session()->map().element(w.session()->map().find_element("stand.yellow.6")).position_mm, before);
+  EXPECT_FALSE(w.editor().dirty());
+}

@@ -1,0 +1,213 @@
+// The workbench under a (virtual) display, driven by scripts: pixels of the match at the simulated state,
+// the path between robot and target, the NavMesh overlay, the plan stepper's candidate rows, an edit.
+#include <cmath>
+#include <set>
+
+#include "ScreenshotUtil.h"
+#include "learn/PolicyFile.h"
+#include "workbench/MatchSession.h"
+
+namespace eurosim::render {
+namespace {
+
+constexpr int kW = 1280;
+constexpr int kH = 800;
+constexpr Rgba kQBar{86, 156, 214};      // WorkbenchWindow's Q bars
+constexpr Rgba kChosenBar{235, 160, 40};
+
+bool same(Rgba a, Rgba b, int tolerance = kTolerance) {
+  return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance && std::abs(a.b - b.b) <= tolerance;
+}
+
+/// One screenshot of the workbench after `script`.
+struct Shot {
+  Map map = load_reference_map();
+  TempDir dir;
+  std::string error;
+  int exit_code = -1;
+  Image image;
+
+  explicit Shot(const std::string& script, const std::string& name = "shot.png") {
+    GuiOptions o;
+    o.map = map;
+    o.map_path = EUROSIM_MAPS_DIR "/eurobot2015.json";
+    o.policy_path = EUROSIM_DEFAULT_POLICY;
+    o.script = script;
+    o.screenshot_path = dir.file(name);
+    o.width_px = kW;
+    o.height_px = kH;
+    o.frames = 2;
+    exit_code = run_gui(o, error);
+    if (exit_code == 0) image = Image::load(o.screenshot_path);
+    if (const char* keep = std::getenv("EUROSIM_SCREENSHOT_DIR"); keep != nullptr && *keep != '\0' && exit_code == 0) {
+      std::error_code ec;
+      fs::copy_file(o.screenshot_path, fs::path(keep) / name, fs::copy_options::overwrite_existing, ec);
+    }
+  }
+  ViewTransform view() const { return board_view_for(map, kW, kH); }
+};
+
+#define ASSERT_SHOT(shot)                                                          \
+  do {                                                                             \
+    ASSERT_EQ((shot).exit_code, 0) << (shot).error;                                \
+    ASSERT_NE((shot).image.pixels, nullptr) << "the PNG cannot be decoded";        \
+  } while (false)
+
+/// The match the workbench plays (same map, policy and default configuration), shown at `t`.
+match::TickRecord simulated(double t) {
+  static const Map map = load_reference_map();
+  static const learn::Policy policy = *learn::load_policy_file(EUROSIM_DEFAULT_POLICY).policy;
+  match::MatchConfig c;
+  c.policy = {&policy.q, policy.features};
+  workbench::MatchSession s(map, c);
+  s.seek(t);
+  return s.tick();
+}
+
+/// Any pixel within `radius` px of the field point has colour `c`.
+bool colour_near(const Image& img, const ViewTransform& view, Vec2 p, Rgba c, int radius) {
+  const Vec2 s = view.to_screen(p);
+  for (int dy = -radius; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const int x = static_cast<int>(s.x) + dx;
+      const int y = static_cast<int>(s.y) + dy;
+      if (x >= 0 && y >= 0 && x < img.width && y < img.height && same(img.at(x, y), c)) return true;
+    }
+  }
+  return false;
+}
+
+TEST(WorkbenchScreenshot, TheRobotIsDrawnWhereTheSimulationHasItAfterTSeconds) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  for (double t : {7.5, 31.0}) {
+    const Shot shot("play " + std::to_string(t) + "\n");
+    ASSERT_SHOT(shot);
+    const match::TickRecord r = simulated(t);
+    const Pose pose = r.ours.pose;
+    // Half a radius to the side of the heading: inside the footprint, off the heading line and the grippers.
+    const double side = pose.theta_rad + 1.5707963267948966;
+    const Vec2 p{pose.position_mm.x + 0.5 * r.ours.radius_mm * std::cos(side),
+                 pose.position_mm.y + 0.5 * r.ours.radius_mm * std::sin(side)};
+    EXPECT_TRUE(pixel_is(shot.image, shot.view(), p, colour_for(DrawRole::Robot, Team::Yellow))) << "t = " << t;
+    // And not at its start any more.
+    const Vec2 start = shot.map.robots[0].start.position_mm;
+    if (distance(start, pose.position_mm) > 2.0 * r.ours.radius_mm) {
+      EXPECT_FALSE(pixel_is(shot.image, shot.view(), start, colour_for(DrawRole::Robot, Team::Yellow))) << "t = " << t;
+    }
+  }
+}
+
+TEST(WorkbenchScreenshot, ThePathIsDrawnBetweenTheRobotAndItsTarget) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  // A tick where the robot drives a long first segment.
+  double t = 0.0;
+  match::TickRecord r;
+  for (double cand = 1.0; cand < 80.0; cand += 0.5) {
+    r = simulated(cand);
+    if (!r.ours.path.empty() && distance(r.ours.pose.position_mm, r.ours.path.front()) > 3.0 * r.ours.radius_mm) {
+      t = cand;
+      break;
+    }
+  }
+  ASSERT_GT(t, 0.0) << "no long drive found";
+  const Shot shot("play " + std::to_string(t) + "\nlayer sensors off\nlayer route off\n");
+  ASSERT_SHOT(shot);
+  const Vec2 a = r.ours.pose.position_mm;
+  const Vec2 b = r.ours.path.front();
+  const double len = distance(a, b);
+  int on_path = 0;
+  int samples = 0;
+  // Sample the segment outside the robot's footprint and short of the waypoint.
+  for (double d = r.ours.radius_mm + 30.0; d < len - 30.0; d += 25.0) {
+    const Vec2 p{a.x + (b.x - a.x) * d / len, a.y + (b.y - a.y) * d / len};
+    ++samples;
+    on_path += colour_near(shot.image, shot.view(), p, kPath, 1);
+  }
+  ASSERT_GT(samples, 3);
+  EXPECT_EQ(on_path, samples) << "path pixels on " << on_path << " of " << samples << " samples at t = " << t;
+  // Turning the layer off removes it.
+  const Shot off("play " + std::to_string(t) + "\nlayer sensors off\nlayer route off\nlayer path off\n");
+  ASSERT_SHOT(off);
+  int still = 0;
+  for (double d = r.ours.radius_mm + 30.0; d < len - 30.0; d += 25.0) {
+    still += colour_near(off.image, off.view(), {a.x + (b.x - a.x) * d / len, a.y + (b.y - a.y) * d / len}, kPath, 1);
+  }
+  EXPECT_EQ(still, 0);
+}
+
+TEST(WorkbenchScreenshot, TheNavMeshOverlayChangesThePixels) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Shot off("play 2\nlayer navmesh off\n");
+  const Shot on("play 2\nlayer navmesh on\n");
+  ASSERT_SHOT(off);
+  ASSERT_SHOT(on);
+  const Viewport board = layout_for(kW, kH).board;
+  int differ = 0;
+  int overlay = 0;
+  int overlay_off = 0;
+  for (int y = static_cast<int>(board.y_px); y < static_cast<int>(board.y_px + board.height_px); ++y) {
+    for (int x = 0; x < static_cast<int>(board.width_px); ++x) {
+      differ += !same(on.image.at(x, y), off.image.at(x, y), 0);
+      overlay += same(on.image.at(x, y), kNavRect, 24);
+      overlay_off += same(off.image.at(x, y), kNavRect, 24);
+    }
+  }
+  EXPECT_GT(differ, 5000);
+  EXPECT_GT(overlay, 2000);
+  EXPECT_LT(overlay_off, overlay / 20);
+}
+
+TEST(WorkbenchScreenshot, ThePlanStepperShowsOneRowPerCandidate) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  // The candidates of the first decision, from the same match the window plays.
+  static const Map map = load_reference_map();
+  static const learn::Policy policy = *learn::load_policy_file(EUROSIM_DEFAULT_POLICY).policy;
+  match::MatchConfig c;
+  c.policy = {&policy.q, policy.features};
+  workbench::MatchSession s(map, c);
+  ASSERT_TRUE(s.step_to_next_decision());
+  const std::size_t candidates = s.decisions()[0].explanation->candidates.size();
+  ASSERT_GT(candidates, 5u);
+  const Shot shot("next-decision\npanel plan\n", "plan-stepper.png");
+  ASSERT_SHOT(shot);
+  // Count the rows of the side panel holding a Q bar (runs of pixel rows with the bar colours).
+  const Viewport panel = layout_for(kW, kH).side_panel;
+  int rows = 0;
+  bool in_row = false;
+  int chosen_rows = 0;
+  bool in_chosen = false;
+  for (int y = static_cast<int>(panel.y_px); y < kH; ++y) {
+    bool bar = false;
+    bool chosen = false;
+    for (int x = static_cast<int>(panel.x_px); x < kW; ++x) {
+      const Rgba p = shot.image.at(x, y);
+      bar = bar || same(p, kQBar, 2) || same(p, kChosenBar, 2);
+      chosen = chosen || same(p, kChosenBar, 2);
+    }
+    rows += bar && !in_row;
+    chosen_rows += chosen && !in_chosen;
+    in_row = bar;
+    in_chosen = chosen;
+  }
+  EXPECT_EQ(rows, static_cast<int>(candidates));
+  EXPECT_EQ(chosen_rows, 1);  // the chosen candidate's bar is highlighted
+}
+
+TEST(WorkbenchScreenshot, MovingTheOpponentInTheEditorMovesItOnTheBoard) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Shot shot("panel editor\nedit opponent 1500 1000 3.14159\n", "editor.png");
+  ASSERT_SHOT(shot);
+  const Rgba opponent = colour_for(DrawRole::Opponent, Team::Green);
+  EXPECT_TRUE(pixel_is(shot.image, shot.view(), {1500, 1060}, opponent));
+  EXPECT_FALSE(pixel_is(shot.image, shot.view(), {2750, 1060}, opponent)) << "still at its start";
+}
+
+TEST(WorkbenchScreenshot, ABadScriptLineIsAnErrorWithItsLine) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Shot shot("play 3\nfly away\n");
+  EXPECT_EQ(shot.exit_code, 2);
+  EXPECT_EQ(shot.error, "script:2: unknown command \"fly\"");
+}
+
+}  // namespace
+}  // namespace eurosim::render
