@@ -13,7 +13,7 @@ constexpr Rgba kPlotBackground{30, 32, 38};
 constexpr Rgba kPlotAxis{120, 124, 134};
 constexpr Rgba kNegative{40, 90, 200};
 constexpr Rgba kPositive{200, 50, 40};
-constexpr float kLabelWidthPx = 150.0f;
+constexpr float kLabelWidthPx = 190.0f;
 
 ImU32 col(Rgba c) { return packed_abgr(c); }
 

@@ -88,7 +88,6 @@ struct WorkbenchWindow::Ui {
   int opponent = 0;
   // Editor.
   enum class Tool : std::uint8_t { Select, AddElement, AddWaypoint, Paint } tool = Tool::Select;
-  std::optional<workbench::PickHit> selection;
   bool dragging = false;
   int add_type = 0;
   int add_team = 0;
@@ -103,12 +102,9 @@ struct WorkbenchWindow::Ui {
   int train_episodes = 3000;
   int train_runs = 4;
   int train_seed = 1;
-  std::unique_ptr<workbench::TrainingJob> job;
   std::string save_policy_path = "policies/trained.json";
   std::string eval_policies = "policies/default.json";
   std::string eval_maps = "maps/thesis/medium_1.json maps/thesis/medium_2.json maps/thesis/medium_3.json";
-  std::optional<workbench::Evaluation> evaluation;
-  std::vector<std::string> evaluation_names;
 };
 
 WorkbenchWindow::WorkbenchWindow(workbench::WorkbenchModel& model, std::string settings_path)
@@ -187,9 +183,9 @@ void WorkbenchWindow::shortcuts() {
     if (key_pressed(SDL_SCANCODE_LEFT, true)) s->step_back();
     if (key_pressed(SDL_SCANCODE_N)) s->step_to_next_decision();
   }
-  if (key_pressed(SDL_SCANCODE_DELETE) && ui_->selection && ui_->selection->kind == workbench::PickKind::Element) {
-    model_.command("edit delete " + ui_->selection->name);
-    ui_->selection.reset();
+  if (key_pressed(SDL_SCANCODE_DELETE) && model_.selection && model_.selection->kind == workbench::PickKind::Element) {
+    model_.command("edit delete " + model_.selection->name);
+    model_.selection.reset();
   }
 }
 
@@ -635,8 +631,8 @@ void WorkbenchWindow::editor_tab() {
   ui_->tool = static_cast<Ui::Tool>(tool);
 
   ImGui::Separator();
-  if (ui_->selection) {
-    const workbench::PickHit& h = *ui_->selection;
+  if (model_.selection) {
+    const workbench::PickHit& h = *model_.selection;
     ImGui::Text("selected: %s %s", h.name.empty() ? "waypoint" : h.name.c_str(),
                 h.kind == workbench::PickKind::Waypoint ? std::to_string(h.index).c_str() : "");
     if (h.kind == workbench::PickKind::Element) {
@@ -647,11 +643,11 @@ void WorkbenchWindow::editor_tab() {
       }
       if (ImGui::Button("Delete (Del)")) {
         model_.command("edit delete " + h.name);
-        ui_->selection.reset();
+        model_.selection.reset();
       }
     } else if (h.kind == workbench::PickKind::Waypoint && ImGui::Button("Delete waypoint")) {
       model_.command("edit waypoint-delete " + std::to_string(h.index));
-      ui_->selection.reset();
+      model_.selection.reset();
     }
   } else {
     ImGui::TextDisabled("click on the board to select, drag to move");
@@ -683,9 +679,9 @@ void WorkbenchWindow::editor_mouse() {
     switch (ui_->tool) {
       case Ui::Tool::Select: {
         const auto hits = ed.pick(*at, tolerance);
-        ui_->selection = hits.empty() ? std::nullopt : std::optional<workbench::PickHit>(hits.front());
-        ui_->dragging = ui_->selection.has_value() && map.kind == MapKind::Field;
-        if (ui_->dragging) ed.begin_group("drag " + (ui_->selection->name.empty() ? std::string("waypoint") : ui_->selection->name));
+        model_.selection = hits.empty() ? std::nullopt : std::optional<workbench::PickHit>(hits.front());
+        ui_->dragging = model_.selection.has_value() && map.kind == MapKind::Field;
+        if (ui_->dragging) ed.begin_group("drag " + (model_.selection->name.empty() ? std::string("waypoint") : model_.selection->name));
         break;
       }
       case Ui::Tool::AddElement: {
@@ -712,8 +708,8 @@ void WorkbenchWindow::editor_mouse() {
       }
     }
   }
-  if (ui_->dragging && left.down && ui_->selection) {
-    const workbench::PickHit& h = *ui_->selection;
+  if (ui_->dragging && left.down && model_.selection) {
+    const workbench::PickHit& h = *model_.selection;
     switch (h.kind) {
       case workbench::PickKind::Element: ed.move_element(h.name, *at); break;
       case workbench::PickKind::Obstacle: ed.move_obstacle(h.name, *at); break;
@@ -739,7 +735,8 @@ void WorkbenchWindow::editor_mouse() {
 
 void WorkbenchWindow::training_tab() {
   Ui& u = *ui_;
-  const bool running = u.job && !u.job->done();
+  const workbench::TrainingJob* job = model_.training();
+  const bool running = job != nullptr && !job->done();
   ImGui::TextUnformatted("Train a policy (SARSA, linear value function)");
   ImGui::BeginDisabled(running);
   ImGui::InputText("maps", &u.train_maps);
@@ -777,16 +774,15 @@ void WorkbenchWindow::training_tab() {
       spec.config.seed = static_cast<std::uint64_t>(std::max(0, u.train_seed));
       spec.runs = std::clamp(u.train_runs, 1, 64);
       spec.threads = 2;
-      u.job = std::make_unique<workbench::TrainingJob>(std::move(spec));
+      model_.start_training(std::move(spec));
+      job = model_.training();
     }
   }
-  if (running) {
-    if (ImGui::Button("Cancel")) u.job->cancel();
-  }
-  if (!u.job) {
+  if (running && ImGui::Button("Cancel")) model_.command("cancel-training");
+  if (job == nullptr) {
     ImGui::TextDisabled("no training yet");
   } else {
-    const workbench::JobSnapshot snap = u.job->snapshot();
+    const workbench::JobSnapshot snap = job->snapshot();
     const float done = snap.episodes_total > 0 ? static_cast<float>(snap.episodes_done) / static_cast<float>(snap.episodes_total) : 0.0f;
     char overlay[96];
     std::snprintf(overlay, sizeof overlay, "%lld / %lld episodes", static_cast<long long>(snap.episodes_done),
@@ -804,7 +800,7 @@ void WorkbenchWindow::training_tab() {
       curves.push_back({"run " + std::to_string(r.run) + " avg", r.curve_average, kRunColours[r.run % 4], 2.0f});
     }
     ImGui::TextUnformatted("learning curve: mean Pf per bucket, moving average bold");
-    const double per_point = static_cast<double>(u.job->spec().config.episodes) / std::max(1, u.job->spec().config.curve_points);
+    const double per_point = static_cast<double>(job->spec().config.episodes) / std::max(1, job->spec().config.curve_points);
     line_chart("curve", curves, 140.0f, "episode", per_point);
     ImGui::TextUnformatted("weights: features x runs (thesis figure 5.1)");
     std::vector<std::string> columns;
@@ -818,17 +814,7 @@ void WorkbenchWindow::training_tab() {
       ImGui::SetNextItemWidth(220);
       ImGui::InputText("##savepolicy", &u.save_policy_path);
       ImGui::SameLine();
-      if (ImGui::Button("Save best run")) {
-        std::size_t best = 0;
-        for (std::size_t i = 0; i < snap.runs.size(); ++i) {
-          if (snap.runs[i].greedy_pf > snap.runs[best].greedy_pf) best = i;
-        }
-        for (std::size_t k = 0; k < snap.policies.size(); ++k) {
-          if (snap.weights.column_runs[k] != snap.runs[best].run) continue;
-          const WriteResult w = workbench::save_policy(u.save_policy_path, snap.policies[k]);
-          model_.report(!w.ok, w.ok ? "saved " + u.save_policy_path : w.error);
-        }
-      }
+      if (ImGui::Button("Save best run")) model_.save_best_policy(u.save_policy_path);
     }
   }
   ImGui::Separator();
@@ -842,33 +828,28 @@ void WorkbenchWindow::training_tab() {
     for (std::string w; p >> w;) policies.push_back(w);
     std::istringstream m(u.eval_maps);
     for (std::string w; m >> w;) maps.push_back(w);
-    workbench::Loaded<workbench::Evaluation> e = workbench::evaluate_policy_files(policies, maps);
-    if (!e.ok()) {
-      model_.report(true, e.error);
-    } else {
-      u.evaluation = std::move(*e.value);
-      u.evaluation_names = policies;
-    }
+    model_.evaluate(policies, maps);
   }
-  if (u.evaluation) {
+  if (const auto& evaluation = model_.evaluation()) {
+    const auto& names = model_.evaluation_names();
     std::vector<Box> boxes;
-    for (std::size_t i = 0; i < u.evaluation->policies.size(); ++i) {
-      const workbench::FiveNumberSummary& g = u.evaluation->policies[i].gap;
-      boxes.push_back({std::filesystem::path(u.evaluation_names[i]).stem().string(), g.min, g.q1, g.median, g.q3, g.max});
+    for (std::size_t i = 0; i < evaluation->policies.size(); ++i) {
+      const workbench::FiveNumberSummary& g = evaluation->policies[i].gap;
+      boxes.push_back({names[i], g.min, g.q1, g.median, g.q3, g.max});
     }
     ImGui::TextUnformatted("gap to the optimum per policy, across maps (figure 5.2)");
     box_plot("gaps", boxes, 150.0f, "gap", 0.0, true);
     if (ImGui::BeginTable("eval", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
       for (const char* h : {"policy", "map", "score", "gap"}) ImGui::TableSetupColumn(h);
       ImGui::TableHeadersRow();
-      for (std::size_t i = 0; i < u.evaluation->policies.size(); ++i) {
-        for (std::size_t m = 0; m < u.evaluation->map_names.size(); ++m) {
-          const workbench::PolicyOnMap& r = u.evaluation->policies[i].maps[m];
+      for (std::size_t i = 0; i < evaluation->policies.size(); ++i) {
+        for (std::size_t m = 0; m < evaluation->map_names.size(); ++m) {
+          const workbench::PolicyOnMap& r = evaluation->policies[i].maps[m];
           ImGui::TableNextRow();
           ImGui::TableNextColumn();
-          ImGui::TextUnformatted(std::filesystem::path(u.evaluation_names[i]).stem().string().c_str());
+          ImGui::TextUnformatted(names[i].c_str());
           ImGui::TableNextColumn();
-          ImGui::TextUnformatted(u.evaluation->map_names[m].c_str());
+          ImGui::TextUnformatted(evaluation->map_names[m].c_str());
           ImGui::TableNextColumn();
           ImGui::Text("%.1f", r.score);
           ImGui::TableNextColumn();
@@ -887,7 +868,16 @@ void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
   const bool editing = model_.panel == Panel::Editor || s == nullptr;
   const Map& map = editing ? model_.editor().map() : s->map();
   if (editing) {
-    board_.frame(map, area, interactive);
+    const std::optional<Shape> selected = model_.selection_outline();
+    board_.frame(map, area, interactive, [&](DrawSink& sink) {
+      draw_map(map, sink);
+      if (!selected) return;
+      if (const auto* d = std::get_if<Disc>(&*selected)) {
+        sink.circle(d->center, d->radius + 25.0, DrawRole::Target, Team::Common, false);
+      } else {
+        sink.polygon(outline(*selected), DrawRole::Target, Team::Common, false);
+      }
+    }, true);
     editor_mouse();
     return;
   }
@@ -1020,7 +1010,7 @@ void WorkbenchWindow::prompts() {
       case Ui::Pending::None: break;
     }
     u.pending = Ui::Pending::None;
-    ui_->selection.reset();
+    model_.selection.reset();
   };
   if (!ed.needs_save_prompt()) {
     carry_out();

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# README command (a): set up, build, then open the GUI on the Eurobot 2015 map, or print a headless
-# summary of that map when no display is available.
+# README command (a): set up, build, then open the workbench on the Eurobot 2015 map, or play a headless
+# match on it (timeline and score breakdown) when no display is available.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec build/app/eurosim gui --map maps/eurobot2015.json
 fi
-echo "== no display: headless summary of maps/eurobot2015.json"
+echo "== no display: a headless match on maps/eurobot2015.json with policies/default.json"
 build/app/eurosim map check maps/eurobot2015.json
-exec build/app/eurosim map show maps/eurobot2015.json
+exec build/app/eurosim sim --map maps/eurobot2015.json --policy policies/default.json

@@ -1,5 +1,6 @@
 #include "workbench/WorkbenchModel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -88,6 +89,16 @@ std::optional<GridCellKind> parse_cell_kind(const std::string& s) {
 }
 
 std::string edit_result(const EditResult& r) { return r.ok ? std::string() : r.message; }
+
+/// The bounding box of all of a zone's shapes, as a polygon.
+Polygon bounds_polygon(const Zone& z) {
+  Rect b = bounds(z.shapes.front());
+  for (const Shape& s : z.shapes) {
+    const Rect r = bounds(s);
+    b = {{std::min(b.min.x, r.min.x), std::min(b.min.y, r.min.y)}, {std::max(b.max.x, r.max.x), std::max(b.max.y, r.max.y)}};
+  }
+  return outline(Shape{b});
+}
 
 }  // namespace
 
@@ -189,6 +200,99 @@ void WorkbenchModel::restart(std::uint64_t seed, match::OpponentKind opponent) {
   c.seed = seed;
   c.opponent = opponent;
   start_session(c);
+}
+
+bool WorkbenchModel::start_training(TrainingSpec spec) {
+  if (training_ && !training_->done()) {
+    report(true, "a training job is running: cancel it or wait for it");
+    return false;
+  }
+  training_ = std::make_unique<TrainingJob>(std::move(spec));
+  return true;
+}
+
+bool WorkbenchModel::save_best_policy(const std::string& path) {
+  if (!training_) {
+    report(true, "no training to save: train first");
+    return false;
+  }
+  const JobSnapshot snap = training_->snapshot();
+  int best = -1;
+  for (std::size_t k = 0; k < snap.policies.size(); ++k) {
+    const int run = snap.weights.column_runs[k];
+    if (best < 0 || snap.runs[static_cast<std::size_t>(run)].greedy_pf >
+                        snap.runs[static_cast<std::size_t>(snap.weights.column_runs[static_cast<std::size_t>(best)])].greedy_pf) {
+      best = static_cast<int>(k);
+    }
+  }
+  if (best < 0) {
+    report(true, "no finished run to save yet");
+    return false;
+  }
+  const WriteResult w = save_policy(path, snap.policies[static_cast<std::size_t>(best)]);
+  report(!w.ok, w.ok ? "saved run " + std::to_string(snap.weights.column_runs[static_cast<std::size_t>(best)]) + " to " + path : w.error);
+  return w.ok;
+}
+
+bool WorkbenchModel::evaluate(const std::vector<std::string>& policy_paths, const std::vector<std::string>& map_paths) {
+  if (policy_paths.empty() || map_paths.empty()) {
+    report(true, "evaluation needs at least one policy file and one grid map file");
+    return false;
+  }
+  Loaded<Evaluation> e = evaluate_policy_files(policy_paths, map_paths);
+  if (!e.ok()) {
+    report(true, e.error);
+    return false;
+  }
+  evaluation_ = std::move(*e.value);
+  evaluation_names_.clear();
+  for (const std::string& p : policy_paths) {
+    const std::size_t slash = p.find_last_of('/');
+    std::string stem = slash == std::string::npos ? p : p.substr(slash + 1);
+    if (const std::size_t dot = stem.rfind('.'); dot != std::string::npos && dot > 0) stem.resize(dot);
+    evaluation_names_.push_back(stem);
+  }
+  return true;
+}
+
+std::optional<Shape> WorkbenchModel::selection_outline() const {
+  if (!selection) return std::nullopt;
+  const Map& map = editor_.map();
+  const PickHit& h = *selection;
+  switch (h.kind) {
+    case PickKind::Element: {
+      const ElementId id = map.find_element(h.name);
+      if (id.index >= map.elements.size()) return std::nullopt;
+      return footprint(map.element(id));
+    }
+    case PickKind::Obstacle:
+      for (const Obstacle& o : map.obstacles) {
+        if (o.name == h.name) return o.shape;
+      }
+      return std::nullopt;
+    case PickKind::Zone:
+      for (const Zone& z : map.zones) {
+        if (z.name == h.name && !z.shapes.empty()) return Shape{bounds_polygon(z)};
+      }
+      return std::nullopt;
+    case PickKind::RobotStart:
+      for (const RobotSpec& r : map.robots) {
+        if (r.name == h.name) return Shape{Disc{r.start.position_mm, r.radius_mm}};
+      }
+      return std::nullopt;
+    case PickKind::Opponent:
+      if (map.opponent) return Shape{Disc{map.opponent->start.position_mm, map.opponent->radius_mm}};
+      return std::nullopt;
+    case PickKind::Waypoint:
+      if (map.opponent && h.index >= 0 && static_cast<std::size_t>(h.index) < map.opponent->waypoints_mm.size()) {
+        return Shape{Disc{map.opponent->waypoints_mm[static_cast<std::size_t>(h.index)], 40.0}};
+      }
+      return std::nullopt;
+    default: {
+      const Vec2 c{h.cell.x + 0.5, h.cell.y + 0.5};  // grid maps: the picked cell
+      return Shape{Rect{{c.x - 0.5, c.y - 0.5}, {c.x + 0.5, c.y + 0.5}}};
+    }
+  }
 }
 
 int WorkbenchModel::shown_decision() const {
@@ -327,9 +431,108 @@ std::string WorkbenchModel::command(const std::string& line) {
   } else if (cmd == "save") {
     const EditResult r = a.empty() ? editor_.save() : editor_.save_as(a.word("path"));
     if (!r.ok) a.fail(r.message);
+  } else if (cmd == "select") {
+    // select NAME (element, obstacle, zone or robot id) | opponent | waypoint I | none
+    const std::string what = a.word("what to select (an id, opponent, waypoint I or none)");
+    if (what == "none") {
+      selection.reset();
+    } else if (what == "opponent" || what == "waypoint") {
+      const int index = what == "waypoint" ? a.integer("waypoint index") : -1;
+      const Map& map = editor_.map();
+      if (a.ok() && !map.opponent) a.fail("select: the map has no opponent");
+      if (a.ok() && what == "waypoint" && (index < 0 || static_cast<std::size_t>(index) >= map.opponent->waypoints_mm.size())) {
+        a.fail("select: no waypoint " + std::to_string(index));
+      }
+      if (a.ok()) selection = PickHit{what == "opponent" ? PickKind::Opponent : PickKind::Waypoint, what == "opponent" ? map.opponent->name : std::string(), index, {}};
+    } else if (a.ok()) {
+      const Map& map = editor_.map();
+      std::optional<PickHit> hit;
+      if (map.find_element(what).index < map.elements.size()) hit = PickHit{PickKind::Element, what, -1, {}};
+      for (const Obstacle& o : map.obstacles) {
+        if (!hit && o.name == what) hit = PickHit{PickKind::Obstacle, what, -1, {}};
+      }
+      for (const Zone& z : map.zones) {
+        if (!hit && z.name == what) hit = PickHit{PickKind::Zone, what, -1, {}};
+      }
+      for (const RobotSpec& r : map.robots) {
+        if (!hit && r.name == what) hit = PickHit{PickKind::RobotStart, what, -1, {}};
+      }
+      if (!hit) a.fail("select: nothing called \"" + what + "\" on the map");
+      selection = hit;
+    }
   } else if (cmd == "snap") {
     const double mm = a.number("snap step in mm");
     if (a.ok()) editor_.set_snap_step_mm(mm);
+  } else if (cmd == "train") {
+    // train MAP... [episodes=N] [runs=R] [seed=S] [features=F] [weights=single|per-action] [params=P]
+    TrainingSpec spec;
+    std::string unused;
+    spec.config.features = *learn::parse_feature_set("ActionStates+Time+StaticThreat", unused);
+    spec.config.params = *learn::find_params_preset("tuned");
+    spec.config.params_name = "tuned";
+    spec.config.weights = learn::WeightsMode::PerAction;
+    spec.config.episodes = 3000;
+    spec.runs = 4;
+    spec.threads = 2;
+    while (a.ok() && !a.empty()) {
+      const std::string w = a.word("map or option");
+      const std::size_t eq = w.find('=');
+      if (eq == std::string::npos) {
+        spec.map_paths.push_back(w);
+        continue;
+      }
+      const std::string key = w.substr(0, eq);
+      const std::string value = w.substr(eq + 1);
+      char* end = nullptr;
+      const long n = std::strtol(value.c_str(), &end, 10);
+      const bool whole = !value.empty() && *end == '\0';
+      std::string error;
+      if (key == "episodes" && whole && n >= 1 && n <= 100000000) {
+        spec.config.episodes = static_cast<int>(n);
+      } else if (key == "runs" && whole && n >= 1 && n <= 64) {
+        spec.runs = static_cast<int>(n);
+      } else if (key == "seed" && whole && n >= 0) {
+        spec.config.seed = static_cast<std::uint64_t>(n);
+      } else if (key == "features") {
+        const auto f = learn::parse_feature_set(value, error);
+        if (f) spec.config.features = *f;
+        else a.fail("train: features: " + error);
+      } else if (key == "weights" && (value == "single" || value == "per-action")) {
+        spec.config.weights = value == "single" ? learn::WeightsMode::Single : learn::WeightsMode::PerAction;
+      } else if (key == "params" && learn::find_params_preset(value)) {
+        spec.config.params = *learn::find_params_preset(value);
+        spec.config.params_name = value;
+      } else {
+        a.fail("train: bad option \"" + w + "\" (episodes=1.., runs=1..64, seed=0.., features=..., weights=single|per-action, params=normal|multi|initial|tuned)");
+      }
+    }
+    if (a.ok() && spec.map_paths.empty()) a.fail("train: needs at least one grid map file");
+    if (a.ok() && !start_training(std::move(spec))) a.fail(messages_.back().text);
+  } else if (cmd == "wait-training") {
+    if (!training_) {
+      a.fail("wait-training: no training was started");
+    } else {
+      training_->wait();
+      const JobSnapshot snap = training_->snapshot();
+      if (snap.state == JobState::Failed) a.fail("training failed: " + snap.message);
+    }
+  } else if (cmd == "cancel-training") {
+    if (training_) training_->cancel();
+  } else if (cmd == "save-policy") {
+    const std::string path = a.word("policy file");
+    if (a.ok() && !save_best_policy(path)) a.fail(messages_.back().text);
+  } else if (cmd == "evaluate") {
+    // evaluate POLICY... on MAP...
+    std::vector<std::string> policies;
+    std::vector<std::string> maps;
+    bool on = false;
+    while (!a.empty()) {
+      const std::string w = a.word("file");
+      if (w == "on") on = true;
+      else (on ? maps : policies).push_back(w);
+    }
+    if (!on) a.fail("evaluate: expected POLICY... on MAP...");
+    if (a.ok() && !evaluate(policies, maps)) a.fail(messages_.back().text);
   } else if (cmd == "edit") {
     const std::string what = a.word("edit command");
     const auto xy = [&] {

@@ -10,6 +10,7 @@
 
 #include "learn/PolicyFile.h"
 #include "workbench/MapEditor.h"
+#include "workbench/TrainingJob.h"
 #include "workbench/MatchSession.h"
 
 namespace eurosim::workbench {
@@ -60,10 +61,27 @@ class WorkbenchModel {
   int selected_decision = -1;
   /// The candidate whose path is previewed on the board, -1 for none.
   int selected_candidate = -1;
+  /// What the editor has selected (it is highlighted on the board; drags move it).
+  std::optional<PickHit> selection;
+  /// The selection's outline on the board: a disc or polygon in map units (none without a selection).
+  std::optional<Shape> selection_outline() const;
   /// The decision the plan stepper shows now (selected or current), -1 before the first.
   int shown_decision() const;
   /// The previewed path of the selected candidate (empty when none).
   std::vector<Vec2> preview() const;
+
+  // ---- Training and comparison ------------------------------------------------------------------------------
+  /// Starts a training job in the background; false (with a message) while another one runs.
+  bool start_training(TrainingSpec spec);
+  TrainingJob* training() { return training_.get(); }
+  const TrainingJob* training() const { return training_.get(); }
+  /// Saves the finished run with the best greedy Pf; false with a message when there is none or saving fails.
+  bool save_best_policy(const std::string& path);
+  /// Evaluates policy files on grid map files beside the optimum; false with a message naming the bad file.
+  bool evaluate(const std::vector<std::string>& policy_paths, const std::vector<std::string>& map_paths);
+  const std::optional<Evaluation>& evaluation() const { return evaluation_; }
+  /// Short names of the evaluated policies (file stems), in order.
+  const std::vector<std::string>& evaluation_names() const { return evaluation_names_; }
 
   // ---- Messages -----------------------------------------------------------------------------------------------
   const std::vector<UserMessage>& messages() const { return messages_; }
@@ -90,6 +108,9 @@ class WorkbenchModel {
   std::unique_ptr<MatchSession> session_;
   bool stale_ = false;
   std::vector<UserMessage> messages_;
+  std::unique_ptr<TrainingJob> training_;
+  std::optional<Evaluation> evaluation_;
+  std::vector<std::string> evaluation_names_;
 };
 
 }  // namespace eurosim::workbench

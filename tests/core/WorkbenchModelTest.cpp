@@ -109,3 +109,47 @@ TEST(WorkbenchModel, TheMatchFollowsTheEditedMapAndKeepsTheLastValidOne) {
   EXPECT_EQ(w.session()->map().element(w.session()->map().find_element("stand.yellow.6")).position_mm, before);
   EXPECT_FALSE(w.editor().dirty());
 }
+
+TEST(WorkbenchModel, TrainsSavesAndEvaluatesPoliciesFromCommands) {
+  WorkbenchModel w = open_field(false);
+  const std::string small = test::maps_dir() + "/thesis/small_1.json";
+  EXPECT_EQ(w.command("train"), "train: needs at least one grid map file");
+  EXPECT_EQ(w.command("train " + small + " episodes=lots").rfind("train: bad option \"episodes=lots\"", 0), 0u);
+  ASSERT_EQ(w.run_script("train " + small + " episodes=300 runs=2 seed=5\nwait-training\n", "s"), "");
+  const JobSnapshot snap = w.training()->snapshot();
+  EXPECT_EQ(snap.state, JobState::Finished);
+  EXPECT_EQ(snap.policies.size(), 2u);
+  EXPECT_EQ(snap.episodes_done, 600);
+  const std::string out = ::testing::TempDir() + "/workbench_trained.json";
+  ASSERT_EQ(w.command("save-policy " + out), "");
+  EXPECT_TRUE(learn::load_policy_file(out).ok());
+  ASSERT_EQ(w.command("evaluate " + out + " on " + small), "");
+  ASSERT_TRUE(w.evaluation().has_value());
+  ASSERT_EQ(w.evaluation()->policies.size(), 1u);
+  EXPECT_GE(w.evaluation()->policies[0].maps[0].gap, 0.0);
+  EXPECT_EQ(w.evaluation_names(), std::vector<std::string>{"workbench_trained"});
+  // A bad map file fails the job with its name.
+  ASSERT_EQ(w.command("train /nonexistent/grid.json episodes=10"), "");
+  const std::string failed = w.command("wait-training");
+  EXPECT_NE(failed.find("/nonexistent/grid.json"), std::string::npos) << failed;
+  EXPECT_EQ(w.command("evaluate " + out), "evaluate: expected POLICY... on MAP...");
+}
+
+TEST(WorkbenchModel, SelectionHighlightsWhatTheEditorWorksOn) {
+  WorkbenchModel w = open_field(false);
+  EXPECT_FALSE(w.selection_outline().has_value());
+  ASSERT_EQ(w.command("select stand.yellow.1"), "");
+  const std::optional<Shape> outline = w.selection_outline();
+  ASSERT_TRUE(outline.has_value());
+  const auto disc = std::get_if<Disc>(&*outline);
+  ASSERT_NE(disc, nullptr);
+  EXPECT_EQ(disc->center, (Vec2{90, 200}));
+  ASSERT_EQ(w.command("select opponent"), "");
+  EXPECT_EQ(w.selection->kind, PickKind::Opponent);
+  EXPECT_EQ(w.command("select waypoint 0"), "select: no waypoint 0");
+  EXPECT_EQ(w.command("select unicorn"), "select: nothing called \"unicorn\" on the map");
+  ASSERT_EQ(w.command("select stairs"), "");
+  EXPECT_EQ(w.selection->kind, PickKind::Obstacle);
+  ASSERT_EQ(w.command("select none"), "");
+  EXPECT_FALSE(w.selection.has_value());
+}
