@@ -10,6 +10,7 @@ add_library(eurosim_render
   BoardView.cpp
   Gui.cpp
   PolygonFill.cpp
+  OverlayTexture.cpp
   Plots.cpp
   WorkbenchWindow.cpp
 )

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "Layout.h"
+#include "OverlayTexture.h"
 #include "Plots.h"
 #include "Theme.h"
 #include "world/MapSummary.h"
@@ -83,6 +84,7 @@ struct WorkbenchWindow::Ui {
   enum class Pending : std::uint8_t { None, Quit, Open, NewField, NewGrid } pending = Pending::None;
   std::string pending_path;
   std::optional<Panel> tab_shown;  ///< the tab ImGui shows
+  OverlayTexture navmesh_overlay;
   // Match form.
   int seed = 1;
   int opponent = 0;
@@ -401,13 +403,6 @@ void WorkbenchWindow::match_tab() {
       ImGui::TableNextColumn();
       ImGui::Text("%d", b[i].second);
     }
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted("total");
-    ImGui::TableNextColumn();
-    ImGui::Text("%d", ours.total);
-    ImGui::TableNextColumn();
-    ImGui::Text("%d", theirs.total);
     ImGui::EndTable();
   }
   int stops = 0;
@@ -882,7 +877,31 @@ void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
     return;
   }
   const std::vector<Vec2> preview = model_.preview();
-  board_.frame(map, area, interactive, [&](DrawSink& sink) { s->draw(model_.layers, preview, sink); }, false);
+  board_.frame(map, area, interactive, [&](DrawSink& sink) {
+    // The NavMesh overlay is drawn once into a texture and shown as one quad until the mesh or the view
+    // changes (see OverlayTexture).
+    s->draw(model_.layers, preview, sink, [&] {
+      const ViewTransform& view = board_.view();
+      const Vec2 origin = view.to_screen({0.0, 0.0});
+      std::uint64_t version = s->navmesh_version();
+      for (double v : {origin.x, origin.y, view.scale_px_per_unit()}) {
+        version = version * 1099511628211ull ^ std::hash<double>{}(v);
+      }
+      // Only the table's part of the board: the mesh lies on it, and every pixel of the quad costs.
+      const Vec2 a = view.to_screen({0.0, 0.0});
+      const Vec2 b = view.to_screen({s->map().field.width_mm, s->map().field.height_mm});
+      const double x0 = std::floor(std::max(area.x_px, std::min(a.x, b.x)));
+      const double y0 = std::floor(std::max(area.y_px, std::min(a.y, b.y)));
+      const double x1 = std::ceil(std::min(area.x_px + area.width_px, std::max(a.x, b.x)));
+      const double y1 = std::ceil(std::min(area.y_px + area.height_px, std::max(a.y, b.y)));
+      if (x1 <= x0 || y1 <= y0) return;
+      const Viewport table{x0, y0, x1 - x0, y1 - y0};
+      ui_->navmesh_overlay.draw(*ImGui::GetBackgroundDrawList(), table, version, [&](ImDrawList& list) {
+        DrawListSink inner(list, view, table);
+        s->draw_navmesh(inner);
+      });
+    });
+  }, false);
 }
 
 // ---- Overlays and dialogs -----------------------------------------------------------------------------------------

@@ -53,6 +53,7 @@ MatchSession::~MatchSession() = default;
 void MatchSession::restart(match::MatchConfig config) {
   config_ = std::move(config);
   config_.record_decisions = true;
+  ++restarts_;
   match_ = std::make_unique<match::Match>(map_, config_, std::ref(navigators_));
   boards_.clear();
   board_of_tick_.clear();
@@ -266,16 +267,29 @@ const std::vector<std::pair<Vec2, Vec2>>& MatchSession::navmesh_edges() const {
   return edges_;
 }
 
-void MatchSession::draw(const MatchLayers& layers, const std::vector<Vec2>& preview_path, DrawSink& sink) const {
+void MatchSession::draw_navmesh(DrawSink& sink) const {
+  const nav::NavMesh& mesh = navmesh();
+  for (const auto& [a, b] : navmesh_edges()) sink.segment(a, b, DrawRole::NavRect, Team::Common);
+  // Portals as a dot at their middle: the rectangles' outlines already show the shared edges.
+  for (const nav::Portal& p : mesh.portals()) {
+    sink.circle({(p.from.x + p.to.x) / 2.0, (p.from.y + p.to.y) / 2.0}, 8.0, DrawRole::NavPortal, Team::Common, true);
+  }
+}
+
+std::uint64_t MatchSession::navmesh_version() const {
+  // The shown board decides the mesh; a restart gives the boards new meanings, so it counts too.
+  return static_cast<std::uint64_t>(board_of_tick_[cursor_]) * 1000003u + restarts_;
+}
+
+void MatchSession::draw(const MatchLayers& layers, const std::vector<Vec2>& preview_path, DrawSink& sink,
+                        const std::function<void()>& navmesh_layer) const {
   const match::TickRecord& now = tick();
   draw_board(map_, board(), sink);
   if (layers.navmesh) {
-    const nav::NavMesh& mesh = navmesh();
-    for (const auto& [a, b] : navmesh_edges()) sink.segment(a, b, DrawRole::NavRect, Team::Common);
-    // Portals as a dot at their middle: the rectangles' outlines already show the shared edges, and a few
-    // hundred segments on top of them double the overlay's cost in a software rasteriser.
-    for (const nav::Portal& p : mesh.portals()) {
-      sink.circle({(p.from.x + p.to.x) / 2.0, (p.from.y + p.to.y) / 2.0}, 8.0, DrawRole::NavPortal, Team::Common, true);
+    if (navmesh_layer) {
+      navmesh_layer();
+    } else {
+      draw_navmesh(sink);
     }
   }
   if (layers.trails) {

@@ -4,6 +4,7 @@
 /// restart with another seed, opponent or policy. Everything the GUI shows of a match comes from here; the
 /// GUI only draws it. No SDL, ImGui or GL: scripts and tests drive it without a window.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -91,8 +92,15 @@ class MatchSession {
   const std::vector<std::pair<Vec2, Vec2>>& navmesh_edges() const;
 
   /// Describes the shown tick: the board, both robots (gripper and arm state), and the enabled layers;
-  /// `preview` (from preview()) is drawn on top when not empty.
-  void draw(const MatchLayers& layers, const std::vector<Vec2>& preview, DrawSink& sink) const;
+  /// `preview` (from preview()) is drawn on top when not empty. With `navmesh_layer` set, the NavMesh layer
+  /// is drawn by calling it at its place in the painter's order instead of through draw_navmesh (the GUI
+  /// shows a cached picture of it).
+  void draw(const MatchLayers& layers, const std::vector<Vec2>& preview, DrawSink& sink,
+            const std::function<void()>& navmesh_layer = {}) const;
+  /// The NavMesh layer alone: rectangle outlines (navmesh_edges) and a dot per portal.
+  void draw_navmesh(DrawSink& sink) const;
+  /// Changes whenever draw_navmesh would draw something else (the shown board's mesh).
+  std::uint64_t navmesh_version() const;
 
  private:
   const std::vector<match::TickRecord>& ticks() const { return match_->record(); }
@@ -110,6 +118,7 @@ class MatchSession {
   bool playing_ = false;
   double speed_ = 1.0;
   double pending_s_ = 0.0;  ///< match time owed to playback, less than a tick
+  std::uint64_t restarts_ = 0;
   // The overlay's mesh, synced forward to the shown board (rebuilt from `pristine_` when going back).
   mutable std::unique_ptr<nav::NavMesh> mesh_;
   mutable std::unique_ptr<nav::NavMesh> pristine_;
