@@ -89,7 +89,10 @@ struct WorkbenchWindow::Ui {
   int seed = 1;
   int opponent = 0;
   // Editor.
-  enum class Tool : std::uint8_t { Select, AddElement, AddWaypoint, Paint } tool = Tool::Select;
+  enum class Tool : std::uint8_t { Select, AddElement, AddWaypoint, Paint, AddObstacle, AddZone } tool = Tool::Select;
+  int zone_role = 0;
+  int zone_team = 0;
+  float new_size_mm[2] = {200.0f, 200.0f};
   bool dragging = false;
   int add_type = 0;
   int add_team = 0;
@@ -597,6 +600,20 @@ void WorkbenchWindow::editor_tab() {
     ImGui::RadioButton("add element", &tool, 1);
     ImGui::SameLine();
     ImGui::RadioButton("add waypoint", &tool, 2);
+    ImGui::RadioButton("add obstacle", &tool, 4);
+    ImGui::SameLine();
+    ImGui::RadioButton("add zone", &tool, 5);
+    if (tool == 4 || tool == 5) {
+      ImGui::SetNextItemWidth(160);
+      ImGui::InputFloat2("size (mm)", ui_->new_size_mm, "%.0f");
+    }
+    if (tool == 5) {
+      ImGui::SetNextItemWidth(140);
+      ImGui::Combo("role", &ui_->zone_role, "starting_area\0cinema\0building_area\0basket\0stairway\0forbidden\0");
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(90);
+      ImGui::Combo("team##zone", &ui_->zone_team, "yellow\0green\0common\0");
+    }
     if (tool == 1) {
       static const char* const kTypes[] = {"stand", "cup", "bulb", "popcorn", "popcorn_machine", "clapperboard", "carpet"};
       static const char* const kTeams[] = {"yellow", "green", "common"};
@@ -639,6 +656,23 @@ void WorkbenchWindow::editor_tab() {
       if (ImGui::Button("Delete (Del)")) {
         model_.command("edit delete " + h.name);
         model_.selection.reset();
+      }
+    } else if ((h.kind == workbench::PickKind::Obstacle || h.kind == workbench::PickKind::Zone) &&
+               ImGui::Button(h.kind == workbench::PickKind::Obstacle ? "Delete obstacle" : "Delete zone")) {
+      model_.command((h.kind == workbench::PickKind::Obstacle ? "edit obstacle-delete " : "edit zone-delete ") + h.name);
+      model_.selection.reset();
+    } else if (h.kind == workbench::PickKind::RobotStart || h.kind == workbench::PickKind::Opponent) {
+      // The start heading, in degrees.
+      Pose start = map.opponent && h.kind == workbench::PickKind::Opponent ? map.opponent->start : Pose{};
+      for (const RobotSpec& r : map.robots) {
+        if (h.kind == workbench::PickKind::RobotStart && r.name == h.name) start = r.start;
+      }
+      float deg = static_cast<float>(start.theta_rad * 180.0 / 3.14159265358979323846);
+      ImGui::SetNextItemWidth(200);
+      if (ImGui::SliderFloat("heading (deg)", &deg, -180.0f, 180.0f, "%.0f")) {
+        start.theta_rad = deg * 3.14159265358979323846 / 180.0;
+        if (h.kind == workbench::PickKind::Opponent) ed.set_opponent_start(start);
+        else ed.set_robot_start(h.name, start);
       }
     } else if (h.kind == workbench::PickKind::Waypoint && ImGui::Button("Delete waypoint")) {
       model_.command("edit waypoint-delete " + std::to_string(h.index));
@@ -689,6 +723,18 @@ void WorkbenchWindow::editor_mouse() {
       }
       case Ui::Tool::AddWaypoint: {
         const workbench::EditResult r = ed.add_waypoint(*at);
+        if (!r.ok) model_.report(true, r.message);
+        break;
+      }
+      case Ui::Tool::AddObstacle:
+      case Ui::Tool::AddZone: {
+        static const ZoneRole kRoles[] = {ZoneRole::StartingArea, ZoneRole::Cinema, ZoneRole::BuildingArea,
+                                          ZoneRole::Basket, ZoneRole::Stairway, ZoneRole::Forbidden};
+        static const Team kTeams[] = {Team::Yellow, Team::Green, Team::Common};
+        const Vec2 size{ui_->new_size_mm[0], ui_->new_size_mm[1]};
+        const workbench::EditResult r = ui_->tool == Ui::Tool::AddObstacle
+                                            ? ed.add_obstacle(*at, size)
+                                            : ed.add_zone(kRoles[ui_->zone_role], kTeams[ui_->zone_team], *at, size);
         if (!r.ok) model_.report(true, r.message);
         break;
       }

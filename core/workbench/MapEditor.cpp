@@ -369,6 +369,67 @@ EditResult MapEditor::delete_obstacle(const std::string& name) {
   return apply(MapKind::Field, "delete obstacle " + name, [&](Map& m) { return erase_named(m.obstacles, name, "obstacle"); });
 }
 
+namespace {
+
+/// The first "PREFIX.N" (N = 1, 2, ...) no entry of `list` is called.
+template <typename T>
+std::string next_name(const std::vector<T>& list, const std::string& prefix) {
+  for (int n = 1;; ++n) {
+    const std::string name = prefix + "." + std::to_string(n);
+    if (std::none_of(list.begin(), list.end(), [&](const T& x) { return x.name == name; })) return name;
+  }
+}
+
+/// A rectangle of `size` centred on `centre`, or an error naming what does not fit.
+std::string centred_rect(Vec2 centre, Vec2 size, const FieldSpec& field, Rect& out) {
+  if (!(size.x > 0.0) || !(size.y > 0.0)) {
+    return "size " + format_number(size.x) + " x " + format_number(size.y) + " mm: both sides must be > 0";
+  }
+  out = {{centre.x - size.x / 2.0, centre.y - size.y / 2.0}, {centre.x + size.x / 2.0, centre.y + size.y / 2.0}};
+  if (out.min.x < 0.0 || out.min.y < 0.0 || out.max.x > field.width_mm || out.max.y > field.height_mm) {
+    return "a " + format_number(size.x) + " x " + format_number(size.y) + " mm rectangle at (" + format_number(centre.x) +
+           ", " + format_number(centre.y) + ") reaches outside the field [0, " + format_number(field.width_mm) +
+           "] x [0, " + format_number(field.height_mm) + "]";
+  }
+  return {};
+}
+
+}  // namespace
+
+EditResult MapEditor::add_obstacle(Vec2 centre_mm, Vec2 size_mm) {
+  const std::string name = next_name(map_.obstacles, "obstacle");
+  EditResult r = apply(MapKind::Field, "add " + name, [&](Map& m) -> std::string {
+    Rect box;
+    if (std::string e = centred_rect(snap(centre_mm), size_mm, m.field, box); !e.empty()) return e;
+    m.obstacles.push_back({name, box});
+    return {};
+  });
+  if (r.ok) r.created = name;
+  return r;
+}
+
+EditResult MapEditor::add_zone(ZoneRole role, Team team, Vec2 centre_mm, Vec2 size_mm) {
+  const std::string name = next_name(map_.zones, "zone");
+  EditResult r = apply(MapKind::Field, "add " + name, [&](Map& m) -> std::string {
+    Rect box;
+    if (std::string e = centred_rect(snap(centre_mm), size_mm, m.field, box); !e.empty()) return e;
+    Zone z;
+    z.name = name;
+    z.team = team;
+    z.roles = {role};
+    if (role == ZoneRole::Forbidden && team != Team::Common) z.forbidden_to = opposite(team);
+    z.shapes = {box};
+    m.zones.push_back(z);
+    return {};
+  });
+  if (r.ok) r.created = name;
+  return r;
+}
+
+EditResult MapEditor::delete_zone(const std::string& name) {
+  return apply(MapKind::Field, "delete zone " + name, [&](Map& m) { return erase_named(m.zones, name, "zone"); });
+}
+
 EditResult MapEditor::move_zone(const std::string& name, Vec2 centre_mm) {
   return apply(MapKind::Field, "move zone " + name, [&](Map& m) -> std::string {
     Zone* z = nullptr;

@@ -104,6 +104,13 @@ class MapEditor {
   /// Translates the obstacle so that the centre of its bounding box lands on `centre_mm`.
   EditResult move_obstacle(const std::string& name, Vec2 centre_mm);
   EditResult delete_obstacle(const std::string& name);
+  /// Adds a rectangular obstacle of `size_mm` centred on `centre_mm` (snapped), named "obstacle.N" (the id
+  /// is in `EditResult::created`). [Limit: size > 0, the rectangle inside the field]
+  EditResult add_obstacle(Vec2 centre_mm, Vec2 size_mm);
+  /// Adds a rectangular zone of `team` with `role` (Forbidden zones are forbidden to the other team), named
+  /// "zone.N". [Limit: as add_obstacle]
+  EditResult add_zone(ZoneRole role, Team team, Vec2 centre_mm, Vec2 size_mm);
+  EditResult delete_zone(const std::string& name);
   /// Translates every shape of the zone so that the centre of the zone's bounding box lands on `centre_mm`.
   EditResult move_zone(const std::string& name, Vec2 centre_mm);
   /// [Limit: theta_rad in [-2π, 2π]]

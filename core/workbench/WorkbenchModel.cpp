@@ -566,6 +566,28 @@ std::string WorkbenchModel::command(const std::string& line) {
       const std::string name = a.word("name");
       const Vec2 p = xy();
       if (a.ok()) failed = edit_result(what == "obstacle-move" ? editor_.move_obstacle(name, p) : editor_.move_zone(name, p));
+    } else if (what == "obstacle-add" || what == "zone-add") {
+      std::optional<ZoneRole> role;
+      std::optional<Team> team;
+      if (what == "zone-add") {
+        const std::string r = a.word("zone role");
+        for (int k = 0; k < kZoneRoleCount; ++k) {
+          if (r == to_string(static_cast<ZoneRole>(k))) role = static_cast<ZoneRole>(k);
+        }
+        const std::string t = a.word("team");
+        team = parse_team(t);
+        if (a.ok() && !role) a.fail("edit zone-add: unknown zone role \"" + r + "\"");
+        if (a.ok() && !team) a.fail("edit zone-add: expected yellow, green or common, got \"" + t + "\"");
+      }
+      const Vec2 c = xy();
+      const double w = a.number("width in mm");
+      const double h = a.number("height in mm");
+      if (a.ok()) {
+        failed = edit_result(what == "zone-add" ? editor_.add_zone(*role, *team, c, {w, h}) : editor_.add_obstacle(c, {w, h}));
+      }
+    } else if (what == "zone-delete") {
+      const std::string name = a.word("zone name");
+      if (a.ok()) failed = edit_result(editor_.delete_zone(name));
     } else if (what == "obstacle-delete") {
       const std::string name = a.word("obstacle name");
       if (a.ok()) failed = edit_result(editor_.delete_obstacle(name));

@@ -153,3 +153,34 @@ TEST(WorkbenchModel, SelectionHighlightsWhatTheEditorWorksOn) {
   ASSERT_EQ(w.command("select none"), "");
   EXPECT_FALSE(w.selection.has_value());
 }
+
+TEST(WorkbenchModel, ObstaclesAndZonesAreAddedAndDeletedWithUndo) {
+  WorkbenchModel w = open_field(false);
+  const std::string before = w.editor().text();
+  const std::size_t obstacles = w.editor().map().obstacles.size();
+  const std::size_t zones = w.editor().map().zones.size();
+  ASSERT_EQ(w.command("edit obstacle-add 1500 1000 200 100"), "");
+  ASSERT_EQ(w.editor().map().obstacles.size(), obstacles + 1);
+  const Obstacle& o = w.editor().map().obstacles.back();
+  EXPECT_EQ(o.name, "obstacle.1");
+  const Rect* r = std::get_if<Rect>(&o.shape);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(r->min, (Vec2{1400, 950}));
+  EXPECT_EQ(r->max, (Vec2{1600, 1050}));
+  EXPECT_EQ(w.command("edit obstacle-add 2950 1000 200 100"),
+            "a 200 x 100 mm rectangle at (2950, 1000) reaches outside the field [0, 3000] x [0, 2000]");
+  EXPECT_EQ(w.command("edit obstacle-add 1500 1000 0 100"), "size 0 x 100 mm: both sides must be > 0");
+  ASSERT_EQ(w.command("edit zone-add forbidden yellow 1500 700 300 200"), "");
+  const Zone& z = w.editor().map().zones.back();
+  EXPECT_EQ(z.name, "zone.1");
+  EXPECT_TRUE(z.has_role(ZoneRole::Forbidden));
+  EXPECT_EQ(z.forbidden_to, Team::Green);
+  EXPECT_EQ(w.command("edit zone-add garden yellow 1500 700 300 200"), "edit zone-add: unknown zone role \"garden\"");
+  ASSERT_EQ(w.command("edit zone-delete zone.1"), "");
+  EXPECT_EQ(w.editor().map().zones.size(), zones);
+  EXPECT_NE(w.command("edit zone-delete zone.1").find("zone.1"), std::string::npos);
+  ASSERT_EQ(w.command("undo 3"), "");
+  EXPECT_EQ(w.editor().text(), before);  // byte for byte
+  ASSERT_EQ(w.command("redo 1"), "");
+  EXPECT_EQ(w.editor().map().obstacles.size(), obstacles + 1);
+}
