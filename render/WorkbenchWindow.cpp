@@ -84,7 +84,7 @@ struct WorkbenchWindow::Ui {
   enum class Pending : std::uint8_t { None, Quit, Open, NewField, NewGrid } pending = Pending::None;
   std::string pending_path;
   std::optional<Panel> tab_shown;  ///< the tab ImGui shows
-  OverlayTexture navmesh_overlay;
+  OverlayTexture board_cache;  ///< the field, elements and NavMesh overlay of the shown tick
   // Match form.
   int seed = 1;
   int opponent = 0;
@@ -924,29 +924,29 @@ void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
   }
   const std::vector<Vec2> preview = model_.preview();
   board_.frame(map, area, interactive, [&](DrawSink& sink) {
-    // The NavMesh overlay is drawn once into a texture and shown as one quad until the mesh or the view
-    // changes (see OverlayTexture).
-    s->draw(model_.layers, preview, sink, [&] {
-      const ViewTransform& view = board_.view();
-      const Vec2 origin = view.to_screen({0.0, 0.0});
-      std::uint64_t version = s->navmesh_version();
-      for (double v : {origin.x, origin.y, view.scale_px_per_unit()}) {
-        version = version * 1099511628211ull ^ std::hash<double>{}(v);
-      }
-      // Only the table's part of the board: the mesh lies on it, and every pixel of the quad costs.
-      const Vec2 a = view.to_screen({0.0, 0.0});
-      const Vec2 b = view.to_screen({s->map().field.width_mm, s->map().field.height_mm});
-      const double x0 = std::floor(std::max(area.x_px, std::min(a.x, b.x)));
-      const double y0 = std::floor(std::max(area.y_px, std::min(a.y, b.y)));
-      const double x1 = std::ceil(std::min(area.x_px + area.width_px, std::max(a.x, b.x)));
-      const double y1 = std::ceil(std::min(area.y_px + area.height_px, std::max(a.y, b.y)));
-      if (x1 <= x0 || y1 <= y0) return;
+    // The field, the elements and the NavMesh overlay change only when a robot acts or the view moves: they
+    // are drawn into a texture then and shown as one quad (see OverlayTexture); the rest is drawn each frame.
+    const ViewTransform& view = board_.view();
+    const Vec2 a = view.to_screen({0.0, 0.0});
+    const Vec2 b = view.to_screen({s->map().field.width_mm, s->map().field.height_mm});
+    const double x0 = std::floor(std::max(area.x_px, std::min(a.x, b.x)));
+    const double y0 = std::floor(std::max(area.y_px, std::min(a.y, b.y)));
+    const double x1 = std::ceil(std::min(area.x_px + area.width_px, std::max(a.x, b.x)));
+    const double y1 = std::ceil(std::min(area.y_px + area.height_px, std::max(a.y, b.y)));
+    if (x1 > x0 && y1 > y0) {
       const Viewport table{x0, y0, x1 - x0, y1 - y0};
-      ui_->navmesh_overlay.draw(*ImGui::GetBackgroundDrawList(), table, version, [&](ImDrawList& list) {
+      std::uint64_t version = s->navmesh_version() * 2 + (model_.layers.navmesh ? 1 : 0);
+      for (double v : {a.x, a.y, view.scale_px_per_unit()}) version = version * 1099511628211ull ^ std::hash<double>{}(v);
+      ui_->board_cache.draw(*ImGui::GetBackgroundDrawList(), table, version, [&](ImDrawList& list) {
         DrawListSink inner(list, view, table);
-        s->draw_navmesh(inner);
+        inner.set_table_cleared(true);
+        draw_board(s->map(), s->board(), inner);
+        if (model_.layers.navmesh) s->draw_navmesh(inner);
       });
-    });
+    }
+    workbench::MatchLayers dynamic = model_.layers;
+    dynamic.board = false;
+    s->draw(dynamic, preview, sink, [] {});  // the overlay is in the cached picture
   }, false);
 }
 

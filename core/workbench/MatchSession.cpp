@@ -284,7 +284,7 @@ std::uint64_t MatchSession::navmesh_version() const {
 void MatchSession::draw(const MatchLayers& layers, const std::vector<Vec2>& preview_path, DrawSink& sink,
                         const std::function<void()>& navmesh_layer) const {
   const match::TickRecord& now = tick();
-  draw_board(map_, board(), sink);
+  if (layers.board) draw_board(map_, board(), sink);
   if (layers.navmesh) {
     if (navmesh_layer) {
       navmesh_layer();

@@ -24,6 +24,7 @@ struct MatchLayers {
   bool trails = true;    ///< where each robot has been over the last `trail_s`
   bool navmesh = false;  ///< our robot's NavMesh: rectangles and portals, as at the shown tick
   double trail_s = 10.0; ///< [Units: s]
+  bool board = true;     ///< the field and the elements (off: the caller draws them, e.g. from a cache)
 };
 
 class MatchSession {
