@@ -923,7 +923,21 @@ void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
     return;
   }
   const std::vector<Vec2> preview = model_.preview();
-  board_.frame(map, area, interactive, [&](DrawSink& sink) {
+  // Hover tooltips show the elements and robots where they are now: a copy of the map with the shown tick's
+  // positions, made only while the cursor is over the board.
+  const bool hovering = interactive && board_.cursor_field().has_value();
+  Map shown;
+  if (hovering) {
+    shown = s->map();
+    const BoardState& board = s->board();
+    for (std::size_t i = 0; i < shown.elements.size() && i < board.elements.size(); ++i) {
+      shown.elements[i].position_mm = board.elements[i].position_mm;
+      shown.elements[i].held_by = board.elements[i].held_by;
+    }
+    if (!shown.robots.empty()) shown.robots[0].start = s->tick().ours.pose;
+    if (shown.opponent) shown.opponent->start = s->tick().opponent.pose;
+  }
+  board_.frame(hovering ? shown : map, area, interactive, [&](DrawSink& sink) {
     // The field, the elements and the NavMesh overlay change only when a robot acts or the view moves: they
     // are drawn into a texture then and shown as one quad (see OverlayTexture); the rest is drawn each frame.
     const ViewTransform& view = board_.view();
@@ -947,7 +961,7 @@ void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
     workbench::MatchLayers dynamic = model_.layers;
     dynamic.board = false;
     s->draw(dynamic, preview, sink, [] {});  // the overlay is in the cached picture
-  }, false);
+  }, hovering);
 }
 
 // ---- Overlays and dialogs -----------------------------------------------------------------------------------------

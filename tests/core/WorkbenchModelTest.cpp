@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "TestUtil.h"
+#include "workbench/Settings.h"
 #include "workbench/WorkbenchModel.h"
 
 using namespace eurosim;
@@ -183,4 +184,33 @@ TEST(WorkbenchModel, ObstaclesAndZonesAreAddedAndDeletedWithUndo) {
   EXPECT_EQ(w.editor().text(), before);  // byte for byte
   ASSERT_EQ(w.command("redo 1"), "");
   EXPECT_EQ(w.editor().map().obstacles.size(), obstacles + 1);
+}
+
+TEST(WorkbenchSettings, RoundTripDefaultsAndClearErrors) {
+  const std::string dir = ::testing::TempDir() + "/eurosim_settings_test";
+  const std::string path = dir + "/workbench.json";
+  std::string error;
+  WorkbenchSettings s;
+  ASSERT_TRUE(load_settings(dir + "/missing.json", s, error));  // no file: the defaults
+  EXPECT_TRUE(s.recent_maps.empty());
+  EXPECT_EQ(s.panel, "match");
+  for (int i = 0; i < 12; ++i) remember(s.recent_maps, "map" + std::to_string(i % 10) + ".json");
+  EXPECT_EQ(s.recent_maps.size(), kRecentFiles);
+  EXPECT_EQ(s.recent_maps.front(), "map1.json");  // the last one remembered, first
+  EXPECT_EQ(s.recent_maps[1], "map0.json");
+  s.layers.navmesh = true;
+  s.panel = "plan";
+  s.speed = 4.5;
+  ASSERT_TRUE(save_settings(path, s).ok);
+  WorkbenchSettings back;
+  ASSERT_TRUE(load_settings(path, back, error)) << error;
+  EXPECT_EQ(back.recent_maps, s.recent_maps);
+  EXPECT_TRUE(back.layers.navmesh);
+  EXPECT_EQ(back.panel, "plan");
+  EXPECT_EQ(back.speed, 4.5);
+  ASSERT_TRUE(write_file_atomically(path, R"({"format": "eurosim-workbench-settings", "version": 1, "speed": "fast"})").ok);
+  EXPECT_FALSE(load_settings(path, back, error));
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_NE(error.find("speed"), std::string::npos) << error;
+  EXPECT_EQ(back.speed, 1.0);  // the defaults after an error
 }
