@@ -38,6 +38,7 @@ add_library(eurosim_core
   workbench/TrainingJob.cpp
   workbench/MatchSession.cpp
   workbench/WorkbenchModel.cpp
+  workbench/GridEpisode.cpp
   workbench/Settings.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)

@@ -338,8 +338,28 @@ void WorkbenchWindow::map_tab() {
 void WorkbenchWindow::match_tab() {
   workbench::MatchSession* s = model_.session();
   if (s == nullptr) {
-    ImGui::TextWrapped("Grid maps have no match: the match engine plays field maps. Train and evaluate policies on "
-                       "grid maps in the Training tab.");
+    const workbench::GridEpisode* e = model_.grid_episode();
+    if (e == nullptr) {
+      ImGui::TextWrapped("Grid maps have no match. Load a policy (File > Load policy) to see its greedy episode here; "
+                         "train and evaluate policies in the Training tab.");
+      return;
+    }
+    ImGui::Text("greedy episode of the policy: %zu decisions, Gs %.0f, Pf %.1f", e->decisions(), e->final_game_score(),
+                e->final_performance());
+    int k = static_cast<int>(model_.grid_step);
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    if (ImGui::SliderInt("##gridstep", &k, 0, static_cast<int>(e->decisions()), "decision %d")) {
+      model_.grid_step = static_cast<std::size_t>(k);
+    }
+    if (ImGui::Button("<")) model_.command("grid-step back");
+    ImGui::SameLine();
+    if (ImGui::Button(">")) model_.command("grid-step next");
+    const grid::GridState& st = e->state(model_.grid_step);
+    ImGui::Text("robot at (%d, %d), carrying %d, %d updates", st.robot.x, st.robot.y, st.carried, st.updates);
+    if (model_.grid_step < e->decisions()) {
+      const grid::GridAction a = e->action(model_.grid_step);
+      ImGui::Text("next: %s %d", a.kind == grid::GridAction::Kind::PickBox ? "PickBox" : "Deliver", a.target);
+    }
     return;
   }
   if (model_.match_is_stale()) {
@@ -906,6 +926,10 @@ void WorkbenchWindow::training_tab() {
 
 void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
   const workbench::MatchSession* s = model_.session();
+  if (const workbench::GridEpisode* e = model_.grid_episode(); e != nullptr && model_.panel != Panel::Editor) {
+    board_.frame(model_.editor().map(), area, interactive, [&](DrawSink& sink) { e->draw(model_.grid_step, model_.layers, sink); }, false);
+    return;
+  }
   const bool editing = model_.panel == Panel::Editor || s == nullptr;
   const Map& map = editing ? model_.editor().map() : s->map();
   if (editing) {

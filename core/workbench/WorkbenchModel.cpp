@@ -144,8 +144,11 @@ void WorkbenchModel::start_session(const match::MatchConfig& config) {
   selected_candidate = -1;
   if (match_map_.kind != MapKind::Field) {
     session_.reset();
+    grid_episode_ = policy_ ? std::make_unique<GridEpisode>(match_map_, *policy_) : nullptr;
+    grid_step = 0;
     return;
   }
+  grid_episode_.reset();
   if (session_) {
     session_->restart(config);
   } else {
@@ -191,7 +194,7 @@ bool WorkbenchModel::load_policy(const std::string& path) {
     policy_ = std::move(*r.policy);
     policy_path_ = path;
   }
-  if (session_) start_session(base_config());
+  if (session_ || match_map_.kind == MapKind::Grid) start_session(base_config());
   return true;
 }
 
@@ -344,6 +347,27 @@ std::string WorkbenchModel::command(const std::string& line) {
     if (a.ok() && need_session()) {
       for (int i = 0; i < n; ++i) {
         if (!(cmd == "step" ? session_->step() : session_->step_back())) break;
+      }
+    }
+  } else if (cmd == "grid-step") {
+    const std::string w = a.word("decision (a number, next, back or end)");
+    if (a.ok() && !grid_episode_) a.fail("grid-step needs a grid map and a policy");
+    if (a.ok()) {
+      const std::size_t last = grid_episode_->decisions();
+      if (w == "next") {
+        grid_step = std::min(grid_step + 1, last);
+      } else if (w == "back") {
+        grid_step = grid_step > 0 ? grid_step - 1 : 0;
+      } else if (w == "end") {
+        grid_step = last;
+      } else {
+        char* end = nullptr;
+        const long k = std::strtol(w.c_str(), &end, 10);
+        if (*end != '\0' || k < 0 || static_cast<std::size_t>(k) > last) {
+          a.fail("grid-step: expected 0.." + std::to_string(last) + ", next, back or end, got \"" + w + "\"");
+        } else {
+          grid_step = static_cast<std::size_t>(k);
+        }
       }
     }
   } else if (cmd == "playing") {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "learn/PolicyFile.h"
+#include "workbench/GridEpisode.h"
 #include "workbench/MapEditor.h"
 #include "workbench/TrainingJob.h"
 #include "workbench/MatchSession.h"
@@ -51,6 +52,9 @@ class WorkbenchModel {
   void restart(std::uint64_t seed, match::OpponentKind opponent);
   /// Call once per frame (and after edits): restarts the match when the edited map changed and is valid.
   void sync();
+  /// On grid maps with a policy: its greedy episode, shown at decision `grid_step` (0: the start).
+  const GridEpisode* grid_episode() const { return grid_episode_.get(); }
+  std::size_t grid_step = 0;
   /// True when the match shows an older map than the editor because the edited one has problems.
   bool match_is_stale() const { return stale_; }
 
@@ -106,6 +110,7 @@ class WorkbenchModel {
   Map match_map_;                     ///< the map the session plays (a copy: editing does not disturb it)
   std::string match_text_;            ///< its canonical text
   std::unique_ptr<MatchSession> session_;
+  std::unique_ptr<GridEpisode> grid_episode_;
   bool stale_ = false;
   std::vector<UserMessage> messages_;
   std::unique_ptr<TrainingJob> training_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "TestUtil.h"
+#include "learn/SarsaTrainer.h"
 #include "workbench/Settings.h"
 #include "workbench/WorkbenchModel.h"
 
@@ -213,4 +214,32 @@ TEST(WorkbenchSettings, RoundTripDefaultsAndClearErrors) {
   EXPECT_NE(error.find(path), std::string::npos) << error;
   EXPECT_NE(error.find("speed"), std::string::npos) << error;
   EXPECT_EQ(back.speed, 1.0);  // the defaults after an error
+}
+
+TEST(WorkbenchModel, GridMapsShowThePolicysGreedyEpisode) {
+  WorkbenchModel w = open_field();
+  const std::string grid = test::maps_dir() + "/thesis/medium_1.json";
+  EXPECT_EQ(w.command("grid-step 1"), "grid-step needs a grid map and a policy");
+  ASSERT_EQ(w.command("map " + grid), "");
+  EXPECT_EQ(w.session(), nullptr);
+  const GridEpisode* e = w.grid_episode();
+  ASSERT_NE(e, nullptr);
+  // The same episode as greedy play with the policy.
+  const Map m = test::load_valid(grid);
+  const grid::GridEnv env(m.grid, w.policy()->rewards);
+  std::vector<grid::GridAction> actions;
+  const grid::GridState final_state = learn::play_greedy(w.policy()->q, env, w.policy()->features, &actions);
+  ASSERT_EQ(e->decisions(), actions.size());
+  EXPECT_EQ(e->final_performance(), performance(final_state.outcome));
+  EXPECT_EQ(e->state(e->decisions()).robot.x, final_state.robot.x);
+  ASSERT_EQ(w.command("grid-step end"), "");
+  EXPECT_EQ(w.grid_step, actions.size());
+  ASSERT_EQ(w.command("grid-step next"), "");
+  EXPECT_EQ(w.grid_step, actions.size());  // stays at the end
+  ASSERT_EQ(w.command("grid-step 2"), "");
+  ASSERT_EQ(w.command("grid-step back"), "");
+  EXPECT_EQ(w.grid_step, 1u);
+  EXPECT_EQ(w.command("grid-step 9999").rfind("grid-step: expected 0..", 0), 0u);
+  ASSERT_EQ(w.command("policy none"), "");
+  EXPECT_EQ(w.grid_episode(), nullptr);
 }
