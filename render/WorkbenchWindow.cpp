@@ -107,6 +107,8 @@ struct WorkbenchWindow::Ui {
   int train_episodes = 3000;
   int train_runs = 4;
   int train_seed = 1;
+  learn::SarsaParams params;
+  bool params_loaded = false;
   std::string save_policy_path = "policies/trained.json";
   std::string eval_policies = "policies/default.json";
   std::string eval_maps = "maps/thesis/medium_1.json maps/thesis/medium_2.json maps/thesis/medium_3.json";
@@ -806,7 +808,19 @@ void WorkbenchWindow::training_tab() {
   ImGui::Combo("weights", &u.train_weights, "single\0per-action\0");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
-  ImGui::Combo("params", &u.train_params, "normal\0multi\0initial\0tuned\0");
+  static const char* const kParamNames[] = {"normal", "multi", "initial", "tuned"};
+  if (ImGui::Combo("params", &u.train_params, "normal\0multi\0initial\0tuned\0") || !u.params_loaded) {
+    u.params = *learn::find_params_preset(kParamNames[u.train_params]);  // a preset fills in the values
+    u.params_loaded = true;
+  }
+  ImGui::SetNextItemWidth(80);
+  ImGui::InputDouble("alpha", &u.params.alpha, 0.0, 0.0, "%.3f");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80);
+  ImGui::InputDouble("gamma", &u.params.gamma, 0.0, 0.0, "%.3f");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80);
+  ImGui::InputDouble("rho", &u.params.rho, 0.0, 0.0, "%.3f");
   ImGui::SetNextItemWidth(110);
   ImGui::InputInt("episodes", &u.train_episodes, 1000, 10000);
   ImGui::SetNextItemWidth(110);
@@ -829,8 +843,10 @@ void WorkbenchWindow::training_tab() {
     } else {
       spec.config.features = *features;
       spec.config.weights = u.train_weights == 1 ? learn::WeightsMode::PerAction : learn::WeightsMode::Single;
-      spec.config.params = *learn::find_params_preset(kParams[u.train_params]);
-      spec.config.params_name = kParams[u.train_params];
+      spec.config.params = u.params;  // the job checks the ranges and fails with a message when they are off
+      const learn::SarsaParams preset = *learn::find_params_preset(kParams[u.train_params]);
+      const bool edited = preset.alpha != u.params.alpha || preset.gamma != u.params.gamma || preset.rho != u.params.rho;
+      spec.config.params_name = edited ? std::string("custom") : std::string(kParams[u.train_params]);
       spec.config.episodes = std::clamp(u.train_episodes, 1, 10'000'000);
       spec.config.seed = static_cast<std::uint64_t>(std::max(0, u.train_seed));
       spec.runs = std::clamp(u.train_runs, 1, 64);
