@@ -8,9 +8,13 @@ add_executable(eurosim
   TrainCommands.cpp
   PlanCommand.cpp
   SimCommand.cpp
+  RobotCommand.cpp
+  LiveCommand.cpp
+  KeysCommand.cpp
+  StopSignal.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(eurosim PRIVATE eurosim::core CLI11::CLI11 Threads::Threads)
+target_link_libraries(eurosim PRIVATE eurosim::core eurosim::net CLI11::CLI11 Threads::Threads)
 target_compile_definitions(eurosim PRIVATE
   EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json"
   EUROSIM_DEFAULT_POLICY="${CMAKE_SOURCE_DIR}/policies/default.json")

@@ -14,7 +14,8 @@ constexpr const char* kDescription =
     "Without a subcommand it opens the GUI on the default map when a display is available.";
 
 constexpr const char* kFooter =
-    "\nExit codes: 0 success, 1 runtime failure, 2 bad input or usage.\n"
+    "\nExit codes: 0 success, 1 runtime failure, 2 bad input or usage; live: 3 never connected,\n"
+    "4 connection lost (telemetry stopped and had not resumed at the end).\n"
     "Run 'eurosim SUBCOMMAND --help' for the options of a subcommand.";
 
 }  // namespace
@@ -40,7 +41,11 @@ int run_cli(int argc, char** argv) {
   add_train_commands(app, action);
   add_plan_command(app, action);
   add_sim_command(app, action);
+  add_robot_command(app, action);
+  add_live_command(app, action);
+  add_keys_command(app, action);
   add_gui_command(app, action);
+  add_replay_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

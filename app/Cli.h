@@ -21,10 +21,18 @@ using Action = std::function<int()>;
 /// Registered by each command family: adds its subcommands to `app` and stores the chosen action.
 void add_map_commands(CLI::App& app, Action& action);
 void add_gui_command(CLI::App& app, Action& action);
+/// `eurosim replay`: a recording or match record in the workbench, or checked headless (--summary).
+void add_replay_command(CLI::App& app, Action& action);
 /// Adds `map generate` (needs the `map` subcommand) and `solve`.
 void add_grid_commands(CLI::App& app, Action& action);
 /// Adds `sim`.
 void add_sim_command(CLI::App& app, Action& action);
+/// Adds `robot` (the robot emulator on ZeroMQ).
+void add_robot_command(CLI::App& app, Action& action);
+/// Adds `live` (the headless live viewer).
+void add_live_command(CLI::App& app, Action& action);
+/// Adds `keys generate` (CURVE key pairs of the command link).
+void add_keys_command(CLI::App& app, Action& action);
 /// Adds `plan`.
 void add_plan_command(CLI::App& app, Action& action);
 /// Adds `train` and `eval`.

@@ -6,7 +6,13 @@
 #include "ExitCodes.h"
 #include "common/AtomicFile.h"
 #include "workbench/Settings.h"
+#include "common/JsonReader.h"
+#include "telemetry/LiveState.h"
+#include "telemetry/Recording.h"
 #include "world/MapFile.h"
+
+#include <map>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 
@@ -25,6 +31,7 @@ struct GuiArgs {
   int frames = 3;
   int frame_stats = 0;
   std::string size = "1280x800";
+  std::string inline_script;  ///< commands run before any --script (eurosim replay)
 };
 
 [[maybe_unused]] bool parse_size(const std::string& text, int& w, int& h) {
@@ -52,12 +59,15 @@ int run(const GuiArgs& args) {
   options.frames = args.frames;
   options.measure_frames = args.frame_stats;
   options.policy_path = args.policy_path == "none" ? std::string() : args.policy_path;
+  options.script = args.inline_script;
   if (!args.script_path.empty()) {
     std::string error;
-    if (!read_whole_file(args.script_path, options.script, error)) {
+    std::string text;
+    if (!read_whole_file(args.script_path, text, error)) {
       std::cerr << "eurosim gui: --script: cannot read " << args.script_path << ": " << error << "\n";
       return kExitBadInput;
     }
+    options.script += text;  // after the inline commands, if any (none with --script in practice)
     options.script_source = args.script_path;
   }
   if (const std::string dir = workbench::config_dir(); !dir.empty()) {
@@ -84,6 +94,51 @@ int run(const GuiArgs& args) {
 #endif
 }
 
+/// `eurosim replay FILE --summary`: checks a recording (or match record) and summarises it headless.
+int replay_summary(const std::string& path, const std::string& map_path, bool json) {
+  const telemetry::RecordingContents rec = telemetry::read_recording(path);
+  if (!rec.ok) {
+    std::cerr << rec.error << "\n";
+    return kExitBadInput;
+  }
+  std::optional<Map> map = load_map_reporting(map_path);
+  if (!map) return kExitBadInput;
+  telemetry::LiveState state;
+  std::map<std::string, std::uint64_t> per_topic;
+  for (const telemetry::RecordedFrame& f : rec.frames) {
+    ++per_topic[f.frame.topic];
+    state.apply(f.rx_s, telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, map->field));
+  }
+  const double duration = rec.frames.empty() ? 0.0 : rec.frames.back().rx_s - rec.frames.front().rx_s;
+  const telemetry::LinkCounters& c = state.counters();
+  nlohmann::ordered_json j{{"file", path}, {"format", rec.format}, {"source", rec.source}, {"frames", rec.frames.size()},
+                           {"duration_s", duration}, {"valid", c.valid}, {"invalid", c.invalid},
+                           {"truncated", rec.truncated}, {"topics", per_topic}, {"robots", nlohmann::ordered_json::array()}};
+  for (int p = 1; p < telemetry::kProblemCount; ++p) {
+    if (c.invalid_by_problem[static_cast<std::size_t>(p)] > 0) {
+      j["invalid_by_problem"][telemetry::to_string(static_cast<telemetry::Problem>(p))] = c.invalid_by_problem[static_cast<std::size_t>(p)];
+    }
+  }
+  for (const telemetry::RobotView& r : state.robots()) j["robots"].push_back(r.name);
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << path << ": " << rec.format << " from " << (rec.source.empty() ? "?" : rec.source) << ", "
+              << rec.frames.size() << " frames over " << format_number(duration) << " s\n";
+    for (const auto& [topic, n] : per_topic) std::cout << "  " << topic << ": " << n << "\n";
+    std::cout << "  valid " << c.valid << ", invalid " << c.invalid << "\n";
+    for (int p = 1; p < telemetry::kProblemCount; ++p) {
+      const std::uint64_t n = c.invalid_by_problem[static_cast<std::size_t>(p)];
+      if (n > 0) std::cout << "    " << telemetry::to_string(static_cast<telemetry::Problem>(p)) << ": " << n << "\n";
+    }
+    std::cout << "  robots:";
+    for (const telemetry::RobotView& r : state.robots()) std::cout << " " << r.name;
+    std::cout << "\n";
+    if (!rec.truncated.empty()) std::cout << "  " << rec.truncated << " (ignored)\n";
+  }
+  return c.invalid == 0 ? kExitOk : kExitBadInput;
+}
+
 }  // namespace
 
 bool gui_possible() {
@@ -99,6 +154,38 @@ int open_default_gui() {
   args.map_path = default_map_path();
   args.policy_path = default_policy_path();
   return run(args);
+}
+
+void add_replay_command(CLI::App& app, Action& action) {
+  struct ReplayArgs {
+    std::string file;
+    std::string map = default_map_path();
+    bool summary = false;
+    bool json = false;
+    std::string screenshot;
+    std::string size = "1280x800";
+  };
+  auto a = std::make_shared<ReplayArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay", "Replay a live recording or a match record (eurosim sim --record) in the workbench, or check it headless");
+  cmd->add_option("file", a->file, "Recording (eurosim live --record) or match record")->required();
+  cmd->add_option("--map", a->map, "The field the recording was made on")->capture_default_str();
+  cmd->add_flag("--summary", a->summary, "Check and summarise the file headless (exit 2 when it holds invalid messages)");
+  cmd->add_flag("--json", a->json, "With --summary: the summary as JSON");
+  cmd->add_option("--screenshot", a->screenshot, "Render the replay's first frame headless into this PNG and exit");
+  cmd->add_option("--size", a->size, "Window size as WIDTHxHEIGHT")->capture_default_str();
+  cmd->callback([&action, a] {
+    action = [a] {
+      if (a->summary) return replay_summary(a->file, a->map, a->json);
+      GuiArgs g;
+      g.map_path = a->map;
+      g.policy_path = "none";
+      g.screenshot = a->screenshot;
+      g.size = a->size;
+      g.inline_script = "replay " + a->file + "\npanel live\n";
+      return run(g);
+    };
+  });
 }
 
 void add_gui_command(CLI::App& app, Action& action) {

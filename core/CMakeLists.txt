@@ -33,12 +33,18 @@ add_library(eurosim_core
   match/Match.cpp
   match/Sensors.cpp
   match/MatchRecord.cpp
+  telemetry/Telemetry.cpp
+  telemetry/PayloadReader.cpp
+  telemetry/Commands.cpp
+  telemetry/LiveState.cpp
+  telemetry/Recording.cpp
   match/NavMeshNavigator.cpp
   workbench/MapEditor.cpp
   workbench/TrainingJob.cpp
   workbench/MatchSession.cpp
   workbench/WorkbenchModel.cpp
   workbench/GridEpisode.cpp
+  workbench/LiveView.cpp
   workbench/Settings.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)

@@ -19,7 +19,7 @@ target_include_directories(eurosim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Third-party headers are SYSTEM so that the project's warning flags apply to our code only.
 target_include_directories(eurosim_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(eurosim_render
-  PUBLIC eurosim::core
+  PUBLIC eurosim::core eurosim::net
   PRIVATE SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL ${CMAKE_DL_LIBS})
 target_compile_definitions(eurosim_render PRIVATE EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json")
 eurosim_warnings(eurosim_render)

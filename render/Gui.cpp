@@ -16,6 +16,8 @@
 #include "Layout.h"
 #include "Theme.h"
 #include "WorkbenchWindow.h"
+#include "LiveSource.h"
+#include "TelemetrySubscriber.h"
 #include "common/AtomicFile.h"
 
 namespace eurosim::render {
@@ -252,6 +254,8 @@ double timed_frame(SDL_Window* window, bool interactive, Ui&& ui, double* ui_ms 
 int main_loop(const GuiOptions& options, SDL_Window* window, std::string& error) {
   const bool interactive = options.screenshot_path.empty() && options.measure_frames == 0;
   workbench::WorkbenchModel model(options.map, options.map_path, options.policy_path);
+  model.set_live_connector(net::connect_live);
+  model.set_live_clock(net::wall_clock_s);
   for (const workbench::UserMessage& m : model.messages()) {
     if (m.error && !interactive) {
       error = m.text;

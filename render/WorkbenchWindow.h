@@ -41,6 +41,8 @@ class WorkbenchWindow {
   void plan_tab();
   void editor_tab();
   void training_tab();
+  void live_tab();
+  void live_details(const telemetry::LiveState& state, const std::vector<workbench::Ghost>& ghosts);
   void board_frame(const Viewport& area, bool interactive);
   void editor_mouse();
   void help_overlay();

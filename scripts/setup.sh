@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+          libzmq3-dev cppzmq-dev
           libsdl2-dev libimgui-dev libstb-dev libgl1-mesa-dri xvfb xauth)
 
 missing=()

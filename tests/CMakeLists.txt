@@ -23,6 +23,8 @@ add_executable(eurosim_tests
   core/TrainingJobTest.cpp
   core/MatchSessionTest.cpp
   core/WorkbenchModelTest.cpp
+  core/LiveViewTest.cpp
+  core/TelemetryTest.cpp
   cli/CliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)
@@ -42,3 +44,5 @@ gtest_discover_tests(eurosim_tests DISCOVERY_TIMEOUT 60)
 if(EUROSIM_GUI)
   add_subdirectory(gui)
 endif()
+
+add_subdirectory(net)

@@ -46,7 +46,7 @@ void draw_robot(const match::RobotSnapshot& r, DrawRole role, DrawSink& sink) {
 
 }  // namespace
 
-MatchSession::MatchSession(const Map& map, match::MatchConfig config) : map_(map) { restart(std::move(config)); }
+MatchSession::MatchSession(const Map& map, match::MatchConfig config) : Playback(true), map_(map) { restart(std::move(config)); }
 
 MatchSession::~MatchSession() = default;
 
@@ -61,13 +61,11 @@ void MatchSession::restart(match::MatchConfig config) {
   kept_revision_ = match_->board_revision();
   board_of_tick_.push_back(0);
   cursor_ = 0;
-  playing_ = false;
+  pause();
   pending_s_ = 0.0;
   mesh_.reset();
   mesh_board_ = SIZE_MAX;
 }
-
-void MatchSession::set_speed(double speed) { speed_ = speed <= 0.0 ? 0.0 : std::clamp(speed, 0.1, 100.0); }
 
 void MatchSession::keep_board() {
   if (match_->board_revision() != kept_revision_) {
@@ -118,19 +116,19 @@ void MatchSession::finish() {
 }
 
 void MatchSession::update(double wall_s) {
-  if (!playing_) return;
-  if (speed_ == 0.0) {
+  if (!playing()) return;
+  if (speed() == 0.0) {
     for (int i = 0; i < kFastTicksPerUpdate && step(); ++i) {
     }
   } else {
-    pending_s_ += std::max(0.0, wall_s) * speed_;
+    pending_s_ += std::max(0.0, wall_s) * speed();
     while (pending_s_ + kEpsS >= config_.tick_s) {
       if (!step()) break;
       pending_s_ -= config_.tick_s;
     }
   }
   if (at_end()) {
-    playing_ = false;
+    pause();
     pending_s_ = 0.0;
   }
 }

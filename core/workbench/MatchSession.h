@@ -12,6 +12,7 @@
 #include "match/Match.h"
 #include "match/NavMeshNavigator.h"
 #include "nav/NavMesh.h"
+#include "workbench/Playback.h"
 #include "world/DrawSink.h"
 
 namespace eurosim::workbench {
@@ -27,7 +28,7 @@ struct MatchLayers {
   bool board = true;     ///< the field and the elements (off: the caller draws them, e.g. from a cache)
 };
 
-class MatchSession {
+class MatchSession : public Playback {
  public:
   /// Plays `map` (a field map; it must outlive the session) with `config`; the match starts at t = 0.
   MatchSession(const Map& map, match::MatchConfig config);
@@ -39,14 +40,7 @@ class MatchSession {
   void restart(match::MatchConfig config);
   const match::MatchConfig& config() const { return config_; }
 
-  // ---- Playback ----------------------------------------------------------------------------------------------
-  void play() { playing_ = true; }
-  void pause() { playing_ = false; }
-  void toggle_play() { playing_ = !playing_; }
-  bool playing() const { return playing_; }
-  /// Match seconds per wall second, [0.1, 100]; 0 plays as fast as possible (a tick budget per update).
-  void set_speed(double speed);
-  double speed() const { return speed_; }
+  // ---- Playback (play, pause, speed from Playback: 0.1x to 100x, 0 as fast as possible) ---------------------
   /// Advances the shown tick by `wall_s` × speed of match time while playing (pauses at the end).
   void update(double wall_s);
   /// One tick forward (simulating it when it is new); false at the end of the match.
@@ -116,8 +110,6 @@ class MatchSession {
   std::vector<std::size_t> board_of_tick_;                 ///< per recorded tick: index into boards_
   std::uint64_t kept_revision_ = 0;
   std::size_t cursor_ = 0;
-  bool playing_ = false;
-  double speed_ = 1.0;
   double pending_s_ = 0.0;  ///< match time owed to playback, less than a tick
   std::uint64_t restarts_ = 0;
   // The overlay's mesh, synced forward to the shown board (rebuilt from `pristine_` when going back).

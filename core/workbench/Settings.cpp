@@ -66,7 +66,7 @@ bool load_settings(const std::string& path, WorkbenchSettings& out, std::string&
         }
       }
       if (const Json* p = JsonReader::optional(*root, "panel")) {
-        if (auto v = r.choice(*p, "panel", {"map", "match", "plan", "editor", "training"})) {
+        if (auto v = r.choice(*p, "panel", {"map", "match", "plan", "editor", "training", "live"})) {
           s.panel = p->get<std::string>();
         }
       }

@@ -10,7 +10,7 @@
 namespace eurosim::workbench {
 namespace {
 
-constexpr Panel kPanels[] = {Panel::Map, Panel::Match, Panel::Plan, Panel::Editor, Panel::Training};
+constexpr Panel kPanels[] = {Panel::Map, Panel::Match, Panel::Plan, Panel::Editor, Panel::Training, Panel::Live};
 
 /// The words of a script line, and the arguments read off them one by one with clear errors.
 class Args {
@@ -109,6 +109,7 @@ const char* to_string(Panel p) {
     case Panel::Plan: return "plan";
     case Panel::Editor: return "editor";
     case Panel::Training: return "training";
+    case Panel::Live: return "live";
   }
   return "?";
 }
@@ -298,6 +299,53 @@ std::optional<Shape> WorkbenchModel::selection_outline() const {
   }
 }
 
+bool WorkbenchModel::connect_live(const std::string& endpoint) {
+  if (!connector_) {
+    report(true, "live mode is not available here (no network layer)");
+    return false;
+  }
+  if (match_map_.kind != MapKind::Field) {
+    report(true, "live mode needs a field map");
+    return false;
+  }
+  std::string error;
+  std::unique_ptr<FrameSource> source = connector_(endpoint, error);
+  if (!source) {
+    report(true, "cannot connect to " + endpoint + ": " + error);
+    return false;
+  }
+  live_.reset();
+  live_map_ = match_map_;
+  live_ = std::make_unique<LiveView>(live_map_, std::move(source));
+  board_mode = BoardMode::Live;
+  return true;
+}
+
+void WorkbenchModel::disconnect_live() {
+  live_.reset();
+  if (board_mode == BoardMode::Live) board_mode = BoardMode::Match;
+}
+
+bool WorkbenchModel::open_replay(const std::string& path) {
+  telemetry::RecordingContents rec = telemetry::read_recording(path);
+  if (!rec.ok) {
+    report(true, rec.error);
+    return false;
+  }
+  if (!rec.truncated.empty()) report(false, rec.truncated + " (the frames before it are replayed)");
+  replay_.reset();
+  live_map_ = match_map_.kind == MapKind::Field ? match_map_ : Map{};
+  replay_ = std::make_unique<ReplaySession>(live_map_, std::move(rec));
+  replay_path_ = path;
+  board_mode = BoardMode::Replay;
+  return true;
+}
+
+void WorkbenchModel::update_live(double wall_s) {
+  if (live_) live_->update(live_clock_ ? live_clock_() : 0.0);
+  if (replay_) replay_->update(wall_s);
+}
+
 int WorkbenchModel::shown_decision() const {
   if (!session_) return -1;
   if (selected_decision >= 0 && static_cast<std::size_t>(selected_decision) < session_->decisions_shown()) {
@@ -370,6 +418,30 @@ std::string WorkbenchModel::command(const std::string& line) {
         }
       }
     }
+  } else if (cmd == "connect") {
+    const std::string ep = a.word("endpoint (tcp://127.0.0.1:5556)");
+    if (a.ok() && !connect_live(ep)) a.fail(messages_.back().text);
+  } else if (cmd == "disconnect") {
+    disconnect_live();
+  } else if (cmd == "record") {
+    const std::string path = a.word("recording file (or off)");
+    if (a.ok() && !live_) a.fail("record: not connected (connect ENDPOINT first)");
+    if (a.ok() && path == "off") live_->stop_recording();
+    else if (a.ok() && !live_->start_recording(path, "script")) a.fail(live_->error());
+  } else if (cmd == "replay") {
+    const std::string path = a.word("recording or match record file");
+    if (a.ok() && !open_replay(path)) a.fail(messages_.back().text);
+  } else if (cmd == "replay-seek" || cmd == "replay-speed") {
+    const double v = a.number(cmd == "replay-seek" ? "time in seconds" : "speed");
+    if (a.ok() && !replay_) a.fail(cmd + ": no recording open (replay FILE first)");
+    if (a.ok() && cmd == "replay-seek") replay_->seek(replay_->start_s() + v);
+    if (a.ok() && cmd == "replay-speed") replay_->set_speed(v);
+  } else if (cmd == "board") {
+    const std::string w = a.word("board mode (match, live, replay)");
+    if (a.ok() && w == "match") board_mode = BoardMode::Match;
+    else if (a.ok() && w == "live" && live_) board_mode = BoardMode::Live;
+    else if (a.ok() && w == "replay" && replay_) board_mode = BoardMode::Replay;
+    else if (a.ok()) a.fail("board: expected match, live (when connected) or replay (with a recording), got \"" + w + "\"");
   } else if (cmd == "playing") {
     const bool on = a.on_off("state");
     if (a.ok() && need_session()) {
@@ -440,9 +512,9 @@ std::string WorkbenchModel::command(const std::string& line) {
     if (a.ok() && flag == nullptr) a.fail("layer: expected sensors, path, route, trails or navmesh, got \"" + name + "\"");
     if (a.ok()) *flag = on;
   } else if (cmd == "panel") {
-    const std::string name = a.word("panel (map, match, plan, editor, training)");
+    const std::string name = a.word("panel (map, match, plan, editor, training, live)");
     const auto p = parse_panel(name);
-    if (a.ok() && !p) a.fail("panel: expected map, match, plan, editor or training, got \"" + name + "\"");
+    if (a.ok() && !p) a.fail("panel: expected map, match, plan, editor, training or live, got \"" + name + "\"");
     if (p) panel = *p;
   } else if (cmd == "help") {
     help_open = a.on_off("state");

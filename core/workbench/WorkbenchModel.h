@@ -3,6 +3,7 @@
 /// edited (MapEditor), the match being watched (MatchSession), the policy, layers, the selected decision and
 /// candidate, the open panel and the messages for the user. The GUI draws this model and turns clicks and
 /// keys into its commands; scripts (`eurosim gui --script`) and tests call the same commands by name.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,13 +11,14 @@
 
 #include "learn/PolicyFile.h"
 #include "workbench/GridEpisode.h"
+#include "workbench/LiveView.h"
 #include "workbench/MapEditor.h"
 #include "workbench/TrainingJob.h"
 #include "workbench/MatchSession.h"
 
 namespace eurosim::workbench {
 
-enum class Panel : std::uint8_t { Map, Match, Plan, Editor, Training };
+enum class Panel : std::uint8_t { Map, Match, Plan, Editor, Training, Live };
 const char* to_string(Panel p);
 std::optional<Panel> parse_panel(const std::string& name);
 
@@ -87,6 +89,28 @@ class WorkbenchModel {
   /// Short names of the evaluated policies (file stems), in order.
   const std::vector<std::string>& evaluation_names() const { return evaluation_names_; }
 
+  // ---- Live mode and replay -----------------------------------------------------------------------------------
+  /// What the board shows: the simulated match, the live robot, or a replayed recording.
+  enum class BoardMode : std::uint8_t { Match, Live, Replay };
+  BoardMode board_mode = BoardMode::Match;
+  /// Opens a FrameSource for an endpoint (the GUI gives the network one; tests a fake).
+  using LiveConnector = std::function<std::unique_ptr<FrameSource>(const std::string& endpoint, std::string& error)>;
+  void set_live_connector(LiveConnector connector) { connector_ = std::move(connector); }
+  /// The clock live receive times are on (the GUI gives the network's; tests a fake). [Units: s]
+  void set_live_clock(std::function<double()> clock) { live_clock_ = std::move(clock); }
+  /// Connects the live view to `endpoint` on the current field map; false with a message on failure.
+  bool connect_live(const std::string& endpoint);
+  void disconnect_live();
+  LiveView* live() { return live_.get(); }
+  const LiveView* live() const { return live_.get(); }
+  /// Opens a recording or match record for replay; false with the reader's message (FILE:LINE: what).
+  bool open_replay(const std::string& path);
+  ReplaySession* replay() { return replay_.get(); }
+  const ReplaySession* replay() const { return replay_.get(); }
+  const std::string& replay_path() const { return replay_path_; }
+  /// Per frame: polls the live view with the live clock, advances the replay by `wall_s`.
+  void update_live(double wall_s);
+
   // ---- Messages -----------------------------------------------------------------------------------------------
   const std::vector<UserMessage>& messages() const { return messages_; }
   void report(bool error, std::string text);
@@ -114,6 +138,12 @@ class WorkbenchModel {
   bool stale_ = false;
   std::vector<UserMessage> messages_;
   std::unique_ptr<TrainingJob> training_;
+  LiveConnector connector_;
+  std::function<double()> live_clock_;
+  std::unique_ptr<LiveView> live_;
+  Map live_map_;                      ///< the field the live view and the replay draw on
+  std::unique_ptr<ReplaySession> replay_;
+  std::string replay_path_;
   std::optional<Evaluation> evaluation_;
   std::vector<std::string> evaluation_names_;
 };

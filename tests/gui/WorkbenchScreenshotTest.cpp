@@ -5,6 +5,8 @@
 
 #include "ScreenshotUtil.h"
 #include "learn/PolicyFile.h"
+#include "match/MatchRecord.h"
+#include "match/NavMeshNavigator.h"
 #include "workbench/MatchSession.h"
 
 namespace eurosim::render {
@@ -200,6 +202,27 @@ TEST(WorkbenchScreenshot, MovingTheOpponentInTheEditorMovesItOnTheBoard) {
   const Rgba opponent = colour_for(DrawRole::Opponent, Team::Green);
   EXPECT_TRUE(pixel_is(shot.image, shot.view(), {1500, 1060}, opponent));
   EXPECT_FALSE(pixel_is(shot.image, shot.view(), {2750, 1060}, opponent)) << "still at its start";
+}
+
+TEST(WorkbenchScreenshot, AReplayedMatchRecordDrawsTheRobotWhereTheRecordHasIt) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  static const Map map = load_reference_map();
+  static const learn::Policy policy = *learn::load_policy_file(EUROSIM_DEFAULT_POLICY).policy;
+  match::MatchConfig c;
+  c.policy = {&policy.q, policy.features};
+  match::NavMeshNavigatorFactory navigators;
+  match::Match m(map, c, std::ref(navigators));
+  m.run();
+  TempDir dir;
+  const std::string rec = dir.file("match.jsonl");
+  ASSERT_TRUE(write_file_atomically(rec, match::record_to_jsonl(m, {"eurobot2015", 1, "static", "test"})).ok);
+  const match::TickRecord& at = m.record()[400];  // t = 24 s
+  const Shot shot("replay " + rec + "\npanel live\nreplay-seek " + std::to_string(at.t) + "\n", "replay.png");
+  ASSERT_SHOT(shot);
+  const Pose pose = at.ours.pose;
+  const double side = pose.theta_rad + 1.5707963267948966;
+  const Vec2 p{pose.position_mm.x + 0.5 * at.ours.radius_mm * std::cos(side), pose.position_mm.y + 0.5 * at.ours.radius_mm * std::sin(side)};
+  EXPECT_TRUE(pixel_is(shot.image, shot.view(), p, colour_for(DrawRole::Robot, Team::Yellow)));
 }
 
 TEST(WorkbenchScreenshot, ABadScriptLineIsAnErrorWithItsLine) {

@@ -1,0 +1,221 @@
+#include "workbench/LiveView.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "motion/MotionModel.h"
+#include "world/BoardState.h"
+
+namespace eurosim::workbench {
+namespace {
+
+constexpr std::size_t kCheckpointFrames = 2000;
+
+const RobotSpec* spec_for(const Map& map, const std::string& robot) {
+  for (const RobotSpec& r : map.robots) {
+    if (r.name == robot) return &r;
+  }
+  return map.robots.empty() ? nullptr : &map.robots.front();
+}
+
+void apply_frame(telemetry::LiveState& state, const Map& map, const telemetry::RecordedFrame& f) {
+  state.apply(f.rx_s, telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, map.field));
+}
+
+Vec2 ahead(const Pose& p, double forward, double left) {
+  return {p.position_mm.x + forward * std::cos(p.theta_rad) - left * std::sin(p.theta_rad),
+          p.position_mm.y + forward * std::sin(p.theta_rad) + left * std::cos(p.theta_rad)};
+}
+
+}  // namespace
+
+void GhostTracker::observe(const telemetry::LiveState& state, double rx_s) {
+  for (const telemetry::RobotView& r : state.robots()) {
+    if (!r.plan || !r.pose || r.plan->path_mm.empty()) continue;
+    auto it = std::find_if(tracks_.begin(), tracks_.end(), [&](const Track& t) { return t.robot == r.name; });
+    if (it != tracks_.end() && it->path == r.plan->path_mm) continue;
+    Track t{r.name, r.plan->path_mm, r.pose->pose, rx_s};
+    if (it == tracks_.end()) {
+      tracks_.push_back(std::move(t));
+    } else {
+      *it = std::move(t);
+    }
+  }
+}
+
+std::vector<Ghost> GhostTracker::ghosts(const telemetry::LiveState& state, double now_s) const {
+  std::vector<Ghost> out;
+  for (const Track& t : tracks_) {
+    const telemetry::RobotView* r = state.robot(t.robot);
+    const RobotSpec* spec = spec_for(*map_, t.robot);
+    if (r == nullptr || !r->pose || spec == nullptr) continue;
+    const motion::MotionPlan plan(motion::MotionParams::from(*spec), t.start, t.path);
+    Ghost g{t.robot, plan.pose_at(std::max(0.0, now_s - t.since_s)), 0.0};
+    g.drift_mm = distance(g.pose.position_mm, r->pose->pose.position_mm);
+    out.push_back(g);
+  }
+  return out;
+}
+
+void draw_live(const Map& map, const telemetry::LiveState& state, const std::vector<Ghost>& ghosts,
+               const MatchLayers& layers, DrawSink& sink) {
+  draw_board(map, initial_board(map), sink);
+  const std::string ours = map.robots.empty() ? std::string() : map.robots.front().name;
+  for (const telemetry::RobotView& r : state.robots()) {
+    const RobotSpec* spec = spec_for(map, r.name);
+    const Team team = spec ? spec->team : Team::Common;
+    if (layers.trails && r.history.size() > 1) {
+      for (std::size_t i = 0; i + 1 < r.history.size(); ++i) {
+        sink.segment(r.history[i].pose.position_mm, r.history[i + 1].pose.position_mm, DrawRole::Trail, team);
+      }
+    }
+    if (layers.path && r.plan && r.pose && !r.plan->path_mm.empty()) {
+      Vec2 from = r.pose->pose.position_mm;
+      for (const Vec2& w : r.plan->path_mm) {
+        sink.segment(from, w, DrawRole::Path, team);
+        from = w;
+      }
+      sink.circle(r.plan->path_mm.back(), 45.0, DrawRole::Target, Team::Common, false);
+    }
+  }
+  for (const Ghost& g : ghosts) {
+    const RobotSpec* spec = spec_for(map, g.robot);
+    sink.circle(g.pose.position_mm, spec ? spec->radius_mm : 150.0, DrawRole::Preview, spec ? spec->team : Team::Common, false);
+  }
+  if (const auto& o = state.opponent()) {
+    const Team team = map.opponent ? map.opponent->team : Team::Green;
+    draw_robot_pose(o->position_mm, 0.0, o->radius_mm, DrawRole::Opponent, team, sink);
+  }
+  for (const telemetry::RobotView& r : state.robots()) {
+    if (!r.pose) continue;
+    const RobotSpec* spec = spec_for(map, r.name);
+    const bool opponent = map.opponent && r.name == map.opponent->name;
+    const Team team = opponent ? map.opponent->team : (spec ? spec->team : Team::Common);
+    const double radius = opponent ? map.opponent->radius_mm : (spec ? spec->radius_mm : 150.0);
+    draw_robot_pose(r.pose->pose.position_mm, r.pose->pose.theta_rad, radius, opponent ? DrawRole::Opponent : DrawRole::Robot,
+                    team, sink);
+    if (layers.sensors && r.sensors && r.name == ours) {
+      const Pose& p = r.pose->pose;
+      const double range = 800.0;
+      const auto ray = [&](Vec2 origin, double dir, double reading) {
+        const double len = std::min(reading, range);
+        const Vec2 end{origin.x + len * std::cos(dir), origin.y + len * std::sin(dir)};
+        sink.segment(origin, end, DrawRole::SensorRay, Team::Common);
+        if (reading < range) sink.circle(end, 12.0, DrawRole::SensorHit, Team::Common, true);
+      };
+      ray(ahead(p, radius, 0.0), p.theta_rad, r.sensors->front_mm);
+      ray(ahead(p, -radius, radius / 2.0), p.theta_rad + 3.14159265358979323846, r.sensors->rear_left_mm);
+      ray(ahead(p, -radius, -radius / 2.0), p.theta_rad + 3.14159265358979323846, r.sensors->rear_right_mm);
+    }
+  }
+}
+
+// ---- Live ---------------------------------------------------------------------------------------------------
+
+LiveView::LiveView(const Map& map, std::unique_ptr<FrameSource> source, telemetry::LiveConfig config)
+    : map_(map), source_(std::move(source)), state_(config), ghosts_(map) {}
+
+LiveView::~LiveView() = default;
+
+void LiveView::update(double now_s) {
+  now_s_ = now_s;
+  scratch_.clear();
+  source_->poll(scratch_);
+  for (const telemetry::RecordedFrame& f : scratch_) {
+    apply_frame(state_, map_, f);
+    ghosts_.observe(state_, f.rx_s);
+    if (writer_ && !writer_->append(f.rx_s, f.frame)) {
+      error_ = writer_->error();
+      writer_.reset();
+    }
+  }
+  const std::uint64_t dropped = source_->dropped();
+  if (dropped > dropped_seen_) {
+    state_.add_dropped(dropped - dropped_seen_);
+    dropped_seen_ = dropped;
+  }
+}
+
+bool LiveView::start_recording(const std::string& path, const std::string& started) {
+  auto w = std::make_unique<telemetry::RecordingWriter>(path, source_->describe(), started);
+  if (!w->ok()) {
+    error_ = w->error();
+    return false;
+  }
+  writer_ = std::move(w);
+  return true;
+}
+
+void LiveView::stop_recording() { writer_.reset(); }
+
+std::string LiveView::status_line() const {
+  const telemetry::LinkCounters& c = state_.counters();
+  char line[320];
+  const auto age = state_.age_s(now_s_);
+  const auto latency = state_.latency_median_s();
+  std::snprintf(line, sizeof line, "%s  %.0f msg/s  last %s  latency %s  valid %llu  invalid %llu  dropped %llu  protocol v%d%s",
+                telemetry::to_string(state_.status(now_s_)), state_.message_rate_hz(now_s_),
+                age ? (std::to_string(static_cast<int>(*age * 1000.0)) + " ms ago").c_str() : "never",
+                latency ? (std::to_string(static_cast<int>(*latency * 1000.0)) + " ms").c_str() : "-",
+                static_cast<unsigned long long>(c.valid), static_cast<unsigned long long>(c.invalid),
+                static_cast<unsigned long long>(c.dropped), telemetry::kProtocolVersion,
+                c.version_mismatches > 0 ? ("  (peer speaks v" + std::to_string(c.last_version_seen) + ")").c_str() : "");
+  return line;
+}
+
+void LiveView::draw(const MatchLayers& layers, DrawSink& sink) const { draw_live(map_, state_, ghosts(), layers, sink); }
+
+// ---- Replay -------------------------------------------------------------------------------------------------
+
+ReplaySession::ReplaySession(const Map& map, telemetry::RecordingContents recording, telemetry::LiveConfig config)
+    : Playback(false), map_(map), recording_(std::move(recording)), config_(config),
+      state_(std::make_unique<telemetry::LiveState>(config)), ghosts_(map) {
+  if (!recording_.frames.empty()) {
+    start_s_ = recording_.frames.front().rx_s;
+    end_s_ = recording_.frames.back().rx_s;
+    for (const telemetry::RecordedFrame& f : recording_.frames) {
+      start_s_ = std::min(start_s_, f.rx_s);
+      end_s_ = std::max(end_s_, f.rx_s);
+    }
+  }
+  cursor_s_ = start_s_;
+  checkpoints_.push_back({0, *state_, ghosts_});
+  apply_until(cursor_s_);
+}
+
+void ReplaySession::apply_until(double t_s) {
+  const auto& frames = recording_.frames;
+  while (next_ < frames.size() && frames[next_].rx_s <= t_s + 1e-9) {
+    if (next_ % kCheckpointFrames == 0 && next_ > checkpoints_.back().next) checkpoints_.push_back({next_, *state_, ghosts_});
+    apply_frame(*state_, map_, frames[next_]);
+    ghosts_.observe(*state_, frames[next_].rx_s);
+    ++next_;
+  }
+}
+
+void ReplaySession::seek(double t_s) {
+  t_s = std::clamp(t_s, start_s_, end_s_);
+  if (t_s < cursor_s_) {
+    // Back to the last checkpoint whose frames all lie before t, then forwards.
+    std::size_t c = checkpoints_.size() - 1;
+    while (c > 0 && (checkpoints_[c].next > 0 && recording_.frames[checkpoints_[c].next - 1].rx_s > t_s)) --c;
+    *state_ = checkpoints_[c].state;
+    ghosts_ = checkpoints_[c].ghosts;
+    next_ = checkpoints_[c].next;
+  }
+  cursor_s_ = t_s;
+  apply_until(t_s);
+}
+
+void ReplaySession::update(double wall_s) {
+  if (!playing()) return;
+  seek(cursor_s_ + std::max(0.0, wall_s) * speed());
+  if (cursor_s_ >= end_s_) pause();
+}
+
+void ReplaySession::draw(const MatchLayers& layers, DrawSink& sink) const {
+  draw_live(map_, *state_, ghosts(), layers, sink);
+}
+
+}  // namespace eurosim::workbench

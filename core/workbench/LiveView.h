@@ -1,0 +1,144 @@
+#pragma once
+/// Live mode and replay in the workbench, without sockets or a window: frames arrive from a FrameSource (the
+/// network subscriber of net/, or a test's fake), are decoded and applied to a telemetry::LiveState; a replay
+/// plays a recording (or a match record) on a timeline. Both draw the same board: the field, the robots where
+/// telemetry last put them, their trails, sensor rays, the plan's path, the detected opponent, and a ghost of
+/// where the motion model predicts the robot from its latest plan, so that drift is visible.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "telemetry/LiveState.h"
+#include "telemetry/Recording.h"
+#include "workbench/MatchSession.h"
+#include "workbench/Playback.h"
+#include "world/DrawSink.h"
+
+namespace eurosim::workbench {
+
+/// Where live frames come from. poll() never blocks.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  /// Appends the frames received since the last call, with their receive times (seconds on the caller's
+  /// clock, the same one passed to LiveView::update).
+  virtual void poll(std::vector<telemetry::RecordedFrame>& out) = 0;
+  /// Frames lost before they could be queued, in total so far.
+  virtual std::uint64_t dropped() const { return 0; }
+  virtual std::string describe() const = 0;
+};
+
+/// The motion model's prediction for one robot: from the pose it had when its latest plan arrived, along
+/// that plan's path.
+struct Ghost {
+  std::string robot;
+  Pose pose;
+  double drift_mm = 0.0;  ///< distance between the ghost and the robot's latest pose
+};
+
+/// Everything drawn of the link's robots at one moment: shared by live mode and replay.
+void draw_live(const Map& map, const telemetry::LiveState& state, const std::vector<Ghost>& ghosts,
+               const MatchLayers& layers, DrawSink& sink);
+
+/// Predicts ghosts for the robots of `state` with a plan (see Ghost) at receive time `now_s`.
+class GhostTracker {
+ public:
+  explicit GhostTracker(const Map& map) : map_(&map) {}
+  /// Notes new plans (a plan that differs from the last one of its robot starts a new prediction from the
+  /// robot's pose at `rx_s`). Call after every applied frame, with its receive time.
+  void observe(const telemetry::LiveState& state, double rx_s);
+  std::vector<Ghost> ghosts(const telemetry::LiveState& state, double now_s) const;
+
+ private:
+  struct Track {
+    std::string robot;
+    std::vector<Vec2> path;
+    Pose start;
+    double since_s = 0.0;
+  };
+  const Map* map_;
+  std::vector<Track> tracks_;
+};
+
+class LiveView {
+ public:
+  /// `map` (the field the robot plays on) must outlive the view.
+  LiveView(const Map& map, std::unique_ptr<FrameSource> source, telemetry::LiveConfig config = {});
+  ~LiveView();
+
+  /// Takes what the source received and applies it; `now_s` is the receiver's clock. Frames are also written
+  /// to the recording when one is open.
+  void update(double now_s);
+  /// Starts recording every received frame to `path` (JSON Lines); false with error() when it cannot.
+  bool start_recording(const std::string& path, const std::string& started);
+  void stop_recording();
+  bool recording() const { return writer_ != nullptr; }
+  const std::string& error() const { return error_; }
+
+  const telemetry::LiveState& state() const { return state_; }
+  double now() const { return now_s_; }
+  std::vector<Ghost> ghosts() const { return ghosts_.ghosts(state_, now_s_); }
+  const FrameSource& source() const { return *source_; }
+  /// One line: status, rate, age, latency, counts, protocol version.
+  std::string status_line() const;
+  void draw(const MatchLayers& layers, DrawSink& sink) const;
+
+ private:
+  const Map& map_;
+  std::unique_ptr<FrameSource> source_;
+  telemetry::LiveState state_;
+  GhostTracker ghosts_;
+  std::unique_ptr<telemetry::RecordingWriter> writer_;
+  std::vector<telemetry::RecordedFrame> scratch_;
+  std::uint64_t dropped_seen_ = 0;
+  double now_s_ = 0.0;
+  std::string error_;
+};
+
+/// A recording (or match record) on a timeline: play, pause, speed, seek; the state at the cursor is the
+/// state after applying every frame received up to it, exactly as live mode had it.
+class ReplaySession : public Playback {
+ public:
+  ReplaySession(const Map& map, telemetry::RecordingContents recording, telemetry::LiveConfig config = {});
+
+  double start_s() const { return start_s_; }
+  double end_s() const { return end_s_; }
+  double cursor_s() const { return cursor_s_; }
+  /// Frames applied so far: [0, frames_applied()) of frames().
+  std::size_t frames_applied() const { return next_; }
+  const std::vector<telemetry::RecordedFrame>& frames() const { return recording_.frames; }
+  const telemetry::RecordingContents& recording() const { return recording_; }
+
+  /// Advances the cursor by `wall_s` × speed while playing (pauses at the end).
+  void update(double wall_s);
+  /// Moves the cursor; going back re-applies from the nearest checkpoint before it.
+  void seek(double t_s);
+
+  const telemetry::LiveState& state() const { return *state_; }
+  std::vector<Ghost> ghosts() const { return ghosts_.ghosts(*state_, cursor_s_); }
+  void draw(const MatchLayers& layers, DrawSink& sink) const;
+
+ private:
+  void apply_until(double t_s);
+
+  const Map& map_;
+  telemetry::RecordingContents recording_;
+  telemetry::LiveConfig config_;
+  std::unique_ptr<telemetry::LiveState> state_;
+  GhostTracker ghosts_;
+  struct Checkpoint {
+    std::size_t next = 0;  ///< frames applied
+    telemetry::LiveState state;
+    GhostTracker ghosts;
+  };
+  /// Every kCheckpointFrames frames, for seeking back.
+  std::vector<Checkpoint> checkpoints_;
+  std::size_t next_ = 0;
+  double start_s_ = 0.0;
+  double end_s_ = 0.0;
+  double cursor_s_ = 0.0;
+};
+
+}  // namespace eurosim::workbench

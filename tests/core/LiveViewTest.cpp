@@ -1,0 +1,204 @@
+// Live mode and replay without sockets: a fake frame source, recordings written and replayed exactly, match
+// records replayed at the poses the match had, the ghost's prediction, and the model's commands.
+#include <gtest/gtest.h>
+
+#include <deque>
+
+#include "TestUtil.h"
+#include "match/MatchRecord.h"
+#include "match/NavMeshNavigator.h"
+#include "motion/MotionModel.h"
+#include "workbench/LiveView.h"
+#include "workbench/WorkbenchModel.h"
+
+using namespace eurosim;
+using namespace eurosim::workbench;
+
+namespace {
+
+const Map& field() { return test::eurobot2015(); }
+
+/// Frames handed over by the test, as a network subscriber would.
+class FakeSource final : public FrameSource {
+ public:
+  explicit FakeSource(std::deque<telemetry::RecordedFrame>* feed) : feed_(feed) {}
+  void poll(std::vector<telemetry::RecordedFrame>& out) override {
+    while (!feed_->empty()) {
+      out.push_back(feed_->front());
+      feed_->pop_front();
+    }
+  }
+  std::uint64_t dropped() const override { return dropped_; }
+  std::string describe() const override { return "fake"; }
+  std::uint64_t dropped_ = 0;
+
+ private:
+  std::deque<telemetry::RecordedFrame>* feed_;
+};
+
+telemetry::RecordedFrame pose_frame(double t, double x, double y, double theta = 0.0) {
+  telemetry::PoseMsg m{"main", {{x, y}, theta}, true};
+  return {t, telemetry::encode(m, t)};
+}
+
+std::string temp_file(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+/// A short rival match and its record, as `eurosim sim --record` writes it.
+const std::pair<std::vector<match::TickRecord>, std::string>& match_record() {
+  static const auto r = [] {
+    match::NavMeshNavigatorFactory navigators;
+    match::MatchConfig c;
+    c.opponent = match::OpponentKind::Rival;
+    match::Match m(field(), c, std::ref(navigators));
+    m.run();
+    return std::make_pair(m.record(), match::record_to_jsonl(m, {"eurobot2015", 1, "rival", "test"}));
+  }();
+  return r;
+}
+
+}  // namespace
+
+TEST(LiveView, AppliesFramesCountsDropsAndRecordsWhatArrives) {
+  std::deque<telemetry::RecordedFrame> feed;
+  auto source = std::make_unique<FakeSource>(&feed);
+  FakeSource* raw = source.get();
+  LiveView live(field(), std::move(source));
+  EXPECT_EQ(live.state().status(0.0), telemetry::LinkStatus::Disconnected);
+  const std::string rec = temp_file("live_view_test.jsonl");
+  ASSERT_TRUE(live.start_recording(rec, "2026-12-12T09:00:00Z"));
+  for (int i = 0; i < 50; ++i) feed.push_back(pose_frame(10.0 + i * 0.02, 500.0 + i, 800.0));
+  feed.push_back({11.0, {"pose", "{not json", "11.0"}});
+  raw->dropped_ = 3;
+  live.update(11.01);
+  EXPECT_EQ(live.state().status(11.01), telemetry::LinkStatus::Connected);
+  EXPECT_EQ(live.state().counters().valid, 50u);
+  EXPECT_EQ(live.state().counters().invalid, 1u);
+  EXPECT_EQ(live.state().counters().dropped, 3u);
+  ASSERT_NE(live.state().robot("main"), nullptr);
+  EXPECT_EQ(live.state().robot("main")->pose->pose.position_mm, (Vec2{549.0, 800.0}));
+  EXPECT_EQ(live.status_line().rfind("connected  44 msg/s", 0), 0u) << live.status_line();
+  live.update(20.0);
+  EXPECT_EQ(live.state().status(20.0), telemetry::LinkStatus::Disconnected);  // 9 s without a message
+  live.stop_recording();
+  // The recording holds every received frame, the bad one too, exactly.
+  const telemetry::RecordingContents back = telemetry::read_recording(rec);
+  ASSERT_TRUE(back.ok) << back.error;
+  ASSERT_EQ(back.frames.size(), 51u);
+  EXPECT_EQ(back.frames.back().frame.payload, "{not json");
+  EXPECT_EQ(back.frames[7].rx_s, 10.0 + 7 * 0.02);
+  EXPECT_EQ(back.frames[7].frame.payload, pose_frame(10.0 + 7 * 0.02, 507.0, 800.0).frame.payload);
+}
+
+TEST(ReplaySession, AMatchRecordReplaysAtTheMatchsPosesBothWays) {
+  const auto& [ticks, jsonl] = match_record();
+  const telemetry::RecordingContents rec = telemetry::parse_recording(jsonl, "match.jsonl");
+  ASSERT_TRUE(rec.ok) << rec.error;
+  ReplaySession r(field(), rec);
+  EXPECT_DOUBLE_EQ(r.start_s(), 0.0);
+  EXPECT_DOUBLE_EQ(r.end_s(), 90.0);
+  const auto expect_at = [&](std::size_t k) {
+    r.seek(ticks[k].t);
+    const telemetry::RobotView* main = r.state().robot(ticks[k].ours.name);
+    const telemetry::RobotView* opp = r.state().robot(ticks[k].opponent.name);
+    ASSERT_NE(main, nullptr);
+    ASSERT_NE(opp, nullptr);
+    EXPECT_NEAR(main->pose->pose.position_mm.x, ticks[k].ours.pose.position_mm.x, 1e-6) << "tick " << k;
+    EXPECT_NEAR(main->pose->pose.position_mm.y, ticks[k].ours.pose.position_mm.y, 1e-6) << "tick " << k;
+    EXPECT_NEAR(opp->pose->pose.position_mm.x, ticks[k].opponent.pose.position_mm.x, 1e-6) << "tick " << k;
+    EXPECT_EQ(r.state().counters().invalid, 0u);
+  };
+  for (std::size_t k : {std::size_t{10}, std::size_t{700}, std::size_t{1500}, std::size_t{300}, std::size_t{5}, std::size_t{1200}}) {
+    expect_at(k);  // forwards and backwards through the checkpoints
+  }
+  // Playing advances by wall time x speed and stops at the end.
+  r.seek(0.0);
+  r.set_speed(10.0);
+  r.play();
+  r.update(1.0);
+  EXPECT_NEAR(r.cursor_s(), 10.0, 1e-9);
+  r.update(100.0);
+  EXPECT_FALSE(r.playing());
+  EXPECT_DOUBLE_EQ(r.cursor_s(), 90.0);
+  EXPECT_EQ(r.frames_applied(), rec.frames.size());
+}
+
+TEST(ReplaySession, ARecordingReplaysTheRecordedStreamExactly) {
+  // Live view -> recording -> replay: the same frames in the same order at the same times give the same state.
+  std::deque<telemetry::RecordedFrame> feed;
+  LiveView live(field(), std::make_unique<FakeSource>(&feed));
+  const std::string rec = temp_file("replay_exact.jsonl");
+  ASSERT_TRUE(live.start_recording(rec, "now"));
+  const auto& [ticks, jsonl] = match_record();
+  const telemetry::RecordingContents source = telemetry::parse_recording(jsonl, "m");
+  for (const telemetry::RecordedFrame& f : source.frames) feed.push_back({f.rx_s + 1000.0, f.frame});
+  live.update(1091.0);
+  live.stop_recording();
+  const telemetry::RecordingContents back = telemetry::read_recording(rec);
+  ASSERT_TRUE(back.ok) << back.error;
+  ASSERT_EQ(back.frames.size(), source.frames.size());
+  for (std::size_t i = 0; i < back.frames.size(); ++i) {
+    ASSERT_EQ(back.frames[i].rx_s, source.frames[i].rx_s + 1000.0) << i;
+    ASSERT_EQ(back.frames[i].frame.topic, source.frames[i].frame.topic) << i;
+    ASSERT_EQ(back.frames[i].frame.payload, source.frames[i].frame.payload) << i;
+    ASSERT_EQ(back.frames[i].frame.timestamp, source.frames[i].frame.timestamp) << i;
+  }
+  ReplaySession r(field(), back);
+  r.seek(r.end_s());
+  EXPECT_EQ(r.state().counters().valid, live.state().counters().valid);
+  for (const telemetry::RobotView& v : live.state().robots()) {
+    ASSERT_NE(r.state().robot(v.name), nullptr);
+    EXPECT_EQ(r.state().robot(v.name)->pose->pose.position_mm, v.pose->pose.position_mm);
+    EXPECT_EQ(r.state().robot(v.name)->history.size(), v.history.size());
+  }
+  (void)ticks;
+}
+
+TEST(LiveView, TheGhostFollowsThePlanWithTheMotionModel) {
+  std::deque<telemetry::RecordedFrame> feed;
+  LiveView live(field(), std::make_unique<FakeSource>(&feed));
+  feed.push_back(pose_frame(1.0, 500.0, 1000.0, 0.0));
+  telemetry::PlanMsg plan{"main", "stand.yellow.6", {"PickBox stand.yellow.6"}, {{1300.0, 1000.0}}};
+  feed.push_back({1.0, telemetry::encode(plan, 1.0)});
+  live.update(1.0);
+  feed.push_back(pose_frame(2.0, 700.0, 1000.0, 0.0));  // the real robot, 2 s into the plan... at 1 s
+  live.update(2.0);
+  const std::vector<Ghost> ghosts = live.ghosts();
+  ASSERT_EQ(ghosts.size(), 1u);
+  const motion::MotionPlan expected(motion::MotionParams::from(field().robots[0]), {{500.0, 1000.0}, 0.0}, {{1300.0, 1000.0}});
+  EXPECT_NEAR(ghosts[0].pose.position_mm.x, expected.pose_at(1.0).position_mm.x, 1e-9);
+  EXPECT_NEAR(ghosts[0].drift_mm, std::abs(expected.pose_at(1.0).position_mm.x - 700.0), 1e-9);
+}
+
+TEST(WorkbenchModel, LiveAndReplayCommands) {
+  WorkbenchModel w(field(), "", "");
+  EXPECT_EQ(w.command("connect tcp://127.0.0.1:5556"), "live mode is not available here (no network layer)");
+  std::deque<telemetry::RecordedFrame> feed;
+  double clock = 5.0;
+  w.set_live_connector([&](const std::string& ep, std::string& error) -> std::unique_ptr<FrameSource> {
+    if (ep == "bad") {
+      error = "no such endpoint";
+      return nullptr;
+    }
+    return std::make_unique<FakeSource>(&feed);
+  });
+  w.set_live_clock([&] { return clock; });
+  EXPECT_EQ(w.command("connect bad"), "cannot connect to bad: no such endpoint");
+  ASSERT_EQ(w.command("connect tcp://127.0.0.1:5556"), "");
+  EXPECT_EQ(w.board_mode, WorkbenchModel::BoardMode::Live);
+  feed.push_back(pose_frame(5.0, 900.0, 900.0));
+  w.update_live(0.016);
+  ASSERT_NE(w.live(), nullptr);
+  EXPECT_EQ(w.live()->state().counters().valid, 1u);
+  EXPECT_EQ(w.command("replay /nonexistent/rec.jsonl").find("/nonexistent/rec.jsonl"), 0u);
+  const std::string path = temp_file("model_match.jsonl");
+  ASSERT_TRUE(write_file_atomically(path, match_record().second).ok);
+  ASSERT_EQ(w.command("replay " + path), "");
+  EXPECT_EQ(w.board_mode, WorkbenchModel::BoardMode::Replay);
+  ASSERT_EQ(w.command("replay-seek 30"), "");
+  EXPECT_NEAR(w.replay()->cursor_s(), 30.0, 1e-9);
+  EXPECT_EQ(w.command("board live"), "");
+  w.disconnect_live();
+  EXPECT_EQ(w.board_mode, WorkbenchModel::BoardMode::Match);
+  EXPECT_EQ(w.command("board live"), "board: expected match, live (when connected) or replay (with a recording), got \"live\"");
+  EXPECT_EQ(w.command("record x.jsonl"), "record: not connected (connect ENDPOINT first)");
+}

@@ -1,0 +1,150 @@
+// The real `eurosim robot` and `eurosim live` binaries as child processes: endpoints read from the robot's
+// output, a command round trip, SIGTERM for a clean shutdown, the live view's exit codes and recording.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "NetTestUtil.h"
+#include "TelemetrySubscriber.h"
+#include "telemetry/Recording.h"
+
+extern char** environ;
+
+namespace eurosim::test {
+namespace {
+
+/// A child process with its stdout on a pipe; killed (SIGKILL) if the test forgets to wait for it.
+class Child {
+ public:
+  explicit Child(std::vector<std::string> args) {
+    args.insert(args.begin(), EUROSIM_BINARY);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    int fds[2];
+    EXPECT_EQ(::pipe(fds), 0);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    EXPECT_EQ(posix_spawn(&pid_, EUROSIM_BINARY, &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[1]);
+    out_ = ::fdopen(fds[0], "r");
+  }
+  ~Child() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+    if (out_ != nullptr) std::fclose(out_);
+  }
+  /// The next output line (blocking; the robot prints its endpoints at once).
+  std::string line() {
+    char buf[512];
+    return std::fgets(buf, sizeof buf, out_) != nullptr ? std::string(buf) : std::string();
+  }
+  void signal(int s) { ::kill(pid_, s); }
+  /// Waits for the exit; its exit code (128 + signal when killed).
+  int wait() {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
+ private:
+  pid_t pid_ = -1;
+  std::FILE* out_ = nullptr;
+};
+
+/// "telemetry tcp://127.0.0.1:40123\n" → the endpoint.
+std::string endpoint_in(const std::string& line) {
+  const std::size_t start = line.find("tcp://");
+  const std::size_t end = line.find_first_of(" \n", start);
+  return start == std::string::npos ? std::string() : line.substr(start, end - start);
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("eurosim_" + name + "_" + std::to_string(::getpid()))).string();
+}
+
+TEST(RobotProcess, ServesCommandsPublishesAndShutsDownCleanlyOnSigterm) {
+  const std::string log = temp_path("robot_log");
+  Child robot({"robot", "--bind-telemetry", kAnyLoopbackPort, "--bind-commands", kAnyLoopbackPort, "--rate", "50",
+               "--log", log});
+  const std::string telemetry_endpoint = endpoint_in(robot.line());
+  const std::string command_endpoint = endpoint_in(robot.line());
+  ASSERT_FALSE(telemetry_endpoint.empty());
+  ASSERT_FALSE(command_endpoint.empty());
+
+  net::SubscriberOptions so;
+  so.endpoint = telemetry_endpoint;
+  std::string error;
+  auto sub = net::TelemetrySubscriber::start(so, error);
+  ASSERT_NE(sub, nullptr) << error;
+  std::vector<net::ReceivedFrame> frames;
+  ASSERT_TRUE(wait_until([&] { return sub->drain(frames) > 0 || !frames.empty(); }));
+  net::CommandClient client(client_to(command_endpoint));
+  ASSERT_TRUE(send(client, telemetry::MoveTo{{800.0, 1200.0}}));
+  ASSERT_TRUE(wait_until([&] {
+    const auto r = send(client, telemetry::GetState{});
+    return r && r->state && !r->state->driving && distance(r->state->pose.position_mm, {800.0, 1200.0}) < 1.0;
+  }));
+
+  robot.signal(SIGTERM);
+  EXPECT_EQ(robot.wait(), 0);
+  sub->stop();
+  std::ifstream in(log);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_NE(header.find("time_s x_mm y_mm theta_rad"), std::string::npos);
+  double t = 0, x = 0, y = 0, theta = 0, last_x = 0, last_y = 0;
+  int lines = 0;
+  while (in >> t >> x >> y >> theta) {
+    last_x = x;
+    last_y = y;
+    ++lines;
+  }
+  EXPECT_GT(lines, 10);
+  EXPECT_LT(distance({last_x, last_y}, {800.0, 1200.0}), 1.0);
+  std::filesystem::remove(log);
+}
+
+TEST(RobotProcess, LiveExitCodesAndRecording) {
+  // Nobody publishes: never connected.
+  Child nobody({"live", "--endpoint", "tcp://127.0.0.1:1", "--duration", "1.5", "--json"});
+  EXPECT_EQ(nobody.wait(), 3);
+
+  // An autonomous robot for a while, then it is killed: connection lost, and the recording has the frames.
+  Child robot({"robot", "--bind-telemetry", kAnyLoopbackPort, "--bind-commands", kAnyLoopbackPort, "--rate", "20",
+               "--autonomous"});
+  const std::string endpoint = endpoint_in(robot.line());
+  ASSERT_FALSE(endpoint.empty());
+  const std::string record = temp_path("live_record");
+  Child live({"live", "--endpoint", endpoint, "--duration", "6", "--record", record, "--json"});
+  std::string first_status = live.line();
+  EXPECT_NE(first_status.find("\"status\""), std::string::npos) << first_status;
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  robot.signal(SIGKILL);  // no clean shutdown: the viewer just stops hearing from it
+  robot.wait();
+  EXPECT_EQ(live.wait(), 4);
+  const telemetry::RecordingContents rec = telemetry::read_recording(record);
+  ASSERT_TRUE(rec.ok) << rec.error;
+  EXPECT_GT(rec.frames.size(), 20u);
+  bool has_match = false;
+  for (const auto& f : rec.frames) has_match = has_match || f.frame.topic == "match";
+  EXPECT_TRUE(has_match) << "an autonomous robot publishes the match";
+  std::filesystem::remove(record);
+}
+
+}  // namespace
+}  // namespace eurosim::test
