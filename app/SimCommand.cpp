@@ -16,6 +16,9 @@
 #include "match/Match.h"
 #include "match/MatchRecord.h"
 #include "match/NavMeshNavigator.h"
+#include "RemoteMotors.h"
+
+#include <thread>
 
 namespace eurosim::app {
 namespace {
@@ -29,6 +32,10 @@ struct SimArgs {
   std::string record;
   bool json = false;
   bool no_emergency_stop = false;
+  std::string robot;              ///< MotorController endpoint: drive a real robot (or the emulator) in real time
+  std::string client_key;         ///< CURVE: our secret key file
+  std::string server_public_key;  ///< CURVE: the robot's public key file
+  double duration_s = 90.0;
 };
 
 void print_breakdown(const match::Match& m, Team ours) {
@@ -72,12 +79,41 @@ int run_sim(const SimArgs& a) {
   std::vector<int> scores;
   int stops = 0;
   int collisions = 0;
+  config.duration_s = a.duration_s;
+  if (!a.robot.empty()) {
+    if (a.runs != 1) {
+      std::cerr << "eurosim sim: --runs: a match on a real robot is one match (got " << a.runs << ")\n";
+      return kExitBadInput;
+    }
+    net::CommandClientOptions o;
+    o.endpoint = a.robot;
+    o.timeout_ms = 500;
+    if (!a.client_key.empty() || !a.server_public_key.empty()) {
+      std::string error;
+      o.curve = net::load_client_curve(a.client_key, a.server_public_key, error);
+      if (!o.curve) {
+        std::cerr << "eurosim sim: " << error << "\n";
+        return kExitBadInput;
+      }
+    }
+    config.motors = std::make_shared<net::RemoteMotors>(o, map->field);
+    std::cout << "driving the robot at " << a.robot << " in real time for " << a.duration_s << " s\n";
+  }
   match::NavMeshNavigatorFactory navigators;  // each mesh is built once for all the matches
   const auto t0 = std::chrono::steady_clock::now();
   for (int r = 0; r < a.runs; ++r) {
     config.seed = a.seed + static_cast<std::uint64_t>(r);
     match::Match m(*map, config, std::ref(navigators));
-    m.run();
+    if (config.motors) {
+      // Real drives: one controller update every tick of wall time.
+      const auto start = std::chrono::steady_clock::now();
+      for (int k = 1; !m.finished(); ++k) {
+        std::this_thread::sleep_until(start + std::chrono::duration<double>(k * config.tick_s));
+        m.step();
+      }
+    } else {
+      m.run();
+    }
     scores.push_back(m.score(ours).total);
     stops += m.emergency_stops();
     collisions += m.collisions();
@@ -137,6 +173,12 @@ void add_sim_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"static", "patrol", "random", "rival"}))
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the first match")->capture_default_str();
+  cmd->add_option("--robot", a->robot,
+                  "Drive a real robot (or `eurosim robot`) through its MotorController endpoint, in real time, "
+                  "e.g. tcp://127.0.0.1:5557");
+  cmd->add_option("--client-key", a->client_key, "With --robot and CURVE: our secret key file (eurosim keys generate)");
+  cmd->add_option("--server-public-key", a->server_public_key, "With --robot and CURVE: the robot's public key file");
+  cmd->add_option("--duration", a->duration_s, "Match length in seconds")->check(CLI::Range(0.1, 90.0))->capture_default_str();
   cmd->add_option("--runs", a->runs, "Matches (seeds seed, seed+1, ...); more than one prints statistics")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();

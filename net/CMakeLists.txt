@@ -12,6 +12,7 @@ add_library(eurosim_net
   EmulatedMotors.cpp
   RobotEmulator.cpp
   LiveSource.cpp
+  RemoteMotors.cpp
 )
 add_library(eurosim::net ALIAS eurosim_net)
 target_include_directories(eurosim_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -66,8 +66,9 @@ std::optional<OpponentKind> parse_opponent_kind(const std::string& name) {
 /// paths with the motion model, acts on the board, and stops when the opponent is in the way.
 class Match::Robot final : public goap::TravelModel {
  public:
-  Robot(Match& m, const RobotSpec& spec, std::unique_ptr<Navigator> nav)
-      : m_(m), spec_(spec), motion_(motion::MotionParams::from(spec)), nav_(std::move(nav)), pose_(spec.start) {
+  Robot(Match& m, const RobotSpec& spec, std::unique_ptr<Navigator> nav, Motors* motors = nullptr)
+      : m_(m), spec_(spec), motion_(motion::MotionParams::from(spec)), nav_(std::move(nav)), motors_(motors),
+        pose_(spec.start) {
     domain_ = std::make_unique<goap::FieldDomain>(m.map_, spec_, planning_config(motion_, m.config_.duration_s), this);
     if (m.config_.policy.q != nullptr) {
       rater_ = std::make_unique<goap::FieldPolicyRater>(*domain_, *m.config_.policy.q, m.config_.policy.features);
@@ -114,13 +115,21 @@ class Match::Robot final : public goap::TravelModel {
 
   /// At the end of the match: freeze where the robot is and kill every actuator.
   void kill(double t) {
-    if (phase_ == Phase::Travel) pose_ = motion_plan_.pose_at(t - phase_start_);
+    if (motors_ != nullptr) {
+      motors_->stop();
+    } else if (phase_ == Phase::Travel) {
+      pose_ = motion_plan_.pose_at(t - phase_start_);
+    }
     phase_ = Phase::None;
     if (state_ != ControllerState::Done) transition(t, ControllerState::Done, "90 s: drives and actuators killed");
   }
 
   void advance_pose(double t) {
-    if (phase_ == Phase::Travel) pose_ = motion_plan_.pose_at(t - phase_start_);
+    if (motors_ != nullptr) {
+      poll_motors(t);
+    } else if (phase_ == Phase::Travel) {
+      pose_ = motion_plan_.pose_at(t - phase_start_);
+    }
     // Carried elements ride on the robot.
     for (ElementId id : carried_) m_.board_.elements[id.index].position_mm = pose_.position_mm;
     if (cup_) m_.board_.elements[cup_->index].position_mm = pose_.position_mm;
@@ -133,7 +142,7 @@ class Match::Robot final : public goap::TravelModel {
     s.pose = pose_;
     s.radius_mm = spec_.radius_mm;
     s.state = state_;
-    s.moving = phase_ == Phase::Travel && t - phase_start_ < motion_plan_.duration_s();
+    s.moving = motors_ != nullptr ? remote_moving_ : phase_ == Phase::Travel && t - phase_start_ < motion_plan_.duration_s();
     s.gripper_closed = !carried_.empty();
     const bool final_drive = phase_ == Phase::Travel && t - phase_start_ + kEpsS >= final_start_s_;
     s.final_drive = final_drive;
@@ -242,6 +251,17 @@ class Match::Robot final : public goap::TravelModel {
       start_step(t);
       return;
     }
+    if (phase_ == Phase::Travel && motors_ != nullptr) {
+      // Real drives: the robot says when it has arrived (stopped, nothing queued).
+      if (m_.config_.emergency_stop && remote_moving_ && sensors[0] < m_.config_.stop_distance_mm) {
+        emergency_stop(t, other);
+        return;
+      }
+      trim_path();
+      if (remote_moving_ || !remote_started_) return;
+      phase_ = Phase::Handling;
+      phase_start_ = t;
+    }
     if (phase_ == Phase::Travel) {
       const double local = t - phase_start_;
       const bool driving = motion_plan_.driving_at(local) > 0;
@@ -286,6 +306,10 @@ class Match::Robot final : public goap::TravelModel {
     const Vec2 finish = domain_->finish_point(a);
     if (distance(goal, finish) > 1e-9) remaining_path_.push_back(finish);
     motion_plan_ = motion::MotionPlan(motion_, pose_, remaining_path_);
+    if (motors_ != nullptr) {
+      remote_started_ = false;
+      if (!motors_->drive(remaining_path_)) m_.events_.push_back({t, spec_.name, "motors", "drive refused: " + motors_->error()});
+    }
     phase_ = Phase::Travel;
     phase_start_ = t;
     action_start_ = t;
@@ -309,7 +333,11 @@ class Match::Robot final : public goap::TravelModel {
   }
 
   void emergency_stop(double t, const Disc& other) {
-    pose_ = motion_plan_.pose_at(t - phase_start_);
+    if (motors_ != nullptr) {
+      motors_->stop();
+    } else {
+      pose_ = motion_plan_.pose_at(t - phase_start_);
+    }
     phase_ = Phase::None;
     stop_until_ = t + m_.config_.emergency_wait_s;
     avoid_ = true;
@@ -382,6 +410,22 @@ class Match::Robot final : public goap::TravelModel {
     carried_.clear();
   }
 
+  /// Reads the real robot: its pose, whether it moves; one event per lost contact.
+  void poll_motors(double t) {
+    Pose p;
+    bool moving = false;
+    if (!motors_->poll(p, moving)) {
+      if (motors_ok_) m_.events_.push_back({t, spec_.name, "motors", "robot unreachable: " + motors_->error()});
+      motors_ok_ = false;
+      return;
+    }
+    if (!motors_ok_) m_.events_.push_back({t, spec_.name, "motors", "robot reachable again"});
+    motors_ok_ = true;
+    pose_ = p;
+    remote_moving_ = moving;
+    remote_started_ = remote_started_ || moving || (!remaining_path_.empty() && distance(p.position_mm, remaining_path_.back()) < 1.0);
+  }
+
   struct CachedLeg {
     Vec2 from;
     std::vector<Vec2> waypoints;  ///< the path after `from`, as execution drives it
@@ -426,6 +470,10 @@ class Match::Robot final : public goap::TravelModel {
   RobotSpec spec_;
   motion::MotionParams motion_;
   std::unique_ptr<Navigator> nav_;
+  Motors* motors_ = nullptr;     ///< real drives (ours only), else the motion model
+  bool remote_moving_ = false;   ///< the real robot's last report
+  bool remote_started_ = false;  ///< it reported moving (or being there) since the last drive
+  bool motors_ok_ = true;
   std::unique_ptr<goap::FieldDomain> domain_;
   std::unique_ptr<goap::ActionRater> rater_;
   goap::WorldState ws_;
@@ -452,7 +500,7 @@ Match::Match(const Map& map, MatchConfig config, const NavigatorFactory& navigat
     : map_(map), config_(std::move(config)), board_(initial_board(map)), rng_(config_.seed) {
   const RobotSpec& our_spec = map.robots.at(0);
   record_.reserve(static_cast<std::size_t>(config_.duration_s / config_.tick_s) + 2);
-  ours_ = std::make_unique<Robot>(*this, our_spec, navigators(map, our_spec.radius_mm, our_spec.team));
+  ours_ = std::make_unique<Robot>(*this, our_spec, navigators(map, our_spec.radius_mm, our_spec.team), config_.motors.get());
   const OpponentSpec opp = map.opponent.value_or(OpponentSpec{});
   opp_pose_ = opp.start;
   if (config_.opponent == OpponentKind::Rival) {

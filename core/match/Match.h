@@ -14,6 +14,7 @@
 #include "goap/Planner.h"
 #include "learn/LinearQ.h"
 #include "learn/Features.h"
+#include "match/Motors.h"
 #include "match/Navigator.h"
 #include "match/Sensors.h"
 #include "motion/MotionModel.h"
@@ -48,6 +49,9 @@ struct MatchConfig {
   PolicyRef policy;                     ///< our robot's policy; the rival uses the same
   std::uint64_t plan_budget = 20000;    ///< nodes per planning call
   bool record_decisions = false;        ///< keep every plan and its explanation (the workbench's plan stepper)
+  /// Our robot's drives; null: simulated with the motion model. With real motors, call step() every tick_s of
+  /// wall time: travel ends when the robot reports it stopped, not by the motion model's clock.
+  std::shared_ptr<Motors> motors;
 };
 
 /// One CalculatePlan of a robot, kept when MatchConfig::record_decisions is set.

@@ -1,0 +1,28 @@
+#pragma once
+/// The drives of our robot as the controller sees them (sections 3.3 and 4.4: the AI queues moves to
+/// Position(x, y) on the MotorController and polls its position and driving state). By default a Match
+/// simulates them with the motion model; a Motors implementation instead drives a real robot, or the
+/// emulator, over the MotorController API (net/RemoteMotors.h, `eurosim sim --robot`): the same AI then
+/// plays on the real table, in real time.
+#include <string>
+#include <vector>
+
+#include "world/Geometry.h"
+#include "world/Map.h"
+
+namespace eurosim::match {
+
+class Motors {
+ public:
+  virtual ~Motors() = default;
+  /// Queues straight drives to each waypoint in turn (the robot rotates towards each first).
+  virtual bool drive(const std::vector<Vec2>& waypoints) = 0;
+  /// Stops at once and clears the queue.
+  virtual bool stop() = 0;
+  /// Reads the robot's pose and whether it still moves (driving, or moves queued). False when the robot
+  /// could not be reached; `error` then says why.
+  virtual bool poll(Pose& pose, bool& moving) = 0;
+  virtual const std::string& error() const = 0;
+};
+
+}  // namespace eurosim::match

@@ -1,0 +1,34 @@
+#pragma once
+/// match::Motors over the MotorController API: our robot's drives on a real robot (or `eurosim robot`), so
+/// that the same AI that plays simulated matches drives the real one (`eurosim sim --robot ENDPOINT`).
+/// Each drive is a series of move_to requests, each poll a get_state request.
+#include <memory>
+#include <string>
+
+#include "CommandClient.h"
+#include "match/Motors.h"
+#include "telemetry/Commands.h"
+#include "world/Map.h"
+
+namespace eurosim::net {
+
+class RemoteMotors final : public match::Motors {
+ public:
+  /// `field` bounds the positions the robot may report.
+  RemoteMotors(CommandClientOptions options, FieldSpec field);
+  bool drive(const std::vector<Vec2>& waypoints) override;
+  bool stop() override;
+  bool poll(Pose& pose, bool& moving) override;
+  const std::string& error() const override { return error_; }
+
+ private:
+  /// Sends one request; false (error_ set) on no reply or an error reply.
+  bool send(const telemetry::Command& c, telemetry::Reply* reply = nullptr);
+
+  CommandClient client_;
+  FieldSpec field_;
+  std::int64_t next_id_ = 1;
+  std::string error_;
+};
+
+}  // namespace eurosim::net

@@ -1,0 +1,61 @@
+// The same AI on real drives: a Match whose motors are the emulated robot's MotorController over loopback,
+// stepped in real time, picks what the simulation picks and ends where the robot really is.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "NetTestUtil.h"
+#include "RemoteMotors.h"
+#include "learn/PolicyFile.h"
+#include "match/Match.h"
+#include "match/NavMeshNavigator.h"
+
+namespace eurosim::test {
+namespace {
+
+TEST(RemoteMotors, TheMatchDrivesTheEmulatedRobotInRealTime) {
+  net::RobotEmulator robot(field_map(), loopback_emulator());
+  std::string error;
+  ASSERT_TRUE(robot.start(error)) << error;
+  // The shipped policy plans the first pick (5.4 s in simulation) even in a short match.
+  const learn::PolicyLoadResult policy = learn::load_policy_file(EUROSIM_DEFAULT_POLICY);
+  ASSERT_TRUE(policy.ok());
+  match::MatchConfig c;
+  c.policy = {&policy.policy->q, policy.policy->features};
+  c.duration_s = 7.0;
+  auto motors = std::make_shared<net::RemoteMotors>(client_to(robot.command_endpoint()), field_map().field);
+  c.motors = motors;
+  match::NavMeshNavigatorFactory navigators;
+  match::Match m(field_map(), c, std::ref(navigators));
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 1; !m.finished(); ++k) {
+    std::this_thread::sleep_until(start + std::chrono::duration<double>(k * c.tick_s));
+    m.step();
+  }
+  int picks = 0;
+  for (const match::MatchEvent& e : m.events()) {
+    EXPECT_NE(e.kind, "motors") << e.detail;  // never lost contact, never refused
+    picks += e.kind == "pick";
+  }
+  EXPECT_GE(picks, 1);
+  // The match's last pose is what the robot reported: where the emulated robot really is (it was stopped).
+  const Pose truth = robot.pose();
+  EXPECT_LT(distance(m.record().back().ours.pose.position_mm, truth.position_mm), 5.0);
+  EXPECT_GT(distance(truth.position_mm, field_map().robots[0].start.position_mm), 300.0);  // it drove
+}
+
+TEST(RemoteMotors, AnUnreachableRobotIsReportedNotFatal) {
+  net::CommandClientOptions o;
+  o.endpoint = "tcp://127.0.0.1:1";  // nothing listens there
+  o.timeout_ms = 50;
+  net::RemoteMotors motors(o, field_map().field);
+  Pose p;
+  bool moving = true;
+  EXPECT_FALSE(motors.poll(p, moving));
+  EXPECT_NE(motors.error().find("tcp://127.0.0.1:1"), std::string::npos) << motors.error();
+  EXPECT_FALSE(motors.drive({{500.0, 500.0}}));
+}
+
+}  // namespace
+}  // namespace eurosim::test
