@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "PolicyUtil.h"
 #include "TestUtil.h"
 #include "common/Random.h"
 #include "goap/Explanation.h"
@@ -79,16 +80,9 @@ TEST(FieldPlanner, FlippingTheClapperboardsIsTimeOptimal) {
 }
 
 TEST(FieldPlanner, AGridTrainedPolicyRatesStandActionsAndExplainsThem) {
-  const Map grid_map = grid::generate_grid_map({*grid::find_preset("medium"), 1, std::nullopt, false, 0});
-  std::string error;
-  learn::TrainConfig c;
-  c.features = *learn::parse_feature_set("ActionStates+Time+StaticThreat", error);
-  c.params = *learn::find_params_preset("tuned");
-  c.weights = learn::WeightsMode::PerAction;
-  c.episodes = 3000;
-  const learn::TrainResult trained = learn::train_sarsa({{"m", "", grid_map.grid}}, c);
+  const learn::TrainResult trained = test::train_quick_policy(3000);
   const FieldDomain d(field());
-  const FieldPolicyRater rater(d, trained.q, c.features);
+  const FieldPolicyRater rater(d, trained.q, test::quick_policy_features());
   PlanRequest req;
   req.heuristic = HeuristicKind::Policy;
   req.rater = &rater;

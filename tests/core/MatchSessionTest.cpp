@@ -3,6 +3,7 @@
 
 #include <map>
 
+#include "PolicyUtil.h"
 #include "TestUtil.h"
 #include "grid/MapGenerator.h"
 #include "learn/SarsaTrainer.h"
@@ -17,16 +18,7 @@ const Map& field() { return test::eurobot2015(); }
 
 /// A quickly trained grid policy, so that decisions carry explanations.
 const learn::TrainResult& policy() {
-  static const learn::TrainResult r = [] {
-    const Map grid_map = grid::generate_grid_map({*grid::find_preset("medium"), 1, std::nullopt, false, 0});
-    std::string error;
-    learn::TrainConfig c;
-    c.features = *learn::parse_feature_set("ActionStates+Time+StaticThreat", error);
-    c.params = *learn::find_params_preset("tuned");
-    c.weights = learn::WeightsMode::PerAction;
-    c.episodes = 1500;
-    return learn::train_sarsa({{"m", "", grid_map.grid}}, c);
-  }();
+  static const learn::TrainResult r = test::train_quick_policy(1500);
   return r;
 }
 
@@ -34,8 +26,7 @@ match::MatchConfig with_policy(match::OpponentKind opponent = match::OpponentKin
   match::MatchConfig c;
   c.opponent = opponent;
   c.seed = 3;
-  std::string error;
-  c.policy = {&policy().q, *learn::parse_feature_set("ActionStates+Time+StaticThreat", error)};
+  c.policy = {&policy().q, test::quick_policy_features()};
   return c;
 }
 

@@ -1,0 +1,26 @@
+#pragma once
+// A small trained policy for tests that need Q-values on the field: per-action weights on
+// ActionStates+Time+StaticThreat, trained briefly on a generated Medium grid map.
+#include <string>
+
+#include "grid/MapGenerator.h"
+#include "learn/SarsaTrainer.h"
+
+namespace eurosim::test {
+
+inline learn::FeatureSet quick_policy_features() {
+  std::string error;
+  return *learn::parse_feature_set("ActionStates+Time+StaticThreat", error);
+}
+
+inline learn::TrainResult train_quick_policy(int episodes) {
+  const Map grid_map = grid::generate_grid_map({*grid::find_preset("medium"), 1, std::nullopt, false, 0});
+  learn::TrainConfig c;
+  c.features = quick_policy_features();
+  c.params = *learn::find_params_preset("tuned");
+  c.weights = learn::WeightsMode::PerAction;
+  c.episodes = episodes;
+  return learn::train_sarsa({{"m", "", grid_map.grid}}, c);
+}
+
+}  // namespace eurosim::test
