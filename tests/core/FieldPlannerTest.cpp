@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "PolicyUtil.h"
+#include "PlannerUtil.h"
 #include "TestUtil.h"
 #include "common/Random.h"
 #include "goap/Explanation.h"
@@ -20,15 +21,7 @@ namespace {
 
 const Map& field() { return test::eurobot2015(); }
 
-WorldState random_state(const FieldDomain& d, Rng& rng, int k) {
-  WorldState s = d.initial_state();
-  std::vector<PlanAction> c;
-  for (int i = 0; i < k && !d.terminal(s); ++i) {
-    d.candidates(s, c);
-    d.apply(s, c[rng.below(c.size())]);
-  }
-  return s;
-}
+using eurosim::test::random_state;
 
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include "grid/GridSolver.h"
 #include "grid/MapGenerator.h"
 #include "learn/SarsaTrainer.h"
+#include "PlannerUtil.h"
 
 using namespace eurosim;
 using namespace eurosim::goap;
@@ -45,16 +46,7 @@ learn::FeatureSet features(const std::string& spec) {
   return *learn::parse_feature_set(spec, error);
 }
 
-/// A mid-game state: `k` random legal actions from the start.
-WorldState random_state(const GridDomain& d, Rng& rng, int k) {
-  WorldState s = d.initial_state();
-  std::vector<PlanAction> c;
-  for (int i = 0; i < k && !d.terminal(s); ++i) {
-    d.candidates(s, c);
-    d.apply(s, c[rng.below(c.size())]);
-  }
-  return s;
-}
+using eurosim::test::random_state;
 
 }  // namespace
 
