@@ -31,6 +31,7 @@ set(EUROSIM_MAPS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/maps")
 set(EUROSIM_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(core)
+add_subdirectory(plot)
 add_subdirectory(net)
 if(EUROSIM_GUI)
   add_subdirectory(render)

@@ -46,3 +46,4 @@ if(EUROSIM_GUI)
 endif()
 
 add_subdirectory(net)
+add_subdirectory(plot)
