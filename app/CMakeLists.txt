@@ -12,10 +12,13 @@ add_executable(eurosim
   LiveCommand.cpp
   KeysCommand.cpp
   StopSignal.cpp
+  ExperimentCommand.cpp
+  ExperimentFigures.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(eurosim PRIVATE eurosim::core eurosim::net CLI11::CLI11 Threads::Threads)
+target_link_libraries(eurosim PRIVATE eurosim::core eurosim::plot eurosim::net CLI11::CLI11 Threads::Threads)
 target_compile_definitions(eurosim PRIVATE
+  EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
   EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json"
   EUROSIM_DEFAULT_POLICY="${CMAKE_SOURCE_DIR}/policies/default.json")
 if(EUROSIM_GUI)

@@ -39,6 +39,7 @@ int run_cli(int argc, char** argv) {
   add_map_commands(app, action);
   add_grid_commands(app, action);
   add_train_commands(app, action);
+  add_experiment_commands(app, action);
   add_plan_command(app, action);
   add_sim_command(app, action);
   add_robot_command(app, action);

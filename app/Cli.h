@@ -38,6 +38,9 @@ void add_plan_command(CLI::App& app, Action& action);
 /// Adds `train` and `eval`.
 void add_train_commands(CLI::App& app, Action& action);
 
+/// Adds `experiment list|run|plan|merge` (the thesis's chapter 5 experiments).
+void add_experiment_commands(CLI::App& app, Action& action);
+
 /// Opens the GUI on the default map (used when `eurosim` runs without a subcommand and a display exists).
 int open_default_gui();
 

@@ -38,6 +38,9 @@ add_library(eurosim_core
   telemetry/Commands.cpp
   telemetry/LiveState.cpp
   telemetry/Recording.cpp
+  experiment/Experiments.cpp
+  experiment/Runner.cpp
+  experiment/Report.cpp
   match/NavMeshNavigator.cpp
   workbench/MapEditor.cpp
   workbench/TrainingJob.cpp

@@ -34,7 +34,11 @@ json.dump(m, open(sys.argv[2], "w"), indent=2)
 PY
 done
 
-# Edge cases (5.4.3), built by hand on a 10 x 10 grid.
+# Edge cases (5.4.3): one map with both a time limit and an opponent, the training map of the single-map
+# variants ("a playing field with a medium time limit and an opponent").
+gen --preset medium --seed 11 --opponent --time-limit 120 --name opponent_1_1_t120 -o "$out/opponent_1_1_t120.json"
+
+# Edge cases A-D (5.4.3), built by hand on a 10 x 10 grid. Box order = the thesis's letters A, B, C.
 cat > "$out/edge_a.json" <<'JSON'
 {"format": "eurosim-map", "version": 1, "name": "edge_a", "kind": "grid", "rules": "thesis-grid",
  "description": "Case A: 5 updates left, 3 boxes carried, next to a stand. Delivering now scores 90; picking the box two cells away first runs out of time and scores 0.",
@@ -44,23 +48,23 @@ cat > "$out/edge_a.json" <<'JSON'
 JSON
 cat > "$out/edge_b.json" <<'JSON'
 {"format": "eurosim-map", "version": 1, "name": "edge_b", "kind": "grid", "rules": "thesis-grid",
- "description": "Case B: as A with one box moved next to the robot: picking it (2 updates) and then delivering (3 updates) fits exactly and scores 120.",
+ "description": "Case B: as A with box B moved next to box A, so that the pair looks attractive; picking either still runs out of time and scores 0, delivering now scores 90.",
  "grid": {"width_cells": 10, "height_cells": 10, "capacity": 5, "blocked": []},
- "start_cell": [4, 4], "stands": [[5, 4]], "boxes": [[4, 5], [8, 8], [1, 1]],
+ "start_cell": [4, 4], "stands": [[5, 4]], "boxes": [[4, 7], [4, 6], [8, 8]],
  "time_limit_updates": 5, "carried_boxes": 3}
 JSON
 cat > "$out/edge_c.json" <<'JSON'
 {"format": "eurosim-map", "version": 1, "name": "edge_c", "kind": "grid", "rules": "thesis-grid",
- "description": "Case C: three candidate boxes; the nearest one is being taken by the opponent (picking it is a crash).",
+ "description": "Case C: three candidate boxes A, B, C; the nearest, B, is being taken by the opponent (picking it is a crash).",
  "grid": {"width_cells": 10, "height_cells": 10, "capacity": 5, "blocked": []},
- "start_cell": [5, 5], "stands": [[5, 9]], "boxes": [[5, 3], [8, 5], [2, 5]],
+ "start_cell": [5, 5], "stands": [[5, 9]], "boxes": [[8, 5], [5, 3], [2, 5]],
  "opponent": {"cell": [5, 2], "threat_distance_cells": 1}}
 JSON
 cat > "$out/edge_d.json" <<'JSON'
 {"format": "eurosim-map", "version": 1, "name": "edge_d", "kind": "grid", "rules": "thesis-grid",
- "description": "Case D: as C with another box moved close to the dangerous one; that box is safe (two cells from the opponent).",
+ "description": "Case D: as C with box A moved next to the dangerous box B; A is safe (two cells from the opponent, outside its threat distance).",
  "grid": {"width_cells": 10, "height_cells": 10, "capacity": 5, "blocked": []},
- "start_cell": [5, 5], "stands": [[5, 9]], "boxes": [[5, 3], [6, 3], [2, 5]],
+ "start_cell": [5, 5], "stands": [[5, 9]], "boxes": [[6, 3], [5, 3], [2, 5]],
  "opponent": {"cell": [5, 2], "threat_distance_cells": 1}}
 JSON
 # Case E: the 2015 field on a 30 x 20 grid (100 mm cells): the yellow stands as boxes, the yellow starting

@@ -25,7 +25,9 @@ add_executable(eurosim_tests
   core/WorkbenchModelTest.cpp
   core/LiveViewTest.cpp
   core/TelemetryTest.cpp
+  core/ExperimentTest.cpp
   cli/CliTest.cpp
+  cli/ExperimentCliTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)
 # Test data is found through compile definitions, never through paths relative to the working directory.

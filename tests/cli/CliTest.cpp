@@ -9,37 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../core/TestUtil.h"
+#include "CliRun.h"
 
 namespace {
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-/// Runs `eurosim ARGS` with no display, capturing stdout and stderr.
-CliRun run_eurosim(const std::string& args) {
-  static int counter = 0;
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const std::string out = (dir / ("eurosim_cli_out_" + tag)).string();
-  const std::string err = (dir / ("eurosim_cli_err_" + tag)).string();
-  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(EUROSIM_BINARY) + " " + args + " >" +
-                          out + " 2>" + err + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = eurosim::test::read_text(out);
-  r.err = eurosim::test::read_text(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
-}
-
+using eurosim::test::CliRun;
+using eurosim::test::run_eurosim;
 const std::string kMap = std::string(EUROSIM_MAPS_DIR) + "/eurobot2015.json";
-
 }  // namespace
 
 TEST(Cli, HelpDocumentsSubcommandsAndExitCodes) {
@@ -163,9 +138,9 @@ TEST(Cli, SolveReportsTheOptimumAndItsSequence) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "optimal");
-  EXPECT_EQ(j["score"], 120.0);
-  ASSERT_EQ(j["actions"].size(), 2u);
-  EXPECT_EQ(j["actions"][0]["kind"], "pick_box");
+  EXPECT_EQ(j["score"], 90.0);  // case B: delivering the three carried boxes now; any pick runs out of time
+  ASSERT_GE(j["actions"].size(), 1u);
+  EXPECT_EQ(j["actions"][0]["kind"], "deliver");
   const CliRun field = run_eurosim("solve --map " + kMap);
   EXPECT_EQ(field.exit_code, 2);
   EXPECT_NE(field.err.find("needs a grid map"), std::string::npos) << field.err;
