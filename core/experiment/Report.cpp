@@ -328,12 +328,22 @@ class ReportWriter {
     for (const Variant& v : e_.variants) {
       const std::vector<const JobResult*>& rs = runs(v.id);
       const CellStats st = cell_stats(variant_scores(e_, v, rs));
-      int diverged = 0;
-      for (const JobResult* j : rs) diverged += j->policy.status == "diverged" ? 1 : 0;
+      int diverged = 0, episodes_played = 0, crashed = 0, timed_out = 0;
+      for (const JobResult* j : rs) {
+        diverged += j->policy.status == "diverged" ? 1 : 0;
+        for (const MapResult& m : j->maps) {
+          ++episodes_played;
+          crashed += m.crashed ? 1 : 0;
+          timed_out += m.timed_out ? 1 : 0;
+        }
+      }
+      const auto share = [&](int n) {
+        return percent(episodes_played ? static_cast<double>(n) / episodes_played : 0.0);
+      };
       const int episodes = rs.empty() ? 0 : rs.front()->job.episodes;
       rows.push_back({v.label, "`" + v.id + "`", join(v.train_maps, ", "), v.features,
                       std::string(learn::to_string(v.weights)) + ", " + v.params, std::to_string(episodes),
-                      std::to_string(diverged), fixed(st.mean), fixed(st.best),
+                      std::to_string(diverged), share(crashed), share(timed_out), fixed(st.mean), fixed(st.best),
                       std::to_string(st.within_5_percent) + "/" + std::to_string(st.scores.size()) + " (" +
                           percent(st.scores.empty() ? 0.0 : static_cast<double>(st.within_5_percent) /
                                                                static_cast<double>(st.scores.size())) +
@@ -343,9 +353,11 @@ class ReportWriter {
                                                           " over its evaluation maps"
                                                     : "edge-case performance score";
     return "## Variants and their stability\n\nScore of a run: its " + score +
-           ". Stable: the runs (seeds) within 5% of the variant's best run.\n\n" +
+           ". Stable: the runs (seeds) within 5% of the variant's best run. Crashed and timed out: the share of "
+           "the greedy evaluation episodes (every run on every evaluation map) that ended in a crash with the "
+           "opponent or ran out of time.\n\n" +
            md_table({"Variant", "id", "trained on", "features", "weights, parameters", "episodes", "diverged",
-                     "mean", "best", "within 5% of best"},
+                     "crashed", "timed out", "mean", "best", "within 5% of best"},
                     rows, 5);
   }
 
