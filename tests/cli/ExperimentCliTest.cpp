@@ -111,6 +111,12 @@ std::vector<ThesisTable> thesis_tables() {
   };
 }
 
+#ifndef EUROSIM_EXPERIMENT_FAST_ARGS
+#define EUROSIM_EXPERIMENT_FAST_ARGS "--fast"
+#endif
+/// Fast mode; sanitizer builds (10-20x slower) train 2 runs of 60 episodes.
+const std::string kFast = EUROSIM_EXPERIMENT_FAST_ARGS;
+
 const std::vector<std::string> kExperiments = {"feature-extractors", "multi-map",      "multi-weights", "variants",
                                                "delivery-on-time",   "avoid-opponent", "edge-cases"};
 
@@ -128,7 +134,7 @@ TEST(ExperimentCli, EveryExperimentRunsFastWithItsOutputsAndRerunsByteForByte) {
   for (const std::string& name : kExperiments) {
     SCOPED_TRACE(name);
     const std::string dir = base + "/" + name;
-    const CliRun r = run_eurosim("experiment run " + name + " --fast --jobs 2 --out " + dir);
+    const CliRun r = run_eurosim("experiment run " + name + " " + kFast + " --jobs 2 --out " + dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("wrote " + dir + "/report.md"), std::string::npos) << r.out;
     const std::string md = read_text(dir + "/report.md");
@@ -146,9 +152,12 @@ TEST(ExperimentCli, EveryExperimentRunsFastWithItsOutputsAndRerunsByteForByte) {
     EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 3);
     EXPECT_TRUE(fs::exists(dir + "/timing.csv"));
 
-    // The same command again gives the same CSV and report, byte for byte.
+    // The same command again gives the same CSV and report, byte for byte (sanitizer builds: two of them).
+#ifdef EUROSIM_SANITIZED_BUILD
+    if (name != "delivery-on-time" && name != "edge-cases") continue;
+#endif
     const std::string again = base + "/" + name + "-again";
-    ASSERT_EQ(run_eurosim("experiment run " + name + " --fast --jobs 1 --out " + again).exit_code, 0);
+    ASSERT_EQ(run_eurosim("experiment run " + name + " " + kFast + " --jobs 1 --out " + again).exit_code, 0);
     EXPECT_EQ(read_text(again + "/results.csv"), csv);
     EXPECT_EQ(read_text(again + "/report.md"), md);
   }
