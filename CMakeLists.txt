@@ -5,6 +5,7 @@ project(EuroSim VERSION 0.1.0 LANGUAGES CXX)
 option(EUROSIM_GUI "Build the SDL2 + OpenGL3 + Dear ImGui workbench (render library and GUI tests)" ON)
 option(EUROSIM_TESTS "Build the GoogleTest suite" ON)
 option(EUROSIM_BENCH "Build the Google Benchmark programs" ON)
+option(EUROSIM_FUZZ "Build only the engine and its libFuzzer targets (needs clang; see tests/fuzz)" OFF)
 set(EUROSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
 
 set(CMAKE_CXX_STANDARD 17)
@@ -21,6 +22,9 @@ if(EUROSIM_SANITIZE)
   add_compile_options(-fsanitize=${EUROSIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${EUROSIM_SANITIZE})
 endif()
+if(EUROSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage instrumentation of everything the targets call
+endif()
 
 # Third-party packages, all from Debian -------------------------------------------------------------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -31,6 +35,14 @@ set(EUROSIM_MAPS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/maps")
 set(EUROSIM_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(core)
+# Fuzzing: the engine instrumented for coverage, and the fuzz targets; nothing else.
+if(EUROSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "EUROSIM_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(plot)
 add_subdirectory(net)
 if(EUROSIM_GUI)

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+add_subdirectory(fuzz)
 
 # Unit and integration tests of the engine and the CLI; they need no GUI package.
 add_executable(eurosim_tests
@@ -28,12 +29,14 @@ add_executable(eurosim_tests
   core/ExperimentTest.cpp
   cli/CliTest.cpp
   cli/ExperimentCliTest.cpp
+  fuzz/FuzzCorpusTest.cpp
 )
-target_link_libraries(eurosim_tests PRIVATE eurosim::core GTest::gtest_main)
+target_link_libraries(eurosim_tests PRIVATE eurosim::core eurosim_fuzz_targets GTest::gtest_main)
 # Test data is found through compile definitions, never through paths relative to the working directory.
 target_compile_definitions(eurosim_tests PRIVATE
   EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
   EUROSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  EUROSIM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
   EUROSIM_BINARY="$<TARGET_FILE:eurosim>")
 add_dependencies(eurosim_tests eurosim)
 # Sanitizer builds run everything 10-20x slower: fewer seeded matches there, the full 1,000 in Release.

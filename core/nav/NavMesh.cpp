@@ -9,7 +9,7 @@ namespace {
 
 constexpr std::int32_t kBlocked = -1;
 constexpr std::int32_t kPending = -2;  // free, not yet part of a rectangle
-constexpr int kMaxCellsPerSide = 4096;
+[[maybe_unused]] constexpr int kMaxCellsPerSide = 4096;  // checked by an assert
 constexpr double kOnLineTol = 1e-9;    // in cells: a coordinate this close to a grid line lies on it
 constexpr double kZoneTolMm = 1e-6;    // keeps free cells strictly outside forbidden areas, boundary included
 

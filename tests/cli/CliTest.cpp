@@ -282,3 +282,36 @@ TEST(Cli, SimRejectsImpossibleValues) {
   EXPECT_NE(p.err.find("waypoints"), std::string::npos) << p.err;
   EXPECT_EQ(run_eurosim("sim --map " + kThesis + "small_1.json").exit_code, 2);
 }
+
+TEST(Cli, NoInputFileMakesACommandDieBySignal) {
+  // Every fuzz seed and regression input, given to the command that reads that kind of file: it is accepted
+  // (0) or rejected as bad input (2) with a message naming the file, never a crash.
+  namespace fs = std::filesystem;
+  struct Reader {
+    const char* target;
+    std::string command;  // FILE is replaced by the input's path
+  };
+  const std::vector<Reader> readers = {
+      {"map", "map check FILE"},
+      {"policy", "eval --policy FILE --map " + std::string(EUROSIM_MAPS_DIR) + "/thesis/small_1.json"},
+      {"recording", "replay FILE --summary"},
+  };
+  int inputs = 0;
+  for (const Reader& r : readers) {
+    for (const char* folder : {"corpus", "regressions"}) {
+      const fs::path dir = fs::path(EUROSIM_FUZZ_DIR) / folder / r.target;
+      if (!fs::is_directory(dir)) continue;
+      for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+        std::string cmd = r.command;
+        cmd.replace(cmd.find("FILE"), 4, "'" + e.path().string() + "'");
+        const CliRun run = run_eurosim(cmd);
+        ++inputs;
+        EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 2) << cmd << " exited " << run.exit_code << "\n" << run.err;
+        if (run.exit_code == 2) {
+          EXPECT_NE(run.err.find(e.path().string()), std::string::npos) << cmd << "\n" << run.err;
+        }
+      }
+    }
+  }
+  EXPECT_GT(inputs, 70);
+}
