@@ -75,6 +75,18 @@ class GlWindow {
   SDL_GLContext context_ = nullptr;
 };
 
+/// Writes ImGui's window layout to `path` atomically when ImGui asks for it (every few seconds after a change)
+/// or when `force`; an empty path saves nothing. A failed write keeps the previous file, which is all a layout
+/// needs.
+void save_layout(const std::string& path, bool force) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (path.empty() || (!force && !io.WantSaveIniSettings)) return;
+  std::size_t size = 0;
+  const char* text = ImGui::SaveIniSettingsToMemory(&size);
+  write_file_atomically(path, std::string(text, size));
+  io.WantSaveIniSettings = false;
+}
+
 /// The ImGui context with its SDL2 and OpenGL3 backends.
 class ImGuiSession {
  public:
@@ -82,6 +94,7 @@ class ImGuiSession {
   ImGuiSession(const ImGuiSession&) = delete;
   ImGuiSession& operator=(const ImGuiSession&) = delete;
   ~ImGuiSession() {
+    if (context_ != nullptr) save_layout(ini_path_, true);
     if (renderer_) ImGui_ImplOpenGL3_Shutdown();
     if (platform_) ImGui_ImplSDL2_Shutdown();
     if (context_ != nullptr) ImGui::DestroyContext(context_);
@@ -93,8 +106,12 @@ class ImGuiSession {
     IMGUI_CHECKVERSION();
     context_ = ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
+    // ImGui's own ini writer truncates the file in place, so a crash mid-write would lose the layout: EuroSim
+    // reads and writes it itself (save_layout, atomically).
     ini_path_ = ini_path;
-    io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
+    io.IniFilename = nullptr;
+    std::string text, why;
+    if (!ini_path_.empty() && read_whole_file(ini_path_, text, why)) ImGui::LoadIniSettingsFromMemory(text.data(), text.size());
     ImGui::StyleColorsDark();
     // Opaque windows: the frame is cleared to the table's colour, which must not show through the panels.
     ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;
@@ -112,7 +129,7 @@ class ImGuiSession {
   }
 
   ImGuiContext* context_ = nullptr;
-  std::string ini_path_;  // ImGui keeps the pointer
+  std::string ini_path_;
   bool platform_ = false;
   bool renderer_ = false;
 };
@@ -307,6 +324,7 @@ int main_loop(const GuiOptions& options, SDL_Window* window, std::string& error)
       return write_screenshot(options.screenshot_path, options.width_px, options.height_px, error) ? 0 : 1;
     }
     SDL_GL_SwapWindow(window);
+    save_layout(interactive ? options.imgui_ini_path : std::string(), false);
     if (interactive && workbench.quit_confirmed()) {
       workbench.save_settings();
       return 0;
