@@ -2,6 +2,7 @@
 // output, a command round trip, SIGTERM for a clean shutdown, the live view's exit codes and recording.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -143,6 +144,39 @@ TEST(RobotProcess, LiveExitCodesAndRecording) {
   bool has_match = false;
   for (const auto& f : rec.frames) has_match = has_match || f.frame.topic == "match";
   EXPECT_TRUE(has_match) << "an autonomous robot publishes the match";
+  std::filesystem::remove(record);
+}
+
+TEST(RobotProcess, KillingTheRecorderMidStreamKeepsEveryCompleteLine) {
+  // A fast autonomous robot, a recording viewer killed with SIGKILL while frames pour in: the file reads
+  // back up to its last complete line, every frame in it decodes, and a cut last line is reported as such.
+  Child robot({"robot", "--bind-telemetry", kAnyLoopbackPort, "--bind-commands", kAnyLoopbackPort, "--rate", "500",
+               "--autonomous"});
+  const std::string endpoint = endpoint_in(robot.line());
+  ASSERT_FALSE(endpoint.empty());
+  const std::string record = temp_path("killed_record");
+  Child live({"live", "--endpoint", endpoint, "--record", record, "--json"});
+  ASSERT_TRUE(wait_until([&] {
+    std::error_code ec;
+    return std::filesystem::file_size(record, ec) > 200'000 && !ec;
+  }));
+  live.signal(SIGKILL);
+  EXPECT_EQ(live.wait(), 128 + SIGKILL);
+  robot.signal(SIGTERM);
+  EXPECT_EQ(robot.wait(), 0);
+
+  std::string text, why;
+  ASSERT_TRUE(read_whole_file(record, text, why)) << why;
+  const std::size_t complete_lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  const telemetry::RecordingContents rec = telemetry::read_recording(record);
+  ASSERT_TRUE(rec.ok) << rec.error;
+  EXPECT_EQ(rec.frames.size(), complete_lines - 1);  // every complete line after the header, none lost
+  EXPECT_GT(rec.frames.size(), 300u);
+  EXPECT_EQ(rec.truncated.empty(), text.back() == '\n') << rec.truncated;
+  for (const telemetry::RecordedFrame& f : rec.frames) {
+    const telemetry::Decoded d = telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, FieldSpec{});
+    ASSERT_TRUE(d.message) << d.error;
+  }
   std::filesystem::remove(record);
 }
 
