@@ -10,7 +10,7 @@ out=tests/fuzz/corpus
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{map,policy,recording,telemetry,command,job}
+mkdir -p "$out"/{map,policy,recording,telemetry,command,job,state}
 
 # Maps: the real field, the thesis maps, the malformed maps of the map tests.
 cp maps/eurobot2015.json "$out/map/eurobot2015.json"
@@ -84,4 +84,13 @@ JSON
 "$eurosim" experiment run edge-cases --fast --runs 1 --episodes 50 --job 0 --job 3 --out "$tmp/exp" >/dev/null 2>&1
 cp "$tmp"/exp/jobs/*.json "$out/job/"
 
-for t in map policy recording telemetry command job; do echo "$t: $(ls "$out/$t" | wc -l) seeds"; done
+# Mid-game states on small_1 (docs/planner.md).
+n=0
+while IFS= read -r line; do n=$((n + 1)); printf '%s' "$line" > "$out/state/s$n.json"; done <<'JSON'
+{"format": "eurosim-state", "version": 1, "robot_cell": [4, 4], "updates": 10, "carried": 2, "picked": 2, "delivered": 0, "boxes_taken": [0, 1], "stands_closed": []}
+{"format": "eurosim-state", "version": 1}
+{"format": "eurosim-state", "version": 1, "robot_cell": [4, 40], "boxes_taken": [9]}
+{"format": "eurosim-state", "version": 1, "carried": 0, "stands_closed": [0], "updates": 55}
+JSON
+
+for t in map policy recording telemetry command job state; do echo "$t: $(ls "$out/$t" | wc -l) seeds"; done

@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
           libzmq3-dev cppzmq-dev
-          libsdl2-dev libimgui-dev libstb-dev fonts-dejavu-core libgl1-mesa-dri xvfb xauth)
+          libsdl2-dev libimgui-dev libstb-dev fonts-dejavu-core libgl1-mesa-dri xvfb xauth
+          clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

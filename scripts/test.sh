@@ -2,7 +2,8 @@
 # README command (b): set up, build, then run the whole test suite:
 #   1. the Release build's tests, GUI screenshot tests included, under a virtual X server (xvfb-run);
 #   2. the engine and CLI tests again in a build without any GUI package (-DEUROSIM_GUI=OFF) under the
-#      address and undefined-behaviour sanitizers.
+#      address and undefined-behaviour sanitizers;
+#   3. every libFuzzer target for 20 s from its seed corpus (clang, the same sanitizers; scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -17,3 +18,6 @@ cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DEUROSIM_GUI=OFF
 cmake --build build-sanitize -j"$(nproc)"
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
    ctest --output-on-failure -j"$(nproc)")
+
+echo "== fuzzing (clang + libFuzzer, address/undefined): every target 20 s from its seed corpus"
+scripts/fuzz.sh 20

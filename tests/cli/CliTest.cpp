@@ -295,6 +295,7 @@ TEST(Cli, NoInputFileMakesACommandDieBySignal) {
       {"map", "map check FILE"},
       {"policy", "eval --policy FILE --map " + std::string(EUROSIM_MAPS_DIR) + "/thesis/small_1.json"},
       {"recording", "replay FILE --summary"},
+      {"state", "plan --map " + std::string(EUROSIM_MAPS_DIR) + "/thesis/small_1.json --state FILE"},
   };
   int inputs = 0;
   for (const Reader& r : readers) {

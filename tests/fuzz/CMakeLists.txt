@@ -4,11 +4,13 @@
 add_library(eurosim_fuzz_targets STATIC FuzzTargets.cpp)
 target_link_libraries(eurosim_fuzz_targets PUBLIC eurosim::core)
 target_include_directories(eurosim_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(eurosim_fuzz_targets PRIVATE
+  EUROSIM_FUZZ_STATE_MAP="${CMAKE_SOURCE_DIR}/maps/thesis/small_1.json")
 eurosim_warnings(eurosim_fuzz_targets)
 
 if(EUROSIM_FUZZ)
   set(index 0)
-  foreach(name map policy recording telemetry command job)
+  foreach(name map policy recording telemetry command job state)
     add_executable(fuzz_${name} FuzzMain.cpp)
     target_compile_definitions(fuzz_${name} PRIVATE EUROSIM_FUZZ_TARGET=${index})
     target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

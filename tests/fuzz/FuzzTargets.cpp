@@ -1,6 +1,8 @@
 #include "FuzzTargets.h"
 
 #include "experiment/Runner.h"
+#include "goap/GridDomain.h"
+#include "goap/StateFile.h"
 #include "learn/PolicyFile.h"
 #include "telemetry/Commands.h"
 #include "telemetry/Recording.h"
@@ -118,6 +120,26 @@ std::string experiment_job(std::string_view input) {
   return {};
 }
 
+std::string state_file(std::string_view input) {
+  static const MapLoadResult map = load_map_file(EUROSIM_FUZZ_STATE_MAP);
+  if (!map.ok()) return std::string("state: cannot load ") + EUROSIM_FUZZ_STATE_MAP;
+  const GridSpec& grid = map.map->grid;
+  static const grid::GridEnv env(grid);
+  static const goap::GridDomain domain(env);
+  static const goap::WorldState base = domain.initial_state();
+  const goap::StateLoadResult r = goap::parse_grid_state(std::string(input), grid, base);
+  if (!r.ok()) return r.problems.empty() ? "state: rejected without a problem" : "";
+  const grid::GridState s = domain.to_grid(*r.state);
+  if (s.robot.x < 0 || s.robot.y < 0 || s.robot.x >= grid.width_cells || s.robot.y >= grid.height_cells) {
+    return "state: accepted a robot cell outside the grid";
+  }
+  if (s.carried < 0 || s.carried > grid.capacity || s.updates < 0) return "state: accepted an impossible count";
+  if (s.box_available.size() != grid.boxes.size() || s.stand_open.size() != grid.stands.size()) {
+    return "state: the flags do not match the map";
+  }
+  return {};
+}
+
 const std::vector<Target>& targets() {
   static const std::vector<Target> all = {
       {"map", map_file, "map files (parse_map)"},
@@ -126,6 +148,7 @@ const std::vector<Target>& targets() {
       {"telemetry", telemetry_message, "telemetry messages (decode), TOPIC\\0PAYLOAD\\0TIMESTAMP"},
       {"command", command, "MotorController requests and replies (decode_request, decode_reply)"},
       {"job", experiment_job, "experiment job files (parse_job)"},
+      {"state", state_file, "mid-game state files (parse_grid_state) on small_1"},
   };
   return all;
 }

@@ -31,6 +31,9 @@ std::string telemetry_message(std::string_view input);
 std::string command(std::string_view input);
 /// Experiment job files: parse_job; accepted jobs round-trip through serialize_job.
 std::string experiment_job(std::string_view input);
+/// Mid-game state files (`plan --state`) against maps/thesis/small_1.json: parse_grid_state; an accepted
+/// state holds only cells, counts and flags the map allows.
+std::string state_file(std::string_view input);
 
 /// Every target, in corpus-folder order.
 const std::vector<Target>& targets();
