@@ -24,6 +24,8 @@ struct TrainArgs {
   std::string weights = "single";
   std::string params = "normal";
   double alpha = -1, gamma = -1, rho = -1, alpha_decay = -1;
+  double lambda = 0.0;
+  std::string traces = "replacing";
   double crash_penalty = -100.0;
   double full_stand_bonus = 0.0;
   int episodes = 30000;
@@ -85,6 +87,8 @@ int train(const TrainArgs& a) {
   if (a.gamma >= 0) config.params.gamma = a.gamma;
   if (a.rho >= 0) config.params.rho = a.rho;
   if (a.alpha_decay >= 0) config.params.alpha_decay = a.alpha_decay;
+  config.params.lambda = a.lambda;
+  config.params.traces = *learn::parse_traces(a.traces);
   config.episodes = a.episodes;
   config.rewards.crash_penalty = a.crash_penalty;
   config.rewards.full_stand_bonus = a.full_stand_bonus;
@@ -210,6 +214,12 @@ void add_train_commands(CLI::App& app, Action& action) {
   train_cmd->add_option("--gamma", t->gamma, "Override the discount rate")->check(CLI::Range(0.0, 1.0));
   train_cmd->add_option("--rho", t->rho, "Override the exploration rate")->check(CLI::Range(0.0, 1.0));
   train_cmd->add_option("--alpha-decay", t->alpha_decay, "alpha_e = alpha / (1 + decay * e)")->check(CLI::Range(0.0, 1e6));
+  train_cmd->add_option("--lambda", t->lambda, "SARSA(lambda) trace decay; 0 is SARSA(0)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  train_cmd->add_option("--traces", t->traces, "Eligibility traces: replacing or accumulating (with --lambda > 0)")
+      ->check(CLI::IsMember({"replacing", "accumulating"}))
+      ->capture_default_str();
   train_cmd->add_option("--crash-penalty", t->crash_penalty, "Reward added when a pick crashes into the opponent")
       ->check(CLI::Range(-1e6, 0.0))
       ->capture_default_str();

@@ -93,12 +93,17 @@ class PolicyParser {
 
   void params(const Json& root, Policy& p) {
     const Json* pj = r_.required(root, "", "params");
-    if (pj && r_.object(*pj, "params", {"preset", "alpha", "gamma", "rho", "alpha_decay"})) {
+    if (pj && r_.object(*pj, "params", {"preset", "alpha", "gamma", "rho", "alpha_decay", "lambda", "traces"})) {
       p.params_name = r_.required_string(*pj, "params", "preset").value_or("");
       p.params.alpha = r_.required_number(*pj, "params", "alpha", 0.0, 1e6).value_or(0.0);
       p.params.gamma = r_.required_number(*pj, "params", "gamma", 0.0, 1.0).value_or(0.0);
       p.params.rho = r_.required_number(*pj, "params", "rho", 0.0, 1.0).value_or(0.0);
       p.params.alpha_decay = r_.required_number(*pj, "params", "alpha_decay", 0.0, 1e6).value_or(0.0);
+      // SARSA(λ): absent in SARSA(0) policies (and in files older than the traces).
+      if (const Json* l = JsonReader::optional(*pj, "lambda")) p.params.lambda = r_.number(*l, "params.lambda", 0.0, 1.0).value_or(0.0);
+      if (const Json* t = JsonReader::optional(*pj, "traces")) {
+        if (auto k = r_.choice(*t, "params.traces", {"replacing", "accumulating"})) p.params.traces = static_cast<Traces>(*k);
+      }
     }
     if (const Json* rw = JsonReader::optional(root, "rewards")) {
       if (r_.object(*rw, "rewards", {"crash_penalty", "full_stand_bonus"})) {
@@ -175,6 +180,10 @@ std::string serialize_policy(const Policy& p) {
   }
   j["params"] = {{"preset", p.params_name}, {"alpha", p.params.alpha}, {"gamma", p.params.gamma},
                  {"rho", p.params.rho}, {"alpha_decay", p.params.alpha_decay}};
+  if (p.params.lambda != 0.0) {  // SARSA(0) policies keep the format they always had
+    j["params"]["lambda"] = p.params.lambda;
+    j["params"]["traces"] = to_string(p.params.traces);
+  }
   j["rewards"] = {{"crash_penalty", p.rewards.crash_penalty}, {"full_stand_bonus", p.rewards.full_stand_bonus}};
   j["seed"] = p.seed;
   j["episodes"] = p.episodes;

@@ -30,7 +30,48 @@ grid::GridAction choose(const LinearQ& q, const FeatureExtractor& fx, const grid
   return a;
 }
 
+/// The eligibility traces of a run: one vector per weight vector, cleared at every episode's start.
+class EligibilityTraces {
+ public:
+  EligibilityTraces(const LinearQ& q, const SarsaParams& p) : decay_(p.gamma * p.lambda), kind_(p.traces) {
+    for (const Eigen::VectorXd& w : q.weights()) e_.push_back(Eigen::VectorXd::Zero(w.size()));
+  }
+  void clear() {
+    for (Eigen::VectorXd& e : e_) e.setZero();
+  }
+  /// One SARSA(λ) step for action `a` with features `f`: decays every trace, adds ∇Q(s, a) and moves the
+  /// weights by α·δ·e. With λ = 0 the traces are exactly [1, F(s, a)] and 0, so this is SARSA(0)'s update.
+  void step(LinearQ& q, grid::GridAction a, const double* f, double alpha_delta) {
+    const std::size_t k = q.mode() == WeightsMode::Single ? 0 : static_cast<std::size_t>(LinearQ::type_index(a));
+    for (Eigen::VectorXd& e : e_) e *= decay_;
+    Eigen::VectorXd& e = e_[k];
+    if (kind_ == Traces::Accumulating) {
+      e[0] += 1.0;
+      e.tail(q.features()) += Eigen::Map<const Eigen::VectorXd>(f, q.features());
+    } else {
+      e[0] = 1.0;
+      for (int i = 0; i < q.features(); ++i) {
+        if (f[i] != 0.0) e[i + 1] = f[i];
+      }
+    }
+    for (std::size_t v = 0; v < e_.size(); ++v) q.weights()[v] += alpha_delta * e_[v];
+  }
+
+ private:
+  double decay_;
+  Traces kind_;
+  std::vector<Eigen::VectorXd> e_;
+};
+
 }  // namespace
+
+const char* to_string(Traces t) { return t == Traces::Replacing ? "replacing" : "accumulating"; }
+
+std::optional<Traces> parse_traces(const std::string& name) {
+  if (name == "replacing") return Traces::Replacing;
+  if (name == "accumulating") return Traces::Accumulating;
+  return std::nullopt;
+}
 
 std::optional<SarsaParams> find_params_preset(const std::string& name) {
   if (name == "normal") return SarsaParams{0.1, 0.6, 0.05, 0.0};
@@ -90,6 +131,7 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
   std::vector<double> f(static_cast<std::size_t>(config.features.size()));
   std::vector<double> f_next(f.size());
   std::vector<grid::GridAction> legal;
+  EligibilityTraces traces(result.q, config.params);
   for (int e = 0; e < config.episodes; ++e) {
     // Step 0. Cancellation is checked between episodes only, so a cancelled run stops with whole episodes.
     if (progress.cancel && progress.cancel->load(std::memory_order_relaxed)) {
@@ -103,6 +145,7 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
     grid::GridState s = ctx.env.initial_state();
     if (ctx.env.is_terminal(s)) continue;
     const std::vector<Eigen::VectorXd> episode_start = result.q.weights();
+    traces.clear();
     ctx.env.legal_actions(s, legal);
     grid::GridAction a = choose(result.q, ctx.fx, s, legal, config.params.rho, rng, f);
     for (;;) {
@@ -110,7 +153,8 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
       const double q_sa = result.q.value(a, f.data());
       const grid::StepResult r = ctx.env.step(s, a);
       ++result.decisions;
-      // Step 3. δ = r + γ Q(s', a') − Q(s, a), or r − Q(s, a) at a terminal state; w += α δ F(s, a).
+      // Step 3. δ = r + γ Q(s', a') − Q(s, a), or r − Q(s, a) at a terminal state; e ← γλe + ∇Q(s, a);
+      // w += α δ e (with λ = 0: w += α δ [1, F(s, a)]).
       double delta = r.reward - q_sa;
       grid::GridAction next{};
       if (!r.done) {
@@ -118,7 +162,7 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
         next = choose(result.q, ctx.fx, s, legal, config.params.rho, rng, f_next);
         delta += config.params.gamma * result.q.value(next, f_next.data());
       }
-      result.q.update(a, f.data(), alpha * delta);
+      traces.step(result.q, a, f.data(), alpha * delta);
       if (!std::isfinite(delta) || !result.q.finite()) {
         result.q.weights() = episode_start;  // keep the last finite weights, from before this episode
         result.diverged = true;

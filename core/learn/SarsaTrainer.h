@@ -1,5 +1,5 @@
 #pragma once
-/// SARSA(0) with ε-greedy exploration and linear value-function approximation (thesis sections 2.2.4,
+/// SARSA(λ) (SARSA(0) by default) with ε-greedy exploration and linear value-function approximation (thesis sections 2.2.4,
 /// 4.3, 5.2.5), on one map or a random map per episode from several.
 #include <atomic>
 #include <cstdint>
@@ -13,12 +13,20 @@
 
 namespace eurosim::learn {
 
+/// Eligibility traces of SARSA(λ) (Sutton and Barto, 12.7): e ← γλ·e, then for the weights of the acting
+/// action's type, accumulating: e += ∇Q = [1, F(s, a)]; replacing: e_i = ∇Q_i wherever ∇Q_i ≠ 0.
+enum class Traces : std::uint8_t { Replacing, Accumulating };
+const char* to_string(Traces t);
+std::optional<Traces> parse_traces(const std::string& name);
+
 /// Learning parameters. Presets from table 5.2 and section 5.3.1.
 struct SarsaParams {
   double alpha = 0.1;        ///< learning rate α [Limit: (0, 1]]
   double gamma = 0.6;        ///< discount per decision γ [Limit: [0, 1]]
   double rho = 0.05;         ///< exploration rate ρ: probability of a random action [Limit: [0, 1]]
   double alpha_decay = 0.0;  ///< α_e = α / (1 + alpha_decay · e) at episode e [Limit: >= 0]
+  double lambda = 0.0;       ///< trace decay λ of SARSA(λ); 0 gives SARSA(0) bit for bit [Limit: [0, 1]]
+  Traces traces = Traces::Replacing;
 };
 
 /// "normal" (0.1, 0.6, 0.05), "multi" (0.3, 0.6, 0.05), "initial" (0.7, 0.3, 0.2) from the thesis, and

@@ -85,3 +85,25 @@ TEST(PolicyFile, ContentHashIsStableAndSensitive) {
   EXPECT_NE(content_hash("a"), content_hash("b"));
   EXPECT_EQ(content_hash("eurosim").size(), 16u);
 }
+
+TEST(PolicyFile, SarsaLambdaParametersRoundTripAndSarsaZeroFilesStayAsTheyWere) {
+  Policy p = sample(WeightsMode::PerAction);
+  EXPECT_EQ(serialize_policy(p).find("lambda"), std::string::npos);  // SARSA(0): the format it always had
+  p.params.lambda = 0.7;
+  p.params.traces = Traces::Accumulating;
+  const std::string text = serialize_policy(p);
+  const PolicyLoadResult r = parse_policy(text);
+  ASSERT_TRUE(r.ok()) << all(r);
+  EXPECT_EQ(r.policy->params.lambda, 0.7);
+  EXPECT_EQ(r.policy->params.traces, Traces::Accumulating);
+  EXPECT_EQ(serialize_policy(*r.policy), text);
+
+  std::string bad = text;
+  bad.replace(bad.find("\"accumulating\""), 14, "\"dutch\"");
+  const std::size_t lambda = bad.find("0.7", bad.find("\"lambda\""));
+  bad.replace(lambda, 3, "1.5");
+  const PolicyLoadResult rb = parse_policy(bad);
+  EXPECT_FALSE(rb.ok());
+  EXPECT_NE(all(rb).find("params.traces"), std::string::npos) << all(rb);
+  EXPECT_NE(all(rb).find("params.lambda"), std::string::npos) << all(rb);
+}
