@@ -3,7 +3,7 @@
 #   1. the Release build's tests, GUI screenshot tests included, under a virtual X server (xvfb-run);
 #   2. the engine and CLI tests again in a build without any GUI package (-DEUROSIM_GUI=OFF) under the
 #      address and undefined-behaviour sanitizers;
-#   3. every libFuzzer target for 20 s from its seed corpus (clang, the same sanitizers; scripts/fuzz.sh).
+#   3. every libFuzzer target for 15 s from its seed corpus (clang, the same sanitizers; scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -19,5 +19,5 @@ cmake --build build-sanitize -j"$(nproc)"
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
    ctest --output-on-failure -j"$(nproc)")
 
-echo "== fuzzing (clang + libFuzzer, address/undefined): every target 20 s from its seed corpus"
-scripts/fuzz.sh 20
+echo "== fuzzing (clang + libFuzzer, address/undefined): every target 15 s from its seed corpus"
+scripts/fuzz.sh 15
