@@ -357,6 +357,8 @@ ExperimentSpec edge_cases() {
                   {"Case C", "edge_c", three, {"Box B"}},
                   {"Case D", "edge_d", three, {"Box B"}}};
   e.static_case_map = "edge_e";
+  e.thesis_edge_scores = {{"SMSF", 630}};  // "an average of 630 out of a maximum 700"
+  e.thesis_edge_maximum = 700;
   struct ChoiceTable {
     std::string id, caption, map;
     std::vector<std::string> options;

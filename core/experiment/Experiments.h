@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "learn/LinearQ.h"
@@ -83,6 +84,10 @@ struct ExperimentSpec {
   std::vector<TableSpec> tables;
   std::vector<EdgeCase> edge_cases;  ///< edge-cases only
   std::string static_case_map;       ///< edge-cases: case E, scored in Gs and added to the case points
+  /// edge-cases: the thesis's mean performance score per variant label (it reports SMSF's only) and the
+  /// maximum it scores against
+  std::vector<std::pair<std::string, double>> thesis_edge_scores;
+  double thesis_edge_maximum = kNoValue;
 
   const Variant* find_variant(const std::string& id) const;
 };

@@ -306,7 +306,9 @@ class ReportWriter {
       const CellStats gs = cell_stats(scores_on(rs, e_.static_case_map, Scoring::GameScore));
       const CellStats total = cell_stats(edge_scores(e_, rs));
       cells.push_back(fixed(gs.mean));
-      cells.push_back(fixed(total.mean) + (v.label == "SMSF" ? " (630)" : " (–)"));
+      double thesis = kNoValue;
+      for (const auto& [label, score] : e_.thesis_edge_scores) thesis = label == v.label ? score : thesis;
+      cells.push_back(fixed(total.mean) + " (" + thesis_text(thesis) + ")");
       cells.push_back(fixed(total.best, 0));
       cells.push_back(std::to_string(total.within_5_percent) + "/" + std::to_string(total.scores.size()));
       rows.push_back(std::move(cells));
@@ -314,7 +316,8 @@ class ReportWriter {
     const double max_points = 100.0 * static_cast<double>(e_.edge_cases.size()) + opt_e.score;
     std::vector<std::string> best = {"*optimum*"};
     for (std::size_t i = 0; i < e_.edge_cases.size(); ++i) best.push_back("100");
-    best.insert(best.end(), {optimum_text(opt_e), format_number(max_points) + " (700)", "", ""});
+    best.insert(best.end(),
+                {optimum_text(opt_e), format_number(max_points) + " (" + thesis_text(e_.thesis_edge_maximum) + ")", "", ""});
     rows.push_back(std::move(best));
     return "## Edge-case performance score (figure 5.22)\n\nPoints per case: 100 times the share of policies "
            "whose first decision is not the bad one; Case E: mean Gs of the greedy episode on `" +
