@@ -26,6 +26,14 @@ struct TrainArgs {
   double alpha = -1, gamma = -1, rho = -1, alpha_decay = -1;
   double lambda = 0.0;
   std::string traces = "replacing";
+  std::string approximator = "linear";
+  std::string hidden = "32x32";
+  double output_scale = 100.0;
+  double rho_decay = 0.0;
+  bool normalised_step = false;
+  double delta_clip = 0.0;
+  int select_every = 0;
+  std::vector<std::string> select_maps;
   double crash_penalty = -100.0;
   double full_stand_bonus = 0.0;
   int episodes = 30000;
@@ -89,6 +97,17 @@ int train(const TrainArgs& a) {
   if (a.alpha_decay >= 0) config.params.alpha_decay = a.alpha_decay;
   config.params.lambda = a.lambda;
   config.params.traces = *learn::parse_traces(a.traces);
+  config.params.rho_decay = a.rho_decay;
+  config.params.normalised_step = a.normalised_step;
+  config.params.delta_clip = a.delta_clip;
+  config.approximator = a.approximator == "neural" ? learn::Approximator::Neural : learn::Approximator::Linear;
+  if (!learn::parse_hidden_layers(a.hidden, config.hidden, error)) {
+    std::cerr << "eurosim train: --hidden: " << error << "\n";
+    return kExitBadInput;
+  }
+  config.output_scale = a.output_scale;
+  config.select_every = a.select_every;
+  if (!load_grid_maps(a.select_maps, config.select_maps)) return kExitBadInput;
   config.episodes = a.episodes;
   config.rewards.crash_penalty = a.crash_penalty;
   config.rewards.full_stand_bonus = a.full_stand_bonus;
@@ -199,7 +218,7 @@ int eval(const EvalArgs& a) {
 
 void add_train_commands(CLI::App& app, Action& action) {
   auto t = std::make_shared<TrainArgs>();
-  CLI::App* train_cmd = app.add_subcommand("train", "Train a SARSA policy with linear value-function approximation");
+  CLI::App* train_cmd = app.add_subcommand("train", "Train a SARSA(lambda) policy with a linear or neural value function");
   train_cmd->add_option("--map", t->maps, "Grid maps; several: a random one per episode")->required();
   train_cmd->add_option("--features", t->features,
                         "Extractor: PosBoard|ActionStates|NoPosition[+Time][+NoDetect|+StaticThreat|+DynamicThreat][+Opponent]")
@@ -207,8 +226,9 @@ void add_train_commands(CLI::App& app, Action& action) {
   train_cmd->add_option("--weights", t->weights, "single (one weight vector) or per-action (one per action type)")
       ->check(CLI::IsMember({"single", "per-action"}))
       ->capture_default_str();
-  train_cmd->add_option("--params", t->params, "Preset: normal (0.1/0.6/0.05), multi (0.3/0.6/0.05), initial (0.7/0.3/0.2), tuned (0.02/0.99/0.1)")
-      ->check(CLI::IsMember({"normal", "multi", "initial", "tuned"}))
+  train_cmd->add_option("--params", t->params, "Preset: normal (0.1/0.6/0.05), multi (0.3/0.6/0.05), initial (0.7/0.3/0.2), tuned (0.02/0.99/0.1), "
+                        "stable (0.3/1/0.1, normalised step; linear), stable-neural (0.03/1/0.1, TD error clipped to 1)")
+      ->check(CLI::IsMember({"normal", "multi", "initial", "tuned", "stable", "stable-neural"}))
       ->capture_default_str();
   train_cmd->add_option("--alpha", t->alpha, "Override the learning rate")->check(CLI::Range(1e-9, 1e6));
   train_cmd->add_option("--gamma", t->gamma, "Override the discount rate")->check(CLI::Range(0.0, 1.0));
@@ -220,6 +240,22 @@ void add_train_commands(CLI::App& app, Action& action) {
   train_cmd->add_option("--traces", t->traces, "Eligibility traces: replacing or accumulating (with --lambda > 0)")
       ->check(CLI::IsMember({"replacing", "accumulating"}))
       ->capture_default_str();
+  train_cmd->add_option("--approximator", t->approximator,
+                        "linear (w0 + sum wi Fi, the thesis) or neural (a tanh network on the same features)")
+      ->check(CLI::IsMember({"linear", "neural"}))
+      ->capture_default_str();
+  train_cmd->add_option("--hidden", t->hidden, "Hidden layers of the network, e.g. 32x32 (neural only)")->capture_default_str();
+  train_cmd->add_option("--output-scale", t->output_scale, "The network learns Q / scale (neural only)")
+      ->check(CLI::Range(1e-3, 1e6))
+      ->capture_default_str();
+  train_cmd->add_option("--rho-decay", t->rho_decay, "rho_e = rho / (1 + decay * e)")->check(CLI::Range(0.0, 1e6));
+  train_cmd->add_flag("--normalised-step", t->normalised_step, "Step size alpha / |grad Q|^2 (normalised LMS)");
+  train_cmd->add_option("--delta-clip", t->delta_clip, "Clip the TD error to +-C (in output-scale units; 0: off)")
+      ->check(CLI::Range(0.0, 1e9));
+  train_cmd->add_option("--select-every", t->select_every,
+                        "Every N episodes play the greedy policy on the selection maps and keep the best snapshot (0: keep the last weights)")
+      ->check(CLI::Range(0, 100000000));
+  train_cmd->add_option("--select-map", t->select_maps, "Maps for --select-every (default: the training maps)");
   train_cmd->add_option("--crash-penalty", t->crash_penalty, "Reward added when a pick crashes into the opponent")
       ->check(CLI::Range(-1e6, 0.0))
       ->capture_default_str();

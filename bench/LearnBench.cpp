@@ -41,7 +41,7 @@ void BM_TrainSarsa(benchmark::State& state, const std::string& map, const std::s
     c.seed++;
     const auto r = eurosim::learn::train_sarsa({{map, "", g}}, c);
     decisions += r.decisions;
-    benchmark::DoNotOptimize(r.q.weights()[0][0]);
+    benchmark::DoNotOptimize(r.q.parameters()[0][0]);
   }
   state.counters["episodes/s"] = benchmark::Counter(1000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["decisions/s"] = benchmark::Counter(static_cast<double>(decisions), benchmark::Counter::kIsRate);

@@ -17,6 +17,8 @@ add_library(eurosim_core
   grid/MapGenerator.cpp
   learn/Features.cpp
   learn/LinearQ.cpp
+  learn/Mlp.cpp
+  learn/QFunction.cpp
   learn/SarsaTrainer.cpp
   learn/PolicyFile.cpp
   goap/Domain.cpp

@@ -110,6 +110,9 @@ struct WorkbenchWindow::Ui {
   int train_episodes = 3000;
   int train_runs = 4;
   int train_seed = 1;
+  int train_approximator = 0;  // linear, neural
+  std::string train_hidden = "32x32";
+  int train_select_every = 0;
   learn::SarsaParams params;
   bool params_loaded = false;
   std::string save_policy_path = "policies/trained.json";
@@ -805,7 +808,7 @@ void WorkbenchWindow::training_tab() {
   Ui& u = *ui_;
   const workbench::TrainingJob* job = model_.training();
   const bool running = job != nullptr && !job->done();
-  ImGui::TextUnformatted("Train a policy (SARSA, linear value function)");
+  ImGui::TextUnformatted("Train a policy (SARSA(lambda), linear or neural value function)");
   ImGui::BeginDisabled(running);
   ImGui::InputText("maps", &u.train_maps);
   ImGui::InputText("features", &u.train_features);
@@ -813,8 +816,9 @@ void WorkbenchWindow::training_tab() {
   ImGui::Combo("weights", &u.train_weights, "single\0per-action\0");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
-  static const char* const kParamNames[] = {"normal", "multi", "initial", "tuned"};
-  if (ImGui::Combo("params", &u.train_params, "normal\0multi\0initial\0tuned\0") || !u.params_loaded) {
+  static const char* const kParamNames[] = {"normal", "multi", "initial", "tuned", "stable", "stable-neural"};
+  if (ImGui::Combo("params", &u.train_params, "normal\0multi\0initial\0tuned\0stable\0stable-neural\0") ||
+      !u.params_loaded) {
     u.params = *learn::find_params_preset(kParamNames[u.train_params]);  // a preset fills in the values
     u.params_loaded = true;
   }
@@ -826,6 +830,18 @@ void WorkbenchWindow::training_tab() {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(80);
   ImGui::InputDouble("rho", &u.params.rho, 0.0, 0.0, "%.3f");
+  ImGui::SetNextItemWidth(110);
+  ImGui::Combo("value function", &u.train_approximator, "linear\0neural\0");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80);
+  ImGui::BeginDisabled(u.train_approximator == 0);
+  ImGui::InputText("hidden", &u.train_hidden);
+  ImGui::EndDisabled();
+  ImGui::SetNextItemWidth(110);
+  ImGui::InputInt("keep best every", &u.train_select_every, 50, 250);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Every N episodes the greedy policy is played on the training maps and the best snapshot is kept (0: off)");
+  }
   ImGui::SetNextItemWidth(110);
   ImGui::InputInt("episodes", &u.train_episodes, 1000, 10000);
   ImGui::SetNextItemWidth(110);
@@ -840,14 +856,22 @@ void WorkbenchWindow::training_tab() {
     std::istringstream words(u.train_maps);
     for (std::string w; words >> w;) spec.map_paths.push_back(w);
     const auto features = learn::parse_feature_set(u.train_features, error);
-    static const char* const kParams[] = {"normal", "multi", "initial", "tuned"};
+    static const char* const kParams[] = {"normal", "multi", "initial", "tuned", "stable", "stable-neural"};
+    std::vector<int> hidden;
     if (!features) {
       model_.report(true, "features: " + error);
+    } else if (u.train_approximator == 1 && !learn::parse_hidden_layers(u.train_hidden, hidden, error)) {
+      model_.report(true, "hidden: " + error);
     } else if (spec.map_paths.empty()) {
       model_.report(true, "training needs at least one grid map file");
     } else {
       spec.config.features = *features;
       spec.config.weights = u.train_weights == 1 ? learn::WeightsMode::PerAction : learn::WeightsMode::Single;
+      if (u.train_approximator == 1) {
+        spec.config.approximator = learn::Approximator::Neural;
+        spec.config.hidden = hidden;
+      }
+      spec.config.select_every = std::clamp(u.train_select_every, 0, 10'000'000);
       spec.config.params = u.params;  // the job checks the ranges and fails with a message when they are off
       const learn::SarsaParams preset = *learn::find_params_preset(kParams[u.train_params]);
       const bool edited = preset.alpha != u.params.alpha || preset.gamma != u.params.gamma || preset.rho != u.params.rho;

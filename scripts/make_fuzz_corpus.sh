@@ -24,6 +24,7 @@ train() { "$eurosim" train --episodes 200 --seed 3 "$@" >/dev/null 2>&1; }
 train --map maps/thesis/small_1.json -o "$out/policy/single_actionstates.json"
 train --map maps/thesis/small_1.json --weights per-action --params multi --features NoPosition+Time -o "$out/policy/per_action_time.json"
 train --map maps/thesis/opponent_1_1.json --features ActionStates+StaticThreat+Opponent -o "$out/policy/threat.json"
+train --map maps/thesis/small_1.json --approximator neural --hidden 6x4 --weights per-action --params stable-neural --features NoPosition+Stand+Rollout --select-every 50 --lambda 0.5 --traces accumulating -o "$out/policy/neural.json"
 
 # A match record (first lines) and the telemetry messages in it, as TOPIC\0PAYLOAD\0TIMESTAMP.
 "$eurosim" sim --opponent rival --seed 2 --record "$tmp/match.jsonl" >/dev/null

@@ -14,6 +14,7 @@ add_executable(eurosim_tests
   core/GridSolverTest.cpp
   core/FeaturesTest.cpp
   core/SarsaTest.cpp
+  core/StableLearningTest.cpp
   core/PolicyFileTest.cpp
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp

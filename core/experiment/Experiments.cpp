@@ -383,6 +383,118 @@ ExperimentSpec edge_cases() {
   return e;
 }
 
+// Beyond the thesis ---------------------------------------------------------------------------------------------
+
+/// EuroSim's learners, step by step from the thesis's linear SARSA(0), as used by `stability` and
+/// `generalisation`.
+enum class Learner { Thesis, Tuned, Selected, StableLinear, StableNeural };
+
+Variant learner_variant(Learner l, const std::string& suffix, std::vector<std::string> train,
+                        std::vector<std::string> eval, int rollout_episodes) {
+  struct Info {
+    const char* id;
+    const char* label;
+    const char* features;
+    WeightsMode weights;
+    const char* params;
+    bool neural;
+    bool select;
+  };
+  static const Info kInfo[] = {
+      {"thesis", "Thesis SARSA(0)", "ActionStates", WeightsMode::Single, "normal", false, false},
+      {"tuned", "Per-action, tuned", "ActionStates", WeightsMode::PerAction, "tuned", false, false},
+      {"selected", "+ snapshot selection", "ActionStates", WeightsMode::PerAction, "tuned", false, true},
+      {"linear", "Stable linear", "ActionStates+Rollout", WeightsMode::PerAction, "stable", false, true},
+      {"neural", "Stable neural", "ActionStates+Rollout", WeightsMode::PerAction, "stable-neural", true, true},
+  };
+  const Info& i = kInfo[static_cast<int>(l)];
+  Variant v = variant(std::string(i.id) + suffix, i.label, std::move(train), i.features, i.weights, std::move(eval));
+  v.params = i.params;
+  if (i.neural) v.approximator = learn::Approximator::Neural;
+  if (i.select) v.select_every = 250;
+  // The Rollout feature plays a greedy completion per candidate action: costly on Large maps, where the
+  // stable learners get `rollout_episodes` instead of the default 30,000.
+  if (std::string(i.features).find("Rollout") != std::string::npos) v.thesis_episodes = rollout_episodes;
+  return v;
+}
+
+ExperimentSpec stability() {
+  ExperimentSpec e;
+  e.name = "stability";
+  e.section = "beyond 6.3.1";
+  e.title = "Stability: the same configuration over 20 seeds, thesis SARSA(0) to EuroSim's stable learners";
+  e.description =
+      "Each learner is trained on each Medium and Large thesis map on its own and evaluated on that map, in Pf, "
+      "20 seeds each. From the thesis's linear SARSA(0) (single weights, 0.1/0.6/0.05) one change at a time: "
+      "per-action weights with the tuned parameters (0.02/0.99/0.1); + snapshot selection (every 250 episodes "
+      "the greedy policy is played on the training map and the best snapshot is kept); + the Rollout feature "
+      "with the 'stable' parameters (undiscounted, step 0.3 normalised by the feature vector's norm) = stable "
+      "linear; the same with a 32x32 tanh network ('stable-neural': step 0.03, TD error clipped to ±100 Pf) = "
+      "stable neural. On the Large maps the two stable learners train 3,000 episodes (the Rollout feature "
+      "costs a greedy completion per candidate action there), the others 30,000.";
+  e.scoring = Scoring::Performance;
+  const std::vector<std::string> maps = {"medium_1", "medium_2", "large_1", "large_2"};
+  const std::vector<std::string> columns = {"Medium 1", "Medium 2", "Large 1", "Large 2"};
+  TableSpec mean = table("S.1", "Mean Pf of the 20 seeds of each learner, on the map it was trained on",
+                         TableKind::Mean, "Learner", columns);
+  TableSpec best = table("S.2", "Best seed of each learner", TableKind::Best, "Learner", columns);
+  for (const Learner l : {Learner::Thesis, Learner::Tuned, Learner::Selected, Learner::StableLinear,
+                          Learner::StableNeural}) {
+    TableRow rm, rb;
+    for (const std::string& m : maps) {
+      Variant v = learner_variant(l, "." + m, {m}, {m}, m.rfind("large", 0) == 0 ? 3000 : 30000);
+      rm.label = rb.label = v.label;
+      rm.cells.push_back({v.id, m, kNoValue});
+      rb.cells.push_back({v.id, m, kNoValue});
+      e.variants.push_back(std::move(v));
+    }
+    mean.rows.push_back(std::move(rm));
+    best.rows.push_back(std::move(rb));
+  }
+  e.tables = {std::move(mean), std::move(best)};
+  return e;
+}
+
+std::vector<std::string> generated(const std::string& preset, int first, int count) {
+  std::vector<std::string> out;
+  for (int i = 0; i < count; ++i) out.push_back("gen-" + preset + "-" + std::to_string(first + i));
+  return out;
+}
+
+ExperimentSpec generalisation() {
+  ExperimentSpec e;
+  e.name = "generalisation";
+  e.section = "beyond 6.3.1";
+  e.title = "Generalisation: trained on 100 generated Medium maps, evaluated on unseen ones and the thesis maps";
+  e.description =
+      "Every learner trains 30,000 episodes on 100 generated Medium maps (gen-medium-1001 to 1100, a random one "
+      "per episode); snapshot selection plays the greedy policy on 10 other generated maps (gen-medium-2001 to "
+      "2010). Each policy is evaluated once on 20 held-out generated maps (gen-medium-3001 to 3020, seeds never "
+      "trained or selected on) and on the thesis's Medium and Large maps, in Pf. Learners as in the stability "
+      "experiment.";
+  e.scoring = Scoring::Performance;
+  const std::vector<std::string> train = generated("medium", 1001, 100);
+  const std::vector<std::string> select = generated("medium", 2001, 10);
+  const std::vector<std::string> held_out = generated("medium", 3001, 20);
+  const std::vector<std::string> thesis = {"medium_1", "medium_2", "medium_3", "medium_4", "large_1", "large_2"};
+  e.map_groups = {{"held-out", held_out}};
+  const std::vector<std::string> cells = concat({"held-out"}, thesis);
+  const std::vector<std::string> columns = {"Held-out (20 maps)", "Medium 1", "Medium 2", "Medium 3", "Medium 4",
+                                            "Large 1", "Large 2"};
+  TableSpec mean = table("G.1", "Mean Pf of the 20 seeds of each learner on maps it never trained on",
+                         TableKind::Mean, "Learner", columns);
+  TableSpec best = table("G.2", "Best seed of each learner", TableKind::Best, "Learner", columns);
+  for (const Learner l : {Learner::Thesis, Learner::Selected, Learner::StableLinear, Learner::StableNeural}) {
+    Variant v = learner_variant(l, ".generated", train, concat(held_out, thesis), 30000);
+    if (v.select_every > 0) v.select_maps = select;
+    mean.rows.push_back(row(v.label, v.id, cells, {}));
+    best.rows.push_back(row(v.label, v.id, cells, {}));
+    e.variants.push_back(std::move(v));
+  }
+  e.tables = {std::move(mean), std::move(best)};
+  return e;
+}
+
 }  // namespace
 
 const char* to_string(Scoring s) { return s == Scoring::Performance ? "Pf" : "Gs"; }
@@ -397,7 +509,7 @@ const Variant* ExperimentSpec::find_variant(const std::string& id) const {
 const std::vector<ExperimentSpec>& experiments() {
   static const std::vector<ExperimentSpec> all = {feature_extractors(), multi_map(),      multi_weights(),
                                                   variants_overview(),  delivery_on_time(), avoid_opponent(),
-                                                  edge_cases()};
+                                                  edge_cases(),         stability(),        generalisation()};
   return all;
 }
 
@@ -408,11 +520,21 @@ const ExperimentSpec* find_experiment(const std::string& name) {
   return nullptr;
 }
 
+bool is_generated_map(const std::string& name) { return name.rfind("gen-", 0) == 0; }
+
+const MapGroup* ExperimentSpec::find_group(const std::string& group) const {
+  for (const MapGroup& g : map_groups) {
+    if (g.name == group) return &g;
+  }
+  return nullptr;
+}
+
 std::vector<std::string> maps_of(const ExperimentSpec& e) {
   std::set<std::string> names;
   for (const Variant& v : e.variants) {
     names.insert(v.train_maps.begin(), v.train_maps.end());
     names.insert(v.eval_maps.begin(), v.eval_maps.end());
+    names.insert(v.select_maps.begin(), v.select_maps.end());
   }
   return {names.begin(), names.end()};
 }

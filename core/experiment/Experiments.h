@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "learn/LinearQ.h"
+#include "learn/QFunction.h"
 
 namespace eurosim::experiment {
 
@@ -32,6 +32,22 @@ struct Variant {
   double full_stand_bonus = 0.0;         ///< the thesis's "bonus" variants (reward per full delivery)
   int thesis_episodes = 30000;           ///< episodes in the thesis; scaled by Settings::episodes / 30000
   std::vector<std::string> eval_maps;    ///< where its policies are evaluated
+  // Beyond the thesis (issue "learning beyond the thesis"); the defaults are the thesis's linear SARSA.
+  learn::Approximator approximator = learn::Approximator::Linear;
+  std::vector<int> hidden = {32, 32};    ///< network layers (neural only)
+  int select_every = 0;                  ///< snapshot selection every N episodes (learn::TrainConfig)
+  std::vector<std::string> select_maps;  ///< its maps (empty: the training maps)
+};
+
+/// Map names of the form "gen-PRESET-SEED" ("gen-medium-1001") are generated maps (grid::generate_grid_map
+/// of the preset and seed, no time limit, no opponent) instead of files of the maps folder.
+bool is_generated_map(const std::string& name);
+
+/// Several evaluation maps summarised as one table column or figure panel: a run's score on the group is its
+/// mean over the maps, the group's optimum the mean of theirs.
+struct MapGroup {
+  std::string name;                   ///< used as a map name in table cells ("held-out")
+  std::vector<std::string> maps;
 };
 
 /// One cell of a thesis table: the variant and evaluation map it summarises, and the thesis's figure.
@@ -88,6 +104,10 @@ struct ExperimentSpec {
   /// maximum it scores against
   std::vector<std::pair<std::string, double>> thesis_edge_scores;
   double thesis_edge_maximum = kNoValue;
+  std::vector<MapGroup> map_groups;
+
+  /// The group called `name`, or null.
+  const MapGroup* find_group(const std::string& name) const;
 
   const Variant* find_variant(const std::string& id) const;
 };

@@ -56,14 +56,27 @@ ByVariant group(const std::vector<JobResult>& jobs) {
   return out;
 }
 
-std::vector<double> scores_on(const std::vector<const JobResult*>& runs, const std::string& map, Scoring s) {
+/// Each run's score on `map`, or its mean over the maps of a group of that name.
+std::vector<double> scores_on(const ExperimentSpec& e, const std::vector<const JobResult*>& runs,
+                              const std::string& map, Scoring s) {
+  const MapGroup* g = e.find_group(map);
   std::vector<double> out;
   for (const JobResult* j : runs) {
-    const MapResult* m = j->on(map);
-    assert(m && "every job is evaluated on its variant's maps");
-    out.push_back(m->score(s));
+    double sum = 0.0;
+    for (const std::string& name : g ? g->maps : std::vector<std::string>{map}) {
+      const MapResult* m = j->on(name);
+      assert(m && "every job is evaluated on its variant's maps");
+      sum += m->score(s);
+    }
+    out.push_back(g ? sum / static_cast<double>(g->maps.size()) : sum);
   }
   return out;
+}
+
+/// "medium_1, medium_2", or "100 maps: gen-medium-1001 … gen-medium-1100" for long lists.
+std::string map_list(const std::vector<std::string>& maps, const std::string& sep) {
+  if (maps.size() <= 6) return join(maps, sep);
+  return std::to_string(maps.size()) + " maps: " + maps.front() + " … " + maps.back();
 }
 
 /// Edge-case performance score of each run: 100 per case whose first decision is not a bad one, plus Gs on
@@ -88,7 +101,7 @@ std::vector<double> variant_scores(const ExperimentSpec& e, const Variant& v, co
   if (!e.edge_cases.empty()) return edge_scores(e, runs);
   std::vector<double> out(runs.size(), 0.0);
   for (const std::string& m : v.eval_maps) {
-    const std::vector<double> s = scores_on(runs, m, e.scoring);
+    const std::vector<double> s = scores_on(e, runs, m, e.scoring);
     for (std::size_t i = 0; i < s.size(); ++i) out[i] += s[i] / static_cast<double>(v.eval_maps.size());
   }
   return out;
@@ -161,12 +174,28 @@ class ReportWriter {
 
   // Markdown ------------------------------------------------------------------------------------------------
 
+  /// False for EuroSim's own experiments, whose cells then carry no "(–)".
+  bool has_thesis_figures() const {
+    for (const TableSpec& t : e_.tables) {
+      for (const TableRow& r : t.rows) {
+        if (!std::isnan(r.thesis_total)) return true;
+        for (const Cell& c : r.cells) {
+          if (!std::isnan(c.thesis)) return true;
+        }
+      }
+    }
+    return !e_.edge_cases.empty();
+  }
+
   std::string markdown(const std::vector<FigureData>& figs) const {
     std::string md = "# " + e_.title + "\n\n";
     md += "Thesis section " + e_.section + ". " + e_.description + "\n\n";
     md += run_line() + "\n\n";
-    md += "Reading the tables: every cell is our figure with the thesis's in brackets (– where the thesis has "
-          "none). The *optimum* row is the exact optimum of the map (dynamic programming) or, marked ≥, the best "
+    md += std::string(has_thesis_figures() ? "Reading the tables: every cell is our figure with the thesis's in brackets "
+                                             "(– where the thesis has none). "
+                                           : "Reading the tables: the thesis has no figures for this experiment; every "
+                                             "cell is ours. ") +
+          "The *optimum* row is the exact optimum of the map (dynamic programming) or, marked ≥, the best "
           "solution known (beam search) with a proven upper bound; *greedy* is the nearest-box baseline.\n\n";
     for (const TableSpec& t : e_.tables) md += table(t);
     if (!e_.edge_cases.empty()) md += edge_score_table();
@@ -231,10 +260,10 @@ class ReportWriter {
           cells.push_back(percent(choice_share(rs, t.choice_map, c.map)) + " (" + thesis_text(c.thesis) + "%)");
           continue;
         }
-        const CellStats st = cell_stats(scores_on(rs, c.map, e_.scoring));
+        const CellStats st = cell_stats(scores_on(e_, rs, c.map, e_.scoring));
         const double v = t.kind == TableKind::Mean ? st.mean : st.best;
         total += v;
-        cells.push_back(fixed(v) + " (" + thesis_text(c.thesis) + ")");
+        cells.push_back(has_thesis_figures() ? fixed(v) + " (" + thesis_text(c.thesis) + ")" : fixed(v));
       }
       if (t.total) cells.push_back(fixed(total) + " (" + thesis_text(row.thesis_total) + ")");
       rows.push_back(std::move(cells));
@@ -275,7 +304,7 @@ class ReportWriter {
     for (const TableRow& row : t.rows) {
       std::vector<std::string> cells = {row.label};
       for (const Cell& c : row.cells) {
-        const CellStats st = cell_stats(scores_on(runs(c.variant), c.map, e_.scoring));
+        const CellStats st = cell_stats(scores_on(e_, runs(c.variant), c.map, e_.scoring));
         const Optimum& o = optima_.at(c.map);
         const double share = o.score != 0.0 ? st.mean / o.score : kNoValue;
         cells.push_back(fixed(o.score - st.mean) + " (" + fixed(100.0 * share, 0) + "%) · " +
@@ -303,7 +332,7 @@ class ReportWriter {
         for (const std::string& b : c.bad) bad += choice_share(rs, c.map, b);
         cells.push_back(fixed(100.0 * (1.0 - bad), 0));
       }
-      const CellStats gs = cell_stats(scores_on(rs, e_.static_case_map, Scoring::GameScore));
+      const CellStats gs = cell_stats(scores_on(e_, rs, e_.static_case_map, Scoring::GameScore));
       const CellStats total = cell_stats(edge_scores(e_, rs));
       cells.push_back(fixed(gs.mean));
       double thesis = kNoValue;
@@ -344,8 +373,15 @@ class ReportWriter {
         return percent(episodes_played ? static_cast<double>(n) / episodes_played : 0.0);
       };
       const int episodes = rs.empty() ? 0 : rs.front()->job.episodes;
-      rows.push_back({v.label, "`" + v.id + "`", join(v.train_maps, ", "), v.features,
-                      std::string(learn::to_string(v.weights)) + ", " + v.params, std::to_string(episodes),
+      std::string how = std::string(learn::to_string(v.weights)) + ", " + v.params;
+      if (v.approximator == learn::Approximator::Neural) {
+        how = "neural " + learn::Mlp(1, v.hidden).describe() + ", " + how;
+      }
+      if (v.select_every > 0) {
+        how += ", best of every " + std::to_string(v.select_every) +
+               (v.select_maps.empty() ? std::string(" (training maps)") : " on " + map_list(v.select_maps, ", "));
+      }
+      rows.push_back({v.label, "`" + v.id + "`", map_list(v.train_maps, ", "), v.features, how, std::to_string(episodes),
                       std::to_string(diverged), share(crashed), share(timed_out), fixed(st.mean), fixed(st.best),
                       std::to_string(st.within_5_percent) + "/" + std::to_string(st.scores.size()) + " (" +
                           percent(st.scores.empty() ? 0.0 : static_cast<double>(st.within_5_percent) /
@@ -374,7 +410,10 @@ class ReportWriter {
       out.push_back(edge_box_plot());
     }
     out.push_back(curves());
-    for (const Variant& v : e_.variants) out.push_back(weights(v));
+    for (const Variant& v : e_.variants) {
+      // A network's parameters have no meaning per feature: no heat map (the planner explains by gradient × input).
+      if (v.approximator == learn::Approximator::Linear) out.push_back(weights(v));
+    }
   }
 
   static FigureData figure(FigureData::Kind kind, std::string file, std::string title, std::string y_label,
@@ -398,18 +437,27 @@ class ReportWriter {
                           "Box plots of the runs' " + std::string(to_string(e_.scoring)) +
                               " per evaluation map and variant (whiskers: min and max; line: median; marker: "
                               "mean); dashed: the optimum or best known.");
+    // One panel per evaluation map; the maps of a group share one panel (their mean).
+    const auto panel_of = [&](const std::string& m) {
+      for (const MapGroup& g : e_.map_groups) {
+        if (std::find(g.maps.begin(), g.maps.end(), m) != g.maps.end()) return g.name;
+      }
+      return m;
+    };
     std::vector<std::string> maps;
     for (const Variant& v : e_.variants) {
       for (const std::string& m : v.eval_maps) {
-        if (std::find(maps.begin(), maps.end(), m) == maps.end()) maps.push_back(m);
+        if (std::find(maps.begin(), maps.end(), panel_of(m)) == maps.end()) maps.push_back(panel_of(m));
       }
     }
     for (const std::string& m : maps) {
       BoxPanel p;
-      p.title = m;
+      p.title = e_.find_group(m) ? m + " (mean of " + std::to_string(e_.find_group(m)->maps.size()) + " maps)" : m;
       for (const Variant& v : e_.variants) {
-        if (std::find(v.eval_maps.begin(), v.eval_maps.end(), m) == v.eval_maps.end()) continue;
-        p.boxes.push_back(box(v.label, scores_on(runs(v.id), m, e_.scoring)));
+        const bool evaluated = std::any_of(v.eval_maps.begin(), v.eval_maps.end(),
+                                           [&](const std::string& x) { return panel_of(x) == m; });
+        if (!evaluated) continue;
+        p.boxes.push_back(box(v.label, scores_on(e_, runs(v.id), m, e_.scoring)));
       }
       const Optimum& o = optima_.at(m);
       p.reference = o.score;
@@ -428,7 +476,7 @@ class ReportWriter {
     BoxPanel static_case{"case E (" + e_.static_case_map + ")", {}, kNoValue, ""};
     for (const Variant& v : e_.variants) {
       total.boxes.push_back(box(v.label, edge_scores(e_, runs(v.id))));
-      static_case.boxes.push_back(box(v.label, scores_on(runs(v.id), e_.static_case_map, Scoring::GameScore)));
+      static_case.boxes.push_back(box(v.label, scores_on(e_, runs(v.id), e_.static_case_map, Scoring::GameScore)));
     }
     const double opt = optima_.at(e_.static_case_map).score;
     total.reference = 100.0 * static_cast<double>(e_.edge_cases.size()) + opt;
@@ -496,7 +544,7 @@ class ReportWriter {
 
   FigureData weights(const Variant& v) const {
     FigureData f = figure(FigureData::Kind::WeightHeatMap, e_.name + "-weights-" + v.id + ".png",
-                          "Weights of " + v.label + " (" + v.features + ", trained on " + join(v.train_maps, ", ") + ")",
+                          "Weights of " + v.label + " (" + v.features + ", trained on " + map_list(v.train_maps, ", ") + ")",
                           "", "");
     if (f.title.size() > 110) f.title = "Weights of " + v.label + " (" + v.features + ", " +
                                         std::to_string(v.train_maps.size()) + " training maps)";
@@ -544,6 +592,18 @@ Optima solve_optima(const ExperimentSpec& e, const MapSet& maps) {
     const grid::Solution best = grid::solve_best(env, objective);
     out[name] = {best.score, best.upper_bound, best.status == grid::SolveStatus::Optimal,
                  grid::solve_greedy(env, objective).score};
+  }
+  for (const MapGroup& g : e.map_groups) {
+    Optimum mean{0.0, 0.0, true, 0.0};
+    for (const std::string& m : g.maps) {
+      const Optimum& o = out.at(m);
+      const double n = static_cast<double>(g.maps.size());
+      mean.score += o.score / n;
+      mean.upper_bound += o.upper_bound / n;
+      mean.greedy += o.greedy / n;
+      mean.exact = mean.exact && o.exact;
+    }
+    out[g.name] = mean;
   }
   return out;
 }

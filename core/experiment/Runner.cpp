@@ -12,6 +12,7 @@
 
 #include "common/JsonReader.h"
 #include "common/Random.h"
+#include "grid/MapGenerator.h"
 
 namespace eurosim::experiment {
 namespace fs = std::filesystem;
@@ -22,6 +23,15 @@ std::string config_key(const Variant& v) {
   std::string key = v.features + "|" + learn::to_string(v.weights) + "|" + v.params + "|" +
                     format_number(v.full_stand_bonus) + "|" + std::to_string(v.thesis_episodes);
   for (const std::string& m : v.train_maps) key += "|" + m;
+  // Only what differs from the thesis's linear SARSA, so the thesis experiments keep their seeds.
+  if (v.approximator != learn::Approximator::Linear) {
+    key += "|neural";
+    for (int h : v.hidden) key += ":" + std::to_string(h);
+  }
+  if (v.select_every > 0) {
+    key += "|select:" + std::to_string(v.select_every);
+    for (const std::string& m : v.select_maps) key += ":" + m;
+  }
   return key;
 }
 
@@ -47,10 +57,27 @@ learn::TrainConfig train_config(const Variant& v, const JobSpec& job) {
   c.rewards.full_stand_bonus = v.full_stand_bonus;
   c.episodes = job.episodes;
   c.seed = job.seed;
+  c.approximator = v.approximator;
+  c.hidden = v.hidden;
+  c.select_every = v.select_every;
   return c;
 }
 
-MapResult evaluate(const learn::LinearQ& q, const learn::FeatureSet& features, const learn::TrainMap& m,
+/// A generated map "gen-PRESET-SEED", or nullopt when the name does not parse.
+std::optional<learn::TrainMap> generated_map(const std::string& name) {
+  const std::size_t dash = name.rfind('-');
+  if (dash == std::string::npos || dash <= 4) return std::nullopt;
+  const auto preset = grid::find_preset(name.substr(4, dash - 4));
+  const std::string seed = name.substr(dash + 1);
+  if (!preset || seed.empty() || seed.find_first_not_of("0123456789") != std::string::npos || seed.size() > 18) {
+    return std::nullopt;
+  }
+  Map m = grid::generate_grid_map({*preset, std::stoull(seed), std::nullopt, false, 0});
+  m.name = name;
+  return workbench::to_train_map(m);
+}
+
+MapResult evaluate(const learn::QFunction& q, const learn::FeatureSet& features, const learn::TrainMap& m,
                    const grid::GridRewardConfig& rewards) {
   const grid::GridEnv env(m.grid, rewards);
   std::vector<grid::GridAction> actions;
@@ -211,6 +238,14 @@ workbench::Loaded<MapSet> load_maps(const ExperimentSpec& e, const std::string& 
   MapSet maps;
   std::vector<std::string> errors;
   for (const std::string& name : maps_of(e)) {
+    if (is_generated_map(name)) {
+      if (std::optional<learn::TrainMap> g = generated_map(name)) {
+        maps.emplace(name, std::move(*g));
+      } else {
+        errors.push_back(name + ": expected a generated map gen-PRESET-SEED (presets small, medium, large)");
+      }
+      continue;
+    }
     workbench::Loaded<learn::TrainMap> m = workbench::load_train_map((fs::path(maps_dir) / (name + ".json")).string());
     if (m.ok()) {
       maps.emplace(name, std::move(*m.value));
@@ -239,7 +274,8 @@ JobResult run_job(const ExperimentSpec& e, const Settings& s, const JobSpec& job
   assert(v && "jobs come from plan_jobs of the same experiment");
   std::vector<learn::TrainMap> train;
   for (const std::string& name : v->train_maps) train.push_back(maps.at(name));
-  const learn::TrainConfig config = train_config(*v, job);
+  learn::TrainConfig config = train_config(*v, job);
+  for (const std::string& name : v->select_maps) config.select_maps.push_back(maps.at(name));
 
   // 1. Train (timed: the only non-deterministic figure of a job, reported apart).
   learn::TrainProgress progress;

@@ -16,9 +16,9 @@ bool FieldPolicyRater::rated(PlanAction a) const {
   return a.kind == ActionKind::PickBox || (a.kind == ActionKind::DeliverGoods && a.target < domain_.building_depots());
 }
 
-const Eigen::VectorXd& FieldPolicyRater::weights(PlanAction a) const {
-  const std::size_t type = a.kind == ActionKind::PickBox ? 0 : 1;
-  return q_.weights()[q_.mode() == learn::WeightsMode::Single ? 0 : type];
+grid::GridAction FieldPolicyRater::head_action(PlanAction a) {
+  // Only the action's type selects the head of a per-action policy.
+  return {a.kind == ActionKind::PickBox ? grid::GridAction::Kind::PickBox : grid::GridAction::Kind::Deliver, 0};
 }
 
 double FieldPolicyRater::nearest_box(const WorldState& s, PlanAction a, int rank) const {
@@ -68,8 +68,47 @@ double FieldPolicyRater::value(learn::Feature f, const WorldState& s, PlanAction
     case Feature::OpponentToTarget: return std::min(1.0, opp_to_target / span);
     case Feature::StaticThreat: return pick && opponent && opp_to_target <= kThreatDistanceMm ? 1.0 : 0.0;
     case Feature::DynamicThreat: return opponent ? std::min(opp_to_target, kDynamicThreatRangeMm) / kDynamicThreatRangeMm : 1.0;
+    case Feature::GreedyRollout: return rollout(s, a);
+    case Feature::DistanceToStand: {
+      double best = span;
+      for (int d = 0; d < domain_.building_depots(); ++d) {
+        if (!s.depot_open[static_cast<std::size_t>(d)] || (!pick && d == a.target)) continue;
+        best = std::min(best, distance(t, domain_.target_point({ActionKind::DeliverGoods, d})));
+      }
+      return std::min(1.0, best / span);
+    }
   }
   return 0.0;
+}
+
+double FieldPolicyRater::rollout(const WorldState& s, PlanAction a) const {
+  // As on the grid: the action, then the nearest-first greedy completion (the quickest box while there is
+  // room and a box, else the quickest building area), within the match; its points over what the stands
+  // still on the table and carried could score at most (2 each).
+  WorldState t = s;
+  double points = domain_.apply(t, a).reward;
+  const int capacity = domain_.config().stand_capacity;
+  std::vector<PlanAction> c;
+  for (int guard = 0; guard < 2 * (domain_.box_count() + domain_.building_depots()) + 2; ++guard) {
+    domain_.candidates(t, c);
+    const bool boxes = std::any_of(c.begin(), c.end(), [](PlanAction x) { return x.kind == ActionKind::PickBox; });
+    const bool deliver = t.carried > 0 && (t.carried >= capacity || !boxes);
+    PlanAction best{};
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const PlanAction x : c) {
+      const bool wanted = deliver ? x.kind == ActionKind::DeliverGoods && x.target < domain_.building_depots()
+                                  : x.kind == ActionKind::PickBox;
+      const double d = wanted ? domain_.duration(t, x) : best_d;
+      if (d < best_d) {
+        best = x;
+        best_d = d;
+      }
+    }
+    if (!std::isfinite(best_d) || t.time + best_d > domain_.config().match_s) break;
+    points += domain_.apply(t, best).reward;
+  }
+  const double on_table = static_cast<double>(std::count(s.box_available.begin(), s.box_available.end(), std::uint8_t{1}));
+  return std::clamp(points / std::max(1.0, 2.0 * (on_table + s.carried)), 0.0, 1.0);
 }
 
 void FieldPolicyRater::extract(const WorldState& s, PlanAction a, double* out) const {
@@ -80,10 +119,7 @@ double FieldPolicyRater::q(const WorldState& s, PlanAction a) const {
   if (!rated(a)) return std::numeric_limits<double>::quiet_NaN();
   double f[learn::kMaxFeatures];
   extract(s, a, f);
-  const Eigen::VectorXd& w = weights(a);
-  double v = w[0];
-  for (int i = 0; i < features_.size(); ++i) v += w[i + 1] * f[i];
-  return v;
+  return q_.value(head_action(a), f);
 }
 
 void FieldPolicyRater::terms(const WorldState& s, PlanAction a, double& bias, std::vector<Term>& out) const {
@@ -94,10 +130,10 @@ void FieldPolicyRater::terms(const WorldState& s, PlanAction a, double& bias, st
   }
   double f[learn::kMaxFeatures];
   extract(s, a, f);
-  const Eigen::VectorXd& w = weights(a);
-  bias = w[0];
+  double w[learn::kMaxFeatures];
+  bias = q_.attribution(head_action(a), f, w);
   for (int i = 0; i < features_.size(); ++i) {
-    out.push_back({learn::to_string(features_.features[static_cast<std::size_t>(i)]), f[i], w[i + 1], w[i + 1] * f[i]});
+    out.push_back({learn::to_string(features_.features[static_cast<std::size_t>(i)]), f[i], w[i], w[i] * f[i]});
   }
 }
 

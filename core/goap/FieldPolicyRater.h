@@ -6,13 +6,13 @@
 #include "goap/FieldDomain.h"
 #include "goap/Planner.h"
 #include "learn/Features.h"
-#include "learn/LinearQ.h"
+#include "learn/QFunction.h"
 
 namespace eurosim::goap {
 
 class FieldPolicyRater final : public ActionRater {
  public:
-  FieldPolicyRater(const FieldDomain& domain, const learn::LinearQ& q, learn::FeatureSet features)
+  FieldPolicyRater(const FieldDomain& domain, const learn::QFunction& q, learn::FeatureSet features)
       : domain_(domain), q_(q), features_(std::move(features)) {}
 
   double q(const WorldState& s, PlanAction a) const override;
@@ -26,10 +26,11 @@ class FieldPolicyRater final : public ActionRater {
  private:
   double value(learn::Feature f, const WorldState& s, PlanAction a) const;
   double nearest_box(const WorldState& s, PlanAction a, int rank) const;
-  const Eigen::VectorXd& weights(PlanAction a) const;
+  double rollout(const WorldState& s, PlanAction a) const;
+  static grid::GridAction head_action(PlanAction a);
 
   const FieldDomain& domain_;
-  const learn::LinearQ& q_;
+  const learn::QFunction& q_;
   learn::FeatureSet features_;
 };
 

@@ -13,12 +13,11 @@ void GridPolicyRater::terms(const WorldState& s, PlanAction a, double& bias, std
   double f[learn::kMaxFeatures];
   const grid::GridAction ga = GridDomain::to_grid(a);
   fx_.extract(domain_.to_grid(s), ga, f);
-  const Eigen::VectorXd& w =
-      q_.weights()[q_.mode() == learn::WeightsMode::Single ? 0 : static_cast<std::size_t>(learn::LinearQ::type_index(ga))];
-  bias = w[0];
+  double w[learn::kMaxFeatures];
+  bias = q_.attribution(ga, f, w);
   out.clear();
   for (int i = 0; i < fx_.size(); ++i) {
-    const double wi = w[i + 1];
+    const double wi = w[i];
     out.push_back({learn::to_string(fx_.set().features[static_cast<std::size_t>(i)]), f[i], wi, wi * f[i]});
   }
 }

@@ -1,15 +1,16 @@
 #pragma once
-/// A trained linear policy rating grid actions: Q(s, a) = w0 + Σ wi·Fi(s, a) with the policy's features.
+/// A trained policy rating grid actions with its features: Q(s, a) of the linear function or the network;
+/// terms explain it by feature (weights, or gradient × input for the network).
 #include "goap/GridDomain.h"
 #include "goap/Planner.h"
 #include "learn/Features.h"
-#include "learn/LinearQ.h"
+#include "learn/QFunction.h"
 
 namespace eurosim::goap {
 
 class GridPolicyRater final : public ActionRater {
  public:
-  GridPolicyRater(const GridDomain& domain, const learn::LinearQ& q, const learn::FeatureSet& features)
+  GridPolicyRater(const GridDomain& domain, const learn::QFunction& q, const learn::FeatureSet& features)
       : domain_(domain), q_(q), fx_(domain.env(), features) {}
 
   double q(const WorldState& s, PlanAction a) const override;
@@ -17,7 +18,7 @@ class GridPolicyRater final : public ActionRater {
 
  private:
   const GridDomain& domain_;
-  const learn::LinearQ& q_;
+  const learn::QFunction& q_;
   learn::FeatureExtractor fx_;
 };
 

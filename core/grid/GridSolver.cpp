@@ -214,6 +214,16 @@ Solution run_policy(const GridEnv& env, Objective objective, SolveStatus status,
 }
 
 GridAction greedy_choice(const GridEnv& env, const GridState& s, const std::vector<GridAction>& legal, Rng&) {
+  return greedy_baseline_action(env, s, legal);
+}
+
+GridAction random_choice(const GridEnv&, const GridState&, const std::vector<GridAction>& legal, Rng& rng) {
+  return legal[rng.below(legal.size())];
+}
+
+}  // namespace
+
+GridAction greedy_baseline_action(const GridEnv& env, const GridState& s, const std::vector<GridAction>& legal) {
   const bool full = s.carried >= env.spec().capacity;
   const bool boxes_left = std::any_of(legal.begin(), legal.end(), [&](GridAction a) {
     return a.kind == GridAction::Kind::PickBox && !env.is_threatened(a.target);
@@ -233,11 +243,12 @@ GridAction greedy_choice(const GridEnv& env, const GridState& s, const std::vect
   return best;
 }
 
-GridAction random_choice(const GridEnv&, const GridState&, const std::vector<GridAction>& legal, Rng& rng) {
-  return legal[rng.below(legal.size())];
+void complete_greedily(const GridEnv& env, GridState& s, std::vector<GridAction>& legal) {
+  while (!env.is_terminal(s)) {
+    env.legal_actions(s, legal);
+    env.step(s, greedy_baseline_action(env, s, legal));
+  }
 }
-
-}  // namespace
 
 double objective_value(const GridOutcome& o, Objective objective) {
   return objective == Objective::Performance ? performance(o) : game_score(o);

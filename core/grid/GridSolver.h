@@ -43,6 +43,12 @@ std::uint64_t exact_state_count(const GridSpec& grid);
 /// nearest box that is not threatened.
 Solution solve_greedy(const GridEnv& env, Objective objective);
 
+/// The greedy baseline's choice among `legal` in `s` (the rule of solve_greedy).
+GridAction greedy_baseline_action(const GridEnv& env, const GridState& s, const std::vector<GridAction>& legal);
+
+/// Plays the greedy baseline from `s` to the end of the episode; `legal` is scratch space.
+void complete_greedily(const GridEnv& env, GridState& s, std::vector<GridAction>& legal);
+
 /// Random baseline: uniformly random legal actions, from a seeded generator.
 Solution solve_random(const GridEnv& env, Objective objective, std::uint64_t seed);
 

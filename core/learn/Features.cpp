@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "grid/GridSolver.h"
+#include "world/Scoring.h"
+
 namespace eurosim::learn {
 namespace {
 
@@ -28,6 +31,10 @@ const std::vector<FeatureInfo>& table() {
       {Feature::OpponentToTarget, "OpponentToTarget", "min(1, Manhattan distance opponent -> target / (W + H))"},
       {Feature::StaticThreat, "StaticThreat", "1 when the target box is within the threat distance of the opponent"},
       {Feature::DynamicThreat, "DynamicThreat", "min(distance target -> opponent, 5) / 5"},
+      {Feature::DistanceToStand, "DistanceToStand",
+       "min(1, distance target -> nearest open stand (another one when delivering) / (W + H)), 1 when none"},
+      {Feature::GreedyRollout, "GreedyRollout",
+       "clamp((Pf after the action and a nearest-first greedy completion - Pf now) / the map's Pf bound, 0, 1)"},
   };
   return kTable;
 }
@@ -71,11 +78,15 @@ std::optional<FeatureSet> parse_feature_set(const std::string& spec, std::string
       set.features.push_back(Feature::StaticThreat);
     } else if (p == "DynamicThreat") {
       set.features.push_back(Feature::DynamicThreat);
+    } else if (p == "Rollout") {
+      set.features.push_back(Feature::GreedyRollout);
+    } else if (p == "Stand") {
+      set.features.push_back(Feature::DistanceToStand);
     } else if (p == "Opponent") {
       set.features.push_back(Feature::DistanceToOpponent);
       set.features.push_back(Feature::OpponentToTarget);
     } else if (p != "NoDetect") {
-      error = "unknown feature add-on \"" + p + "\" (expected Time, NoDetect, StaticThreat, DynamicThreat or Opponent)";
+      error = "unknown feature add-on \"" + p + "\" (expected Time, NoDetect, StaticThreat, DynamicThreat, Opponent, Stand or Rollout)";
       return std::nullopt;
     }
   }
@@ -90,6 +101,7 @@ std::optional<FeatureSet> parse_feature_set(const std::string& spec, std::string
 FeatureExtractor::FeatureExtractor(const grid::GridEnv& env, FeatureSet set) : env_(env), set_(std::move(set)) {
   const GridSpec& g = env.spec();
   scale_ = 1.0 / std::max(1, g.width_cells + g.height_cells);
+  pf_bound_ = std::max(1.0, max_score_grid(g).performance);
   n_ = static_cast<int>(g.boxes.size());
   const auto sorted_from = [&](Cell from) {
     std::vector<std::pair<int, int>> list;
@@ -118,6 +130,15 @@ double FeatureExtractor::nearest_box(const grid::GridState& s, grid::GridAction 
     if (++seen == rank) return std::min(1.0, d * scale_);
   }
   return 1.0;
+}
+
+double FeatureExtractor::rollout(const grid::GridState& s, grid::GridAction a) const {
+  thread_local std::vector<grid::GridAction> legal;
+  thread_local grid::GridState t;
+  t = s;
+  env_.step(t, a);
+  grid::complete_greedily(env_, t, legal);
+  return std::clamp((performance(t.outcome) - performance(s.outcome)) / pf_bound_, 0.0, 1.0);
 }
 
 double FeatureExtractor::value(Feature f, const grid::GridState& s, grid::GridAction a, Cell target,
@@ -160,6 +181,15 @@ double FeatureExtractor::value(Feature f, const grid::GridState& s, grid::GridAc
       return g.opponent ? std::min(manhattan(target, g.opponent->cell), static_cast<int>(kDynamicThreatRangeCells)) /
                               kDynamicThreatRangeCells
                         : 1.0;
+    case Feature::DistanceToStand: {
+      double best = 1.0;
+      for (std::size_t k = 0; k < g.stands.size(); ++k) {
+        if (!s.stand_open[k] || (!pick && static_cast<int>(k) == a.target)) continue;
+        best = std::min(best, env_.stand_distance(static_cast<int>(k), target) * scale_);
+      }
+      return best;
+    }
+    case Feature::GreedyRollout: return rollout(s, a);
   }
   return 0.0;
 }

@@ -33,8 +33,10 @@ enum class Feature : std::uint8_t {
   OpponentToTarget,    ///< opponent's cell to the action's target / D (1 without an opponent)
   StaticThreat,        ///< 1 when the target is a box within the opponent's threat distance, else 0
   DynamicThreat,       ///< min(distance target–opponent, L) / L with L = 5 cells (1 without an opponent)
+  DistanceToStand,     ///< target to the nearest open stand (another one when delivering) / D (1 when none)
+  GreedyRollout,       ///< Pf gained by the action and a greedy-baseline completion after it / the map's Pf bound
 };
-inline constexpr int kFeatureCount = 17;
+inline constexpr int kFeatureCount = 19;
 inline constexpr int kMaxFeatures = kFeatureCount;
 
 const char* to_string(Feature f);
@@ -51,7 +53,9 @@ std::vector<FeatureInfo> describe_features();
 /// Bases: PosBoard (position + board), ActionStates (PosBoard + distances to nearby boxes), NoPosition
 /// (ActionStates without position). Add-ons: Time (time left, time from the beginning), NoDetect (nothing
 /// about the opponent; the default), StaticThreat, DynamicThreat, Opponent (distance to the opponent and
-/// its distance to the target).
+/// its distance to the target), Stand (EuroSim's: the distance from the target to the nearest open stand,
+/// i.e. the way to the next delivery), Rollout (EuroSim's: what the action followed by the nearest-first
+/// greedy baseline would still score, a cost-to-go estimate; greedy over it alone is the rollout policy).
 struct FeatureSet {
   std::string name;
   std::vector<Feature> features;
@@ -79,7 +83,10 @@ class FeatureExtractor {
 
   const grid::GridEnv& env_;
   FeatureSet set_;
+  double rollout(const grid::GridState& s, grid::GridAction a) const;
+
   double scale_ = 1.0;  // 1 / D
+  double pf_bound_ = 1.0;
   int n_ = 0;
   /// Per target (boxes 0..n-1, stands n..n+m-1): the boxes sorted by distance from it, with distances.
   std::vector<std::vector<std::pair<int, int>>> nearest_;

@@ -19,7 +19,7 @@ class PolicyParser {
   std::optional<Policy> parse(const Json& root) {
     if (!r_.object(root, "", {"format", "version", "program_version", "features", "feature_names", "weights_mode",
                               "weights", "params", "rewards", "seed", "episodes", "maps", "learning_curve",
-                              "status", "message"})) {
+                              "status", "message", "approximator", "network", "selection"})) {
       return std::nullopt;
     }
     if (!r_.header(root, kPolicyFormat, kPolicyVersion, "policy")) return std::nullopt;
@@ -65,7 +65,20 @@ class PolicyParser {
     if (mode) {
       if (auto m = r_.choice(*mode, "weights_mode", {"single", "per-action"})) wm = static_cast<WeightsMode>(*m);
     }
-    p.q = LinearQ(p.features.size(), wm);
+    // Linear unless the file says otherwise (files from before the network have no "approximator").
+    Approximator approx = Approximator::Linear;
+    if (const Json* a = JsonReader::optional(root, "approximator")) {
+      if (auto k = r_.choice(*a, "approximator", {"linear", "neural"})) approx = static_cast<Approximator>(*k);
+    }
+    if (approx == Approximator::Linear) {
+      if (JsonReader::optional(root, "network")) r_.error("network", "only used with \"approximator\": \"neural\"");
+      p.q = QFunction(p.features.size(), wm);
+    } else {
+      std::vector<int> hidden;
+      double scale = 1.0;
+      if (!network(root, hidden, scale)) return;
+      p.q = QFunction::neural(p.features.size(), wm, hidden, scale, 0);
+    }
     const Json* w = r_.required(root, "", "weights");
     const std::vector<std::string> keys = wm == WeightsMode::Single ? std::vector<std::string>{"all"}
                                                                      : std::vector<std::string>{"pick_box", "deliver"};
@@ -74,14 +87,18 @@ class PolicyParser {
       const std::string path = join_path("weights", keys[k]);
       const Json* v = r_.required(*w, "weights", keys[k].c_str());
       if (!v || !r_.array(*v, path)) continue;
-      const std::size_t want = static_cast<std::size_t>(p.features.size()) + 1;
+      const std::size_t want = static_cast<std::size_t>(p.q.parameter_count());
       if (v->size() != want) {
-        r_.error(path, "expected " + std::to_string(want) + " weights (bias + " + std::to_string(want - 1) +
-                           " features), got " + std::to_string(v->size()));
+        r_.error(path, approx == Approximator::Linear
+                           ? "expected " + std::to_string(want) + " weights (bias + " + std::to_string(want - 1) +
+                                 " features), got " + std::to_string(v->size())
+                           : "expected " + std::to_string(want) + " network parameters (" +
+                                 std::to_string(p.features.size()) + " inputs, hidden " + p.q.network().describe() +
+                                 "), got " + std::to_string(v->size()));
         continue;
       }
       for (std::size_t i = 0; i < v->size(); ++i) {
-        if (auto x = r_.number((*v)[i], index_path(path, i), -1e12, 1e12)) p.q.weights()[k][static_cast<int>(i)] = *x;
+        if (auto x = r_.number((*v)[i], index_path(path, i), -1e12, 1e12)) p.q.parameters()[k][static_cast<int>(i)] = *x;
       }
     }
     for (const auto& item : w->items()) {
@@ -91,9 +108,36 @@ class PolicyParser {
     }
   }
 
+  bool network(const Json& root, std::vector<int>& hidden, double& scale) {
+    const Json* n = r_.required(root, "", "network");
+    if (!n || !r_.object(*n, "network", {"hidden", "activation", "output_scale"})) return false;
+    if (auto act = r_.required_string(*n, "network", "activation"); act && *act != "tanh") {
+      r_.error("network.activation", "expected \"tanh\", got \"" + *act + "\"");
+    }
+    scale = r_.required_number(*n, "network", "output_scale", 1e-6, 1e9).value_or(0.0);
+    const Json* h = r_.required(*n, "network", "hidden");
+    if (!h || !r_.array(*h, "network.hidden")) return false;
+    if (h->empty() || h->size() > static_cast<std::size_t>(kMaxHiddenLayers)) {
+      r_.error("network.hidden", "expected 1 to " + std::to_string(kMaxHiddenLayers) + " hidden layer sizes, got " +
+                                     std::to_string(h->size()));
+      return false;
+    }
+    bool ok = scale > 0.0;
+    for (std::size_t i = 0; i < h->size(); ++i) {
+      auto units = r_.integer((*h)[i], index_path("network.hidden", i), 1, kMaxHiddenUnits);
+      if (units) {
+        hidden.push_back(*units);
+      } else {
+        ok = false;
+      }
+    }
+    return ok;
+  }
+
   void params(const Json& root, Policy& p) {
     const Json* pj = r_.required(root, "", "params");
-    if (pj && r_.object(*pj, "params", {"preset", "alpha", "gamma", "rho", "alpha_decay", "lambda", "traces"})) {
+    if (pj && r_.object(*pj, "params", {"preset", "alpha", "gamma", "rho", "alpha_decay", "lambda", "traces",
+                                               "rho_decay", "normalised_step", "delta_clip"})) {
       p.params_name = r_.required_string(*pj, "params", "preset").value_or("");
       p.params.alpha = r_.required_number(*pj, "params", "alpha", 0.0, 1e6).value_or(0.0);
       p.params.gamma = r_.required_number(*pj, "params", "gamma", 0.0, 1.0).value_or(0.0);
@@ -103,6 +147,13 @@ class PolicyParser {
       if (const Json* l = JsonReader::optional(*pj, "lambda")) p.params.lambda = r_.number(*l, "params.lambda", 0.0, 1.0).value_or(0.0);
       if (const Json* t = JsonReader::optional(*pj, "traces")) {
         if (auto k = r_.choice(*t, "params.traces", {"replacing", "accumulating"})) p.params.traces = static_cast<Traces>(*k);
+      }
+      // Stabilisers: absent when off.
+      if (const Json* v = JsonReader::optional(*pj, "rho_decay")) p.params.rho_decay = r_.number(*v, "params.rho_decay", 0.0, 1e6).value_or(0.0);
+      if (const Json* v = JsonReader::optional(*pj, "delta_clip")) p.params.delta_clip = r_.number(*v, "params.delta_clip", 0.0, 1e9).value_or(0.0);
+      if (const Json* v = JsonReader::optional(*pj, "normalised_step")) {
+        if (v->is_boolean()) p.params.normalised_step = v->get<bool>();
+        else r_.error("params.normalised_step", "expected true or false, got " + describe_json(*v));
       }
     }
     if (const Json* rw = JsonReader::optional(root, "rewards")) {
@@ -140,6 +191,11 @@ class PolicyParser {
       if (auto st = r_.choice(*s, "status", {"ok", "diverged"})) p.status = *st == 0 ? "ok" : "diverged";
     }
     if (const Json* m = JsonReader::optional(root, "message")) p.message = r_.string(*m, "message", true).value_or("");
+    if (const Json* sel = JsonReader::optional(root, "selection"); sel && r_.object(*sel, "selection", {"every", "episode", "pf"})) {
+      p.select_every = r_.required_integer(*sel, "selection", "every", 1, 1000000000).value_or(0);
+      p.selected_episode = r_.required_integer(*sel, "selection", "episode", 0, 1000000000).value_or(0);
+      p.selected_pf = r_.required_number(*sel, "selection", "pf", -1e12, 1e12).value_or(0.0);
+    }
   }
 
   JsonReader& r_;
@@ -171,12 +227,16 @@ std::string serialize_policy(const Policy& p) {
   j["features"] = p.features.name;
   j["feature_names"] = nlohmann::ordered_json::array();
   for (Feature f : p.features.features) j["feature_names"].push_back(to_string(f));
+  if (p.q.approximator() == Approximator::Neural) {  // linear policies keep the format they always had
+    j["approximator"] = to_string(p.q.approximator());
+    j["network"] = {{"hidden", p.q.network().hidden()}, {"activation", "tanh"}, {"output_scale", p.q.output_scale()}};
+  }
   j["weights_mode"] = to_string(p.q.mode());
   if (p.q.mode() == WeightsMode::Single) {
-    j["weights"]["all"] = weights_json(p.q.weights()[0]);
+    j["weights"]["all"] = weights_json(p.q.parameters()[0]);
   } else {
-    j["weights"]["pick_box"] = weights_json(p.q.weights()[0]);
-    j["weights"]["deliver"] = weights_json(p.q.weights()[1]);
+    j["weights"]["pick_box"] = weights_json(p.q.parameters()[0]);
+    j["weights"]["deliver"] = weights_json(p.q.parameters()[1]);
   }
   j["params"] = {{"preset", p.params_name}, {"alpha", p.params.alpha}, {"gamma", p.params.gamma},
                  {"rho", p.params.rho}, {"alpha_decay", p.params.alpha_decay}};
@@ -184,6 +244,9 @@ std::string serialize_policy(const Policy& p) {
     j["params"]["lambda"] = p.params.lambda;
     j["params"]["traces"] = to_string(p.params.traces);
   }
+  if (p.params.rho_decay != 0.0) j["params"]["rho_decay"] = p.params.rho_decay;
+  if (p.params.normalised_step) j["params"]["normalised_step"] = true;
+  if (p.params.delta_clip != 0.0) j["params"]["delta_clip"] = p.params.delta_clip;
   j["rewards"] = {{"crash_penalty", p.rewards.crash_penalty}, {"full_stand_bonus", p.rewards.full_stand_bonus}};
   j["seed"] = p.seed;
   j["episodes"] = p.episodes;
@@ -192,6 +255,9 @@ std::string serialize_policy(const Policy& p) {
   j["learning_curve"] = p.curve;
   j["status"] = p.status;
   if (!p.message.empty()) j["message"] = p.message;
+  if (p.select_every > 0) {
+    j["selection"] = {{"every", p.select_every}, {"episode", p.selected_episode}, {"pf", p.selected_pf}};
+  }
   return j.dump(2) + "\n";
 }
 

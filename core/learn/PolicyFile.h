@@ -1,6 +1,7 @@
 #pragma once
 /// Policy files: versioned JSON (`"format": "eurosim-policy", "version": 1`) holding the feature extractor,
-/// the weight vectors, the training parameters, seed, episodes, the maps trained on (name and content
+/// the weight vectors (or, with `"approximator": "neural"`, the network's hidden sizes, output scale and flat
+/// parameters per head), the training parameters, seed, episodes, the maps trained on (name and content
 /// hash), the learning curve and the program version. Loading validates like map files do.
 #include <optional>
 #include <string>
@@ -22,7 +23,7 @@ struct PolicyMapRef {
 
 struct Policy {
   FeatureSet features;
-  LinearQ q{0, WeightsMode::Single};
+  QFunction q;
   std::string params_name;
   SarsaParams params;
   grid::GridRewardConfig rewards;
@@ -33,6 +34,9 @@ struct Policy {
   std::string program_version;
   std::string status = "ok";     ///< "ok" or "diverged"
   std::string message;           ///< why training stopped early
+  int select_every = 0;          ///< snapshot selection (TrainConfig::select_every); 0: the last weights
+  int selected_episode = 0;      ///< episodes trained by the kept snapshot
+  double selected_pf = 0.0;      ///< its mean greedy Pf on the selection maps
 };
 
 struct PolicyLoadResult {

@@ -18,7 +18,7 @@ struct MapContext {
 };
 
 /// ε-greedy choice; writes the chosen action's features into `f`.
-grid::GridAction choose(const LinearQ& q, const FeatureExtractor& fx, const grid::GridState& s,
+grid::GridAction choose(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
                         const std::vector<grid::GridAction>& legal, double rho, Rng& rng, std::vector<double>& f) {
   grid::GridAction a;
   if (rng.uniform() < rho) {
@@ -30,31 +30,29 @@ grid::GridAction choose(const LinearQ& q, const FeatureExtractor& fx, const grid
   return a;
 }
 
-/// The eligibility traces of a run: one vector per weight vector, cleared at every episode's start.
+/// The eligibility traces of a run: one vector per head, cleared at every episode's start.
 class EligibilityTraces {
  public:
-  EligibilityTraces(const LinearQ& q, const SarsaParams& p) : decay_(p.gamma * p.lambda), kind_(p.traces) {
-    for (const Eigen::VectorXd& w : q.weights()) e_.push_back(Eigen::VectorXd::Zero(w.size()));
+  EligibilityTraces(const QFunction& q, const SarsaParams& p) : decay_(p.gamma * p.lambda), kind_(p.traces) {
+    for (const Eigen::VectorXd& w : q.parameters()) e_.push_back(Eigen::VectorXd::Zero(w.size()));
   }
   void clear() {
     for (Eigen::VectorXd& e : e_) e.setZero();
   }
-  /// One SARSA(λ) step for action `a` with features `f`: decays every trace, adds ∇Q(s, a) and moves the
-  /// weights by α·δ·e. With λ = 0 the traces are exactly [1, F(s, a)] and 0, so this is SARSA(0)'s update.
-  void step(LinearQ& q, grid::GridAction a, const double* f, double alpha_delta) {
-    const std::size_t k = q.mode() == WeightsMode::Single ? 0 : static_cast<std::size_t>(LinearQ::type_index(a));
+  /// One SARSA(λ) step for the head `k` of the acting action, whose gradient is `g`: decays every trace,
+  /// adds g (accumulating) or sets e_i = g_i wherever g_i ≠ 0 (replacing), and moves the parameters by
+  /// step·e. With λ = 0 the traces are exactly g and 0, so this is SARSA(0)'s update.
+  void step(QFunction& q, std::size_t k, const Eigen::VectorXd& g, double step) {
     for (Eigen::VectorXd& e : e_) e *= decay_;
     Eigen::VectorXd& e = e_[k];
     if (kind_ == Traces::Accumulating) {
-      e[0] += 1.0;
-      e.tail(q.features()) += Eigen::Map<const Eigen::VectorXd>(f, q.features());
+      e += g;
     } else {
-      e[0] = 1.0;
-      for (int i = 0; i < q.features(); ++i) {
-        if (f[i] != 0.0) e[i + 1] = f[i];
+      for (Eigen::Index i = 0; i < g.size(); ++i) {
+        if (g[i] != 0.0) e[i] = g[i];
       }
     }
-    for (std::size_t v = 0; v < e_.size(); ++v) q.weights()[v] += alpha_delta * e_[v];
+    for (std::size_t v = 0; v < e_.size(); ++v) q.parameters()[v] += step * e_[v];
   }
 
  private:
@@ -62,6 +60,13 @@ class EligibilityTraces {
   Traces kind_;
   std::vector<Eigen::VectorXd> e_;
 };
+
+/// Mean greedy Pf over the selection maps.
+double greedy_mean_pf(const QFunction& q, const std::vector<std::unique_ptr<MapContext>>& maps) {
+  double sum = 0.0;
+  for (const auto& m : maps) sum += performance(play_greedy(q, m->env, m->fx).outcome);
+  return maps.empty() ? 0.0 : sum / static_cast<double>(maps.size());
+}
 
 }  // namespace
 
@@ -80,10 +85,23 @@ std::optional<SarsaParams> find_params_preset(const std::string& name) {
   // Not from the thesis: a far-sighted discount and a small step, which per-action weights need to learn
   // to fill the robot before delivering (see the note of the decision-policy issue for the measurements).
   if (name == "tuned") return SarsaParams{0.02, 0.99, 0.1, 0.0};
+  // EuroSim's stabilised recipes (docs/experiments/stability): undiscounted episodes (the score is what
+  // counts), a step normalised by the gradient's norm for the linear function, a clipped TD error for the
+  // network. Both are meant for snapshot selection and the Rollout feature; see the stability experiment.
+  if (name == "stable") {
+    SarsaParams p{0.3, 1.0, 0.1, 0.0};
+    p.normalised_step = true;
+    return p;
+  }
+  if (name == "stable-neural") {
+    SarsaParams p{0.03, 1.0, 0.1, 0.0};
+    p.delta_clip = 1.0;
+    return p;
+  }
   return std::nullopt;
 }
 
-grid::GridAction greedy_action(const LinearQ& q, const FeatureExtractor& fx, const grid::GridState& s,
+grid::GridAction greedy_action(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
                                const std::vector<grid::GridAction>& legal, std::vector<double>* q_values) {
   double f[kMaxFeatures];
   grid::GridAction best = legal.front();
@@ -101,9 +119,13 @@ grid::GridAction greedy_action(const LinearQ& q, const FeatureExtractor& fx, con
   return best;
 }
 
-grid::GridState play_greedy(const LinearQ& q, const grid::GridEnv& env, const FeatureSet& features,
+grid::GridState play_greedy(const QFunction& q, const grid::GridEnv& env, const FeatureSet& features,
                             std::vector<grid::GridAction>* actions) {
-  const FeatureExtractor fx(env, features);
+  return play_greedy(q, env, FeatureExtractor(env, features), actions);
+}
+
+grid::GridState play_greedy(const QFunction& q, const grid::GridEnv& env, const FeatureExtractor& fx,
+                            std::vector<grid::GridAction>* actions) {
   grid::GridState s = env.initial_state();
   std::vector<grid::GridAction> legal;
   while (!env.is_terminal(s)) {
@@ -121,17 +143,42 @@ int curve_bucket_episodes(const TrainConfig& config) {
 
 TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& config, TrainProgress progress) {
   TrainResult result;
-  result.q = LinearQ(config.features.size(), config.weights);
+  const int nf = config.features.size();
+  // The network's initial weights come from their own stream, so they do not shift the episodes' draws.
+  result.q = config.approximator == Approximator::Neural
+                 ? QFunction::neural(nf, config.weights, config.hidden, config.output_scale,
+                                     Rng::derive(config.seed, 0x6e6e))
+                 : QFunction(nf, config.weights);
+  const double unit = result.q.output_scale();
   std::vector<std::unique_ptr<MapContext>> contexts;
   for (const TrainMap& m : maps) contexts.push_back(std::make_unique<MapContext>(m, config));
+  std::vector<std::unique_ptr<MapContext>> selection;
+  if (config.select_every > 0) {
+    for (const TrainMap& m : config.select_maps.empty() ? maps : config.select_maps) {
+      selection.push_back(std::make_unique<MapContext>(m, config));
+    }
+  }
+  std::vector<Eigen::VectorXd> best = result.q.parameters();
+  double best_pf = -INFINITY;
+  const auto consider_snapshot = [&](int episodes_done) {
+    const double pf = greedy_mean_pf(result.q, selection);
+    if (pf >= best_pf) {
+      best_pf = pf;
+      best = result.q.parameters();
+      result.selected_episode = episodes_done;
+      result.selected_pf = pf;
+    }
+  };
   Rng rng(config.seed);
   const int bucket = curve_bucket_episodes(config);
   double bucket_sum = 0.0;
   int bucket_count = 0;
-  std::vector<double> f(static_cast<std::size_t>(config.features.size()));
+  std::vector<double> f(static_cast<std::size_t>(nf));
   std::vector<double> f_next(f.size());
+  Eigen::VectorXd grad(result.q.parameter_count());
   std::vector<grid::GridAction> legal;
   EligibilityTraces traces(result.q, config.params);
+  const SarsaParams& p = config.params;
   for (int e = 0; e < config.episodes; ++e) {
     // Step 0. Cancellation is checked between episodes only, so a cancelled run stops with whole episodes.
     if (progress.cancel && progress.cancel->load(std::memory_order_relaxed)) {
@@ -141,42 +188,48 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
     }
     // Step 1. The episode's map: the only one, or a uniformly random one of several.
     const MapContext& ctx = *contexts[maps.size() == 1 ? 0 : rng.below(maps.size())];
-    const double alpha = config.params.alpha / (1.0 + config.params.alpha_decay * e);
+    const double alpha = p.alpha / (1.0 + p.alpha_decay * e);
+    const double rho = p.rho_decay > 0.0 ? p.rho / (1.0 + p.rho_decay * e) : p.rho;
     grid::GridState s = ctx.env.initial_state();
     if (ctx.env.is_terminal(s)) continue;
-    const std::vector<Eigen::VectorXd> episode_start = result.q.weights();
+    const std::vector<Eigen::VectorXd> episode_start = result.q.parameters();
     traces.clear();
     ctx.env.legal_actions(s, legal);
-    grid::GridAction a = choose(result.q, ctx.fx, s, legal, config.params.rho, rng, f);
+    grid::GridAction a = choose(result.q, ctx.fx, s, legal, rho, rng, f);
     for (;;) {
       // Step 2. Act, observe the reward and the next state.
-      const double q_sa = result.q.value(a, f.data());
+      const double q_sa = result.q.gradient(a, f.data(), grad.data()) * unit;
       const grid::StepResult r = ctx.env.step(s, a);
       ++result.decisions;
       // Step 3. δ = r + γ Q(s', a') − Q(s, a), or r − Q(s, a) at a terminal state; e ← γλe + ∇Q(s, a);
-      // w += α δ e (with λ = 0: w += α δ [1, F(s, a)]).
+      // θ += α δ e (with λ = 0: θ += α δ ∇Q). The network learns Q / output_scale, so δ is taken in
+      // those units.
       double delta = r.reward - q_sa;
       grid::GridAction next{};
       if (!r.done) {
         ctx.env.legal_actions(s, legal);
-        next = choose(result.q, ctx.fx, s, legal, config.params.rho, rng, f_next);
-        delta += config.params.gamma * result.q.value(next, f_next.data());
+        next = choose(result.q, ctx.fx, s, legal, rho, rng, f_next);
+        delta += p.gamma * result.q.value(next, f_next.data());
       }
-      traces.step(result.q, a, f.data(), alpha * delta);
+      if (unit != 1.0) delta /= unit;
+      if (p.delta_clip > 0.0) delta = std::clamp(delta, -p.delta_clip, p.delta_clip);
+      const double step_alpha = p.normalised_step ? alpha / grad.squaredNorm() : alpha;
+      traces.step(result.q, static_cast<std::size_t>(result.q.head(a)), grad, step_alpha * delta);
       if (!std::isfinite(delta) || !result.q.finite()) {
-        result.q.weights() = episode_start;  // keep the last finite weights, from before this episode
+        result.q.parameters() = episode_start;  // keep the last finite weights, from before this episode
         result.diverged = true;
         result.message = "weights became non-finite at episode " + std::to_string(e + 1) + " of " +
                          std::to_string(config.episodes) + " (alpha " + std::to_string(alpha) +
                          " is too high for these features)";
         result.episodes_run = e + 1;
+        if (config.select_every > 0 && result.selected_episode > 0) result.q.parameters() = best;
         return result;
       }
       if (r.done) break;
       a = next;
       f.swap(f_next);
     }
-    // Step 4. Learning curve and progress.
+    // Step 4. Learning curve, snapshot selection and progress.
     bucket_sum += performance(s.outcome);
     if (++bucket_count == bucket) {
       result.curve.push_back(bucket_sum / bucket_count);
@@ -184,11 +237,16 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
       bucket_count = 0;
     }
     result.episodes_run = e + 1;
+    if (config.select_every > 0 && (e + 1) % config.select_every == 0) consider_snapshot(e + 1);
     if (progress.callback && progress.every > 0 && (e + 1) % progress.every == 0) {
       progress.callback(progress.user, e + 1, config.episodes, result.curve.empty() ? 0.0 : result.curve.back());
     }
   }
   if (bucket_count > 0) result.curve.push_back(bucket_sum / bucket_count);
+  if (config.select_every > 0) {
+    if (result.episodes_run % config.select_every != 0 || result.episodes_run == 0) consider_snapshot(result.episodes_run);
+    result.q.parameters() = best;
+  }
   return result;
 }
 

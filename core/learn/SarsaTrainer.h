@@ -1,6 +1,8 @@
 #pragma once
-/// SARSA(λ) (SARSA(0) by default) with ε-greedy exploration and linear value-function approximation (thesis sections 2.2.4,
-/// 4.3, 5.2.5), on one map or a random map per episode from several.
+/// SARSA(λ) (SARSA(0) by default) with ε-greedy exploration and linear or neural value-function approximation
+/// (thesis sections 2.2.4, 4.3, 5.2.5; semi-gradient SARSA(λ), Sutton and Barto 12.7), on one map or a random
+/// map per episode from several. Stabilisers beyond the thesis, all off by default: decaying exploration,
+/// a step size normalised by the gradient's norm, clipped TD errors, and keeping the best greedy snapshot.
 #include <atomic>
 #include <cstdint>
 #include <optional>
@@ -9,7 +11,7 @@
 
 #include "grid/GridEnv.h"
 #include "learn/Features.h"
-#include "learn/LinearQ.h"
+#include "learn/QFunction.h"
 
 namespace eurosim::learn {
 
@@ -27,10 +29,14 @@ struct SarsaParams {
   double alpha_decay = 0.0;  ///< α_e = α / (1 + alpha_decay · e) at episode e [Limit: >= 0]
   double lambda = 0.0;       ///< trace decay λ of SARSA(λ); 0 gives SARSA(0) bit for bit [Limit: [0, 1]]
   Traces traces = Traces::Replacing;
+  double rho_decay = 0.0;    ///< ρ_e = ρ / (1 + rho_decay · e) at episode e [Limit: >= 0]
+  bool normalised_step = false;  ///< α_t = α / ‖∇y‖² (normalised LMS; ‖∇y‖ >= 1 because of the bias)
+  double delta_clip = 0.0;   ///< |δ| / output_scale clipped to this; 0: no clipping [Limit: >= 0]
 };
 
 /// "normal" (0.1, 0.6, 0.05), "multi" (0.3, 0.6, 0.05), "initial" (0.7, 0.3, 0.2) from the thesis, and
-/// "tuned" (0.02, 0.99, 0.1), EuroSim's own.
+/// "tuned" (0.02, 0.99, 0.1), EuroSim's own; "stable" (0.3, 1, 0.1, normalised step) for linear and
+/// "stable-neural" (0.03, 1, 0.1, TD error clipped to ±1) for neural policies, EuroSim's stabilised recipes.
 std::optional<SarsaParams> find_params_preset(const std::string& name);
 
 struct TrainMap {
@@ -45,16 +51,24 @@ struct TrainConfig {
   SarsaParams params;
   std::string params_name = "normal";
   grid::GridRewardConfig rewards;
+  Approximator approximator = Approximator::Linear;
+  std::vector<int> hidden = {32, 32};  ///< hidden layers of the network (neural only)
+  double output_scale = 100.0;         ///< Q = output_scale · network output (neural only) [Limit: > 0]
   int episodes = 30000;                ///< [Limit: >= 1]
   std::uint64_t seed = 1;
   int curve_points = 100;              ///< learning-curve resolution: averages over episodes / curve_points
+  /// Snapshot selection: every `select_every` episodes (and at the end) the greedy policy is played on
+  /// `select_maps` (the training maps when empty); the result holds the snapshot with the best mean Pf,
+  /// the latest on ties. 0: the result is the last weights.
+  int select_every = 0;
+  std::vector<TrainMap> select_maps;
 };
 
 /// Episodes averaged into one learning-curve point: max(1, episodes / curve_points).
 int curve_bucket_episodes(const TrainConfig& config);
 
 struct TrainResult {
-  LinearQ q{0, WeightsMode::Single};
+  QFunction q;
   std::vector<double> curve;           ///< mean Pf of the episodes in each learning-curve bucket
   int episodes_run = 0;
   std::uint64_t decisions = 0;
@@ -63,6 +77,8 @@ struct TrainResult {
   bool cancelled = false;              ///< `TrainProgress::cancel` stopped the run after `episodes_run`
                                        ///< episodes; `q` and `curve` hold what was learnt until then
   std::string message;                 ///< why training stopped early (non-finite weights, cancelled), else empty
+  int selected_episode = 0;            ///< with select_every: episodes trained by the kept snapshot
+  double selected_pf = 0.0;            ///< with select_every: its mean greedy Pf on the selection maps
 };
 
 /// Called after every `every` episodes with (episodes done, mean Pf of the last ones); for progress bars.
@@ -80,11 +96,13 @@ struct TrainProgress {
 TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& config, TrainProgress progress = {});
 
 /// The greedy policy's choice (highest Q, first on ties) among `legal` in state `s`.
-grid::GridAction greedy_action(const LinearQ& q, const FeatureExtractor& fx, const grid::GridState& s,
+grid::GridAction greedy_action(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
                                const std::vector<grid::GridAction>& legal, std::vector<double>* q_values = nullptr);
 
 /// Plays one episode greedily; returns the final state (outcome, crash, time-out).
-grid::GridState play_greedy(const LinearQ& q, const grid::GridEnv& env, const FeatureSet& features,
+grid::GridState play_greedy(const QFunction& q, const grid::GridEnv& env, const FeatureSet& features,
+                            std::vector<grid::GridAction>* actions = nullptr);
+grid::GridState play_greedy(const QFunction& q, const grid::GridEnv& env, const FeatureExtractor& fx,
                             std::vector<grid::GridAction>* actions = nullptr);
 
 }  // namespace eurosim::learn

@@ -12,7 +12,7 @@
 #include "goap/Explanation.h"
 #include "goap/FieldDomain.h"
 #include "goap/Planner.h"
-#include "learn/LinearQ.h"
+#include "learn/QFunction.h"
 #include "learn/Features.h"
 #include "match/Motors.h"
 #include "match/Navigator.h"
@@ -32,7 +32,7 @@ std::optional<OpponentKind> parse_opponent_kind(const std::string& name);
 
 /// A trained policy for the planner (optional: without one the planner uses A* goal by goal).
 struct PolicyRef {
-  const learn::LinearQ* q = nullptr;
+  const learn::QFunction* q = nullptr;
   learn::FeatureSet features;
 };
 

@@ -138,7 +138,7 @@ std::uint64_t run_seed(std::uint64_t base_seed, int run) {
   return Rng::derive(base_seed, static_cast<std::uint64_t>(run));
 }
 
-double greedy_pf(const learn::LinearQ& q, const learn::FeatureSet& features, const std::vector<learn::TrainMap>& maps) {
+double greedy_pf(const learn::QFunction& q, const learn::FeatureSet& features, const std::vector<learn::TrainMap>& maps) {
   double sum = 0.0;
   for (const learn::TrainMap& m : maps) {
     const grid::GridEnv env(m.grid);
@@ -162,6 +162,9 @@ learn::Policy make_policy(const learn::TrainConfig& config, const std::vector<le
   p.program_version = version_string();
   p.status = result.diverged ? "diverged" : "ok";
   p.message = result.message;
+  p.select_every = config.select_every;
+  p.selected_episode = result.selected_episode;
+  p.selected_pf = result.selected_pf;
   return p;
 }
 
@@ -232,6 +235,10 @@ WeightMatrix weight_matrix(const std::vector<learn::Policy>& policies, std::vect
   assert(column_runs.size() == policies.size());
   m.column_runs = std::move(column_runs);
   if (policies.empty()) return m;
+  // A network's parameters have no meaning per feature: neural policies have no weight table.
+  for (const learn::Policy& p : policies) {
+    if (!p.q.linear()) return m;
+  }
   const learn::Policy& first = policies.front();
   const bool per_action = first.q.mode() == learn::WeightsMode::PerAction;
   for (const char* type : per_action ? std::vector<const char*>{"PickBox: ", "Deliver: "} : std::vector<const char*>{""}) {
@@ -240,7 +247,7 @@ WeightMatrix weight_matrix(const std::vector<learn::Policy>& policies, std::vect
   }
   m.values.resize(static_cast<Eigen::Index>(m.row_names.size()), static_cast<Eigen::Index>(policies.size()));
   for (std::size_t c = 0; c < policies.size(); ++c) {
-    const std::vector<Eigen::VectorXd>& w = policies[c].q.weights();
+    const std::vector<Eigen::VectorXd>& w = policies[c].q.parameters();
     assert(policies[c].q.mode() == first.q.mode() && policies[c].features.features == first.features.features);
     Eigen::Index row = 0;
     for (const Eigen::VectorXd& v : w) {

@@ -56,7 +56,7 @@ WriteResult save_policy(const std::string& path, const learn::Policy& policy);
 std::uint64_t run_seed(std::uint64_t base_seed, int run);
 
 /// Mean Pf of the greedy policy over `maps` (the training maps), one deterministic episode each.
-double greedy_pf(const learn::LinearQ& q, const learn::FeatureSet& features, const std::vector<learn::TrainMap>& maps);
+double greedy_pf(const learn::QFunction& q, const learn::FeatureSet& features, const std::vector<learn::TrainMap>& maps);
 
 /// The policy file contents of a finished run; `config.seed` is the run's own seed (`run_seed`).
 learn::Policy make_policy(const learn::TrainConfig& config, const std::vector<learn::TrainMap>& maps,
@@ -112,7 +112,8 @@ struct WeightMatrix {
   Eigen::MatrixXd values;         ///< row_names.size() × column_runs.size()
 };
 
-/// The matrix of `policies`, which must share their feature set and weights mode (asserted).
+/// The matrix of `policies`, which must share their feature set and weights mode (asserted). Empty (no
+/// rows) when a policy is neural: its parameters have no meaning per feature.
 WeightMatrix weight_matrix(const std::vector<learn::Policy>& policies, std::vector<int> column_runs = {});
 
 // ---------------------------------------------------------------------------------------------------------

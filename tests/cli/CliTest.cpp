@@ -211,6 +211,42 @@ TEST(Cli, PlanPrintsTheOptimalPlanAndExplainsPolicyDecisions) {
   std::filesystem::remove(policy);
 }
 
+TEST(Cli, ANeuralPolicyTrainsEvaluatesAndPlansLikeALinearOne) {
+  const std::string policy = temp_path("neural_policy.json");
+  const CliRun t = run_eurosim("train --map " + kThesis + "small_1.json --approximator neural --hidden 8x8 --weights "
+                               "per-action --params stable-neural --features ActionStates+Rollout --episodes 300 "
+                               "--select-every 100 -o " + policy);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto pj = nlohmann::json::parse(eurosim::test::read_text(policy));
+  EXPECT_EQ(pj["approximator"], "neural");
+  EXPECT_EQ(pj["network"]["hidden"], nlohmann::json::parse("[8, 8]"));
+  EXPECT_EQ(pj["selection"]["every"], 100);
+  const CliRun ev = run_eurosim("eval --policy " + policy + " --map " + kThesis + "small_1.json --json");
+  ASSERT_EQ(ev.exit_code, 0) << ev.err;
+  // The kept snapshot is the one that scored best on the training map, and eval replays it exactly.
+  EXPECT_EQ(nlohmann::json::parse(ev.out)[0]["pf"].get<double>(), pj["selection"]["pf"].get<double>());
+  const CliRun e = run_eurosim("plan --map " + kThesis + "small_1.json --policy " + policy + " --explain --json");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const auto ej = nlohmann::json::parse(e.out);
+  EXPECT_EQ(ej["heuristic"], "policy");
+  ASSERT_FALSE(ej["explanation"]["decisions"].empty());
+  const CliRun table = run_eurosim("plan --map " + kThesis + "small_1.json --policy " + policy + " --explain");
+  EXPECT_NE(table.out.find("GreedyRollout"), std::string::npos) << table.out;
+  std::filesystem::remove(policy);
+
+  const std::string m = "--map " + kThesis + "small_1.json -o " + temp_path("never.json");
+  for (const char* bad : {"0x4", "8x", "1x2x3x4", "999"}) {
+    const CliRun h = run_eurosim("train " + m + " --approximator neural --hidden " + bad);
+    EXPECT_EQ(h.exit_code, 2) << bad;
+    EXPECT_NE(h.err.find("--hidden"), std::string::npos) << h.err;
+  }
+  EXPECT_EQ(run_eurosim("train " + m + " --approximator cubic").exit_code, 2);
+  EXPECT_EQ(run_eurosim("train " + m + " --select-every -3").exit_code, 2);
+  const CliRun sm = run_eurosim("train " + m + " --select-every 10 --select-map " + kMap);
+  EXPECT_EQ(sm.exit_code, 2);
+  EXPECT_NE(sm.err.find("needs a grid map"), std::string::npos) << sm.err;
+}
+
 TEST(Cli, PlanOnTheEurobotFieldForEachGoal) {
   for (const char* goal : {"end", "tower", "popcorn", "clappers"}) {
     const CliRun r = run_eurosim("plan --map " + kMap + " --goal " + goal + " --budget 20000 --json");

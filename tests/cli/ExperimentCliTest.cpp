@@ -90,6 +90,10 @@ std::vector<ThesisTable> thesis_tables() {
                                              "SMMF-static",   "MMSF-NoDetect", "MMSF",      "MMSF-static",   "MMMF-NoDetect",
                                              "MMMF",          "MMMF-static", "*optimum*",   "*greedy*"};
   const std::vector<std::string> edge_rows = {"SMSF", "MMSF", "SMMF", "MMMF"};
+  const std::vector<std::string> beyond_rows = {"Thesis SARSA(0)", "Per-action, tuned", "+ snapshot selection",
+                                                "Stable linear",   "Stable neural",     "*optimum*", "*greedy*"};
+  const std::vector<std::string> general_rows = {"Thesis SARSA(0)", "+ snapshot selection", "Stable linear",
+                                                 "Stable neural",   "*optimum*",            "*greedy*"};
   const std::vector<std::string> four = {"Variation", "Box A", "Box B", "Box C", "Deliver"};
   const std::vector<std::string> three = {"Variation", "Box A", "Box B", "Box C"};
   return {
@@ -104,6 +108,8 @@ std::vector<ThesisTable> thesis_tables() {
       {"delivery-on-time", "5.11", with("Setup", time_cols), time_rows},
       {"avoid-opponent", "5.12", with("Variation", opp_cols), opp_rows},
       {"avoid-opponent", "5.13", with("Variation", opp_cols), opp_rows},
+      {"stability", "S.1", {"Learner", "Medium 1", "Medium 2", "Large 1", "Large 2"}, beyond_rows},
+      {"generalisation", "G.1", with("Learner", with("Held-out (20 maps)", kStatic)), general_rows},
       {"edge-cases", "5.14", four, edge_rows},
       {"edge-cases", "5.15", four, edge_rows},
       {"edge-cases", "5.16", three, edge_rows},
@@ -118,7 +124,8 @@ std::vector<ThesisTable> thesis_tables() {
 const std::string kFast = EUROSIM_EXPERIMENT_FAST_ARGS;
 
 const std::vector<std::string> kExperiments = {"feature-extractors", "multi-map",      "multi-weights", "variants",
-                                               "delivery-on-time",   "avoid-opponent", "edge-cases"};
+                                               "delivery-on-time",   "avoid-opponent", "edge-cases",    "stability",
+                                               "generalisation"};
 
 bool is_png(const std::string& path) {
   std::string text;

@@ -9,6 +9,7 @@
 
 #include "TestUtil.h"
 #include "experiment/Report.h"
+#include "grid/MapGenerator.h"
 
 using namespace eurosim;
 using namespace eurosim::experiment;
@@ -55,7 +56,8 @@ TEST(ExperimentSpecs, EveryExperimentOfChapterFiveIsThere) {
   std::vector<std::string> names;
   for (const ExperimentSpec& e : experiments()) names.push_back(e.name);
   EXPECT_EQ(names, (std::vector<std::string>{"feature-extractors", "multi-map", "multi-weights", "variants",
-                                             "delivery-on-time", "avoid-opponent", "edge-cases"}));
+                                             "delivery-on-time", "avoid-opponent", "edge-cases", "stability",
+                                             "generalisation"}));
   std::set<std::string> tables;
   for (const ExperimentSpec& e : experiments()) {
     for (const TableSpec& t : e.tables) tables.insert(t.id);
@@ -79,12 +81,53 @@ TEST(ExperimentSpecs, CellsReferToVariantsEvaluatedOnTheirMaps) {
           const Variant* v = e.find_variant(c.variant);
           ASSERT_TRUE(v) << c.variant;
           const std::string& map = t.kind == TableKind::Choice ? t.choice_map : c.map;
-          EXPECT_NE(std::find(v->eval_maps.begin(), v->eval_maps.end(), map), v->eval_maps.end())
-              << e.name << " " << c.variant << " is not evaluated on " << map;
+          // A group's cell needs every map of the group.
+          const MapGroup* g = e.find_group(map);
+          for (const std::string& m : g ? g->maps : std::vector<std::string>{map}) {
+            EXPECT_NE(std::find(v->eval_maps.begin(), v->eval_maps.end(), m), v->eval_maps.end())
+                << e.name << " " << c.variant << " is not evaluated on " << m;
+          }
         }
       }
     }
   }
+}
+
+TEST(ExperimentSpecs, GeneratedMapsAndMapGroups) {
+  const ExperimentSpec& g = *find_experiment("generalisation");
+  const MapSet& maps = maps_for(g);
+  const Variant& v = g.variants.at(2);
+  EXPECT_EQ(v.train_maps.size(), 100u);
+  EXPECT_EQ(v.select_maps.size(), 10u);
+  // Training, selection and held-out maps are disjoint: the held-out seeds are never trained or selected on.
+  std::set<std::string> seen(v.train_maps.begin(), v.train_maps.end());
+  for (const std::string& m : v.select_maps) EXPECT_TRUE(seen.insert(m).second) << m;
+  const MapGroup* held = g.find_group("held-out");
+  ASSERT_TRUE(held);
+  ASSERT_EQ(held->maps.size(), 20u);
+  for (const std::string& m : held->maps) EXPECT_TRUE(seen.insert(m).second) << m;
+  // A generated map is the generator's map of that preset and seed.
+  const Map direct = grid::generate_grid_map({*grid::find_preset("medium"), 3001, std::nullopt, false, 0});
+  EXPECT_EQ(maps.at("gen-medium-3001").grid.boxes, direct.grid.boxes);
+  EXPECT_EQ(maps.at("gen-medium-3001").name, "gen-medium-3001");
+  // The group's optimum is the mean of its maps' optima (three of them, to keep the test quick).
+  ExperimentSpec small = g;
+  small.variants.resize(1);
+  small.variants[0].eval_maps = {"gen-medium-3001", "gen-medium-3002", "gen-medium-3003"};
+  small.map_groups = {{"three", small.variants[0].eval_maps}};
+  const Optima optima = solve_optima(small, maps);
+  double sum = 0.0;
+  for (const std::string& m : small.map_groups[0].maps) sum += optima.at(m).score;
+  EXPECT_NEAR(optima.at("three").score, sum / 3.0, 1e-9);
+  EXPECT_TRUE(optima.at("three").exact);
+  // Names that look generated but are not are named in the error.
+  ExperimentSpec bad = g;
+  bad.variants.resize(1);
+  bad.variants[0].eval_maps = {"gen-huge-1", "gen-medium-x"};
+  const auto loaded = load_maps(bad, EUROSIM_MAPS_DIR);
+  EXPECT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.error.find("gen-huge-1: expected a generated map gen-PRESET-SEED"), std::string::npos) << loaded.error;
+  EXPECT_NE(loaded.error.find("gen-medium-x"), std::string::npos) << loaded.error;
 }
 
 TEST(ExperimentSpecs, TablesHaveTheThesisRowsAndColumns) {
@@ -201,7 +244,7 @@ TEST(ExperimentJobs, DeterministicOnAnyNumberOfThreads) {
     EXPECT_GT(one[i].decisions, 0u);
   }
   // Different runs of a variant are different policies.
-  EXPECT_NE(one[0].policy.q.weights()[0], one[1].policy.q.weights()[0]);
+  EXPECT_NE(one[0].policy.q.parameters()[0], one[1].policy.q.parameters()[0]);
 }
 
 TEST(ExperimentJobs, CancelSkipsJobsNotStarted) {

@@ -37,7 +37,7 @@ TEST(Features, UnknownNamesAreRejectedWithTheAcceptedOnes) {
 
 TEST(Features, EveryFeatureStaysInZeroOneOverThousandsOfRandomStates) {
   std::string error;
-  const FeatureSet all = *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent", error);
+  const FeatureSet all = *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent+Stand+Rollout", error);
   ASSERT_EQ(all.size(), kFeatureCount);
   Rng rng(3);
   long checked = 0;

@@ -33,9 +33,9 @@ GridSpec random_map(Rng& rng, int max_boxes) {
 }
 
 /// A linear policy with random weights: enough to exercise the policy heuristic on any map.
-learn::LinearQ random_policy(Rng& rng, int features, learn::WeightsMode mode) {
-  learn::LinearQ q(features, mode);
-  for (auto& w : q.weights()) {
+learn::QFunction random_policy(Rng& rng, int features, learn::WeightsMode mode) {
+  learn::QFunction q(features, mode);
+  for (auto& w : q.parameters()) {
     for (int i = 0; i < w.size(); ++i) w[i] = rng.uniform() * 20.0 - 10.0;
   }
   return q;
@@ -58,7 +58,7 @@ TEST(Planner, EveryPlanIsLegalStepByStepAndReachesItsGoalWhenFound) {
   for (int m = 0; m < 150; ++m) {
     const grid::GridEnv env(random_map(rng, 7));
     const GridDomain domain(env);
-    const learn::LinearQ q = random_policy(rng, fs.size(), m % 2 ? learn::WeightsMode::Single : learn::WeightsMode::PerAction);
+    const learn::QFunction q = random_policy(rng, fs.size(), m % 2 ? learn::WeightsMode::Single : learn::WeightsMode::PerAction);
     const GridPolicyRater rater(domain, q, fs);
     for (int k = 0; k < 8; ++k) {
       const WorldState start = random_state(domain, rng, static_cast<int>(rng.below(6)));
@@ -144,7 +144,7 @@ TEST(Planner, ExplanationContributionsSumToTheQValue) {
   for (int m = 0; m < 20; ++m) {
     const grid::GridEnv env(random_map(rng, 7));
     const GridDomain domain(env);
-    const learn::LinearQ q = random_policy(rng, fs.size(), learn::WeightsMode::PerAction);
+    const learn::QFunction q = random_policy(rng, fs.size(), learn::WeightsMode::PerAction);
     const GridPolicyRater rater(domain, q, fs);
     PlanRequest req;
     req.heuristic = HeuristicKind::Policy;

@@ -12,8 +12,8 @@ Policy sample(WeightsMode mode) {
   std::string error;
   Policy p;
   p.features = *parse_feature_set("ActionStates+StaticThreat", error);
-  p.q = LinearQ(p.features.size(), mode);
-  for (auto& w : p.q.weights()) {
+  p.q = QFunction(p.features.size(), mode);
+  for (auto& w : p.q.parameters()) {
     for (int i = 0; i < w.size(); ++i) w[i] = 0.1 * i - 1.0 / 3.0;
   }
   p.params_name = "normal";
@@ -41,7 +41,7 @@ TEST(PolicyFile, RoundTripIsExact) {
     PolicyLoadResult r = parse_policy(text);
     ASSERT_TRUE(r.ok()) << all(r);
     EXPECT_EQ(serialize_policy(*r.policy), text);
-    EXPECT_EQ(r.policy->q.weights(), p.q.weights());
+    EXPECT_EQ(r.policy->q.parameters(), p.q.parameters());
     EXPECT_EQ(r.policy->seed, p.seed);
   }
 }

@@ -9,47 +9,11 @@
 #include "grid/GridSolver.h"
 #include "common/Random.h"
 #include "learn/SarsaTrainer.h"
+#include "LearnFixtures.h"
 
 using namespace eurosim;
 using namespace eurosim::learn;
 
-namespace {
-
-TrainMap corridor() {
-  TrainMap m;
-  m.name = "corridor";
-  m.grid.width_cells = 5;
-  m.grid.height_cells = 1;
-  m.grid.start = {0, 0};
-  m.grid.boxes = {{3, 0}};
-  m.grid.stands = {{4, 0}};
-  return m;
-}
-
-std::uint64_t hash_weights(const LinearQ& q) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (const auto& w : q.weights()) {
-    for (int i = 0; i < w.size(); ++i) {
-      std::uint64_t bits;
-      const double v = w[i];
-      std::memcpy(&bits, &v, sizeof bits);
-      for (int b = 0; b < 8; ++b) h = (h ^ ((bits >> (8 * b)) & 0xFF)) * 1099511628211ULL;
-    }
-  }
-  return h;
-}
-
-TrainConfig config(const std::string& features, int episodes, std::uint64_t seed) {
-  std::string error;
-  TrainConfig c;
-  c.features = *parse_feature_set(features, error);
-  c.params = *find_params_preset("normal");
-  c.episodes = episodes;
-  c.seed = seed;
-  return c;
-}
-
-}  // namespace
 
 TEST(Sarsa, OneEpisodeMatchesTheHandComputedUpdates) {
   TrainConfig c = config("PosBoard", 1, 1);
@@ -63,7 +27,7 @@ TEST(Sarsa, OneEpisodeMatchesTheHandComputedUpdates) {
   // Step 2, Deliver to (4,0): F2 = [1 | 0, 1, 0, 0, 0, 0, 1, 2/6], r2 = 30 - 0.5·2 = 29, terminal:
   //   Q = w·F2 = 4 + 3 + (8/3)(1/3) = 7 + 8/9, δ2 = 29 - Q, w += 0.5 · δ2 · F2.
   const double d2 = 29.0 - (7.0 + 8.0 / 9.0);
-  const Eigen::VectorXd& w = r.q.weights()[0];
+  const Eigen::VectorXd& w = r.q.parameters()[0];
   ASSERT_EQ(w.size(), 9);
   EXPECT_DOUBLE_EQ(w[0], 4.0 + 0.5 * d2);
   EXPECT_DOUBLE_EQ(w[1], 0.0);
@@ -82,9 +46,9 @@ TEST(Sarsa, PerActionWeightsUpdateOnlyTheActingType) {
   c.params = {0.5, 0.6, 0.0, 0.0};
   c.weights = WeightsMode::PerAction;
   const TrainResult r = train_sarsa({corridor()}, c);
-  ASSERT_EQ(r.q.weights().size(), 2u);
-  EXPECT_DOUBLE_EQ(r.q.weights()[0][0], 4.0);          // PickBox: δ1 = 8 only
-  EXPECT_DOUBLE_EQ(r.q.weights()[1][0], 0.5 * 29.0);   // Deliver: Q was 0, δ2 = 29
+  ASSERT_EQ(r.q.parameters().size(), 2u);
+  EXPECT_DOUBLE_EQ(r.q.parameters()[0][0], 4.0);          // PickBox: δ1 = 8 only
+  EXPECT_DOUBLE_EQ(r.q.parameters()[1][0], 0.5 * 29.0);   // Deliver: Q was 0, δ2 = 29
 }
 
 TEST(Sarsa, DivergenceStopsTheRunWithAMessage) {
@@ -129,8 +93,8 @@ namespace {
 
 /// SARSA(0) written out plainly, as train_sarsa did before eligibility traces: the reference that λ = 0 must
 /// reproduce bit for bit (same generator draws, same floating-point operations).
-LinearQ reference_sarsa0(const std::vector<TrainMap>& maps, const TrainConfig& c) {
-  LinearQ q(c.features.size(), c.weights);
+QFunction reference_sarsa0(const std::vector<TrainMap>& maps, const TrainConfig& c) {
+  QFunction q(c.features.size(), c.weights);
   std::vector<std::unique_ptr<grid::GridEnv>> envs;
   std::vector<std::unique_ptr<FeatureExtractor>> fxs;
   for (const TrainMap& m : maps) {
@@ -161,7 +125,9 @@ LinearQ reference_sarsa0(const std::vector<TrainMap>& maps, const TrainConfig& c
         next = choose(*fxs[m], s, f_next);
         delta += c.params.gamma * q.value(next, f_next.data());
       }
-      q.update(a, f.data(), alpha * delta);
+      Eigen::VectorXd& w = q.parameters()[static_cast<std::size_t>(q.head(a))];  // LinearQ::update
+      w[0] += alpha * delta;
+      w.tail(c.features.size()) += alpha * delta * Eigen::Map<const Eigen::VectorXd>(f.data(), c.features.size());
       if (r.done) break;
       a = next;
       f.swap(f_next);
@@ -195,7 +161,7 @@ TEST(SarsaLambda, OneEpisodeWithTracesMatchesTheHandComputedUpdates) {
   const double s2 = 0.5 * d2;  // α δ2
   TrainConfig c = config("PosBoard", 1, 1);
   c.params = {0.5, 0.6, 0.0, 0.0, 0.5, Traces::Accumulating};
-  const Eigen::VectorXd acc = train_sarsa({corridor()}, c).q.weights()[0];
+  const Eigen::VectorXd acc = train_sarsa({corridor()}, c).q.parameters()[0];
   // F1 = [1 | 0, 3/4, 1/4, 0, 1/5, 0, 0, 4/6], F2 = [1 | 0, 1, 0, 0, 0, 0, 1, 2/6]; e2 = 0.3·F1 + F2.
   EXPECT_DOUBLE_EQ(acc[0], 4.0 + s2 * 1.3);
   EXPECT_DOUBLE_EQ(acc[2], 3.0 + s2 * (0.3 * 0.75 + 1.0));
@@ -205,7 +171,7 @@ TEST(SarsaLambda, OneEpisodeWithTracesMatchesTheHandComputedUpdates) {
   EXPECT_NEAR(acc[8], 8.0 / 3.0 + s2 * (0.3 * 4.0 / 6.0 + 2.0 / 6.0), 1e-12);
   // Replacing: where F2 ≠ 0 the trace is F2 itself, elsewhere 0.3·F1.
   c.params.traces = Traces::Replacing;
-  const Eigen::VectorXd rep = train_sarsa({corridor()}, c).q.weights()[0];
+  const Eigen::VectorXd rep = train_sarsa({corridor()}, c).q.parameters()[0];
   EXPECT_DOUBLE_EQ(rep[0], 4.0 + s2);
   EXPECT_DOUBLE_EQ(rep[2], 3.0 + s2);
   EXPECT_DOUBLE_EQ(rep[3], 1.0 + s2 * 0.3 * 0.25);

@@ -82,8 +82,8 @@ TEST(SarsaCancel, StopsBetweenEpisodesWithTheWeightsOfTheEpisodesDone) {
   config.episodes = 50;
   const learn::TrainResult whole = learn::train_sarsa(maps, config);
   EXPECT_FALSE(whole.cancelled);
-  ASSERT_EQ(cut.q.weights().size(), whole.q.weights().size());
-  EXPECT_EQ(cut.q.weights()[0], whole.q.weights()[0]);
+  ASSERT_EQ(cut.q.parameters().size(), whole.q.parameters().size());
+  EXPECT_EQ(cut.q.parameters()[0], whole.q.parameters()[0]);
 
   std::atomic<bool> already{true};
   learn::TrainProgress before;
@@ -127,7 +127,7 @@ TEST(TrainingJob, ShortJobMatchesTrainSarsaBitForBit) {
     EXPECT_EQ(v.curve_average, moving_average(v.curve, 4));
     EXPECT_DOUBLE_EQ(v.greedy_pf, greedy_pf(direct.q, c.features, maps));
     for (int i = 0; i < rows; ++i) {
-      EXPECT_EQ(s.weights.values(i, r), direct.q.weights()[0][i]) << "run " << r << " row " << i;
+      EXPECT_EQ(s.weights.values(i, r), direct.q.parameters()[0][i]) << "run " << r << " row " << i;
     }
     EXPECT_EQ(learn::serialize_policy(s.policies[static_cast<std::size_t>(r)]),
               learn::serialize_policy(make_policy(c, maps, direct)));
@@ -143,7 +143,7 @@ TEST(TrainingJob, PerActionWeightMatrixStacksBothTypes) {
   ASSERT_EQ(s.weights.values.rows(), 2 * n);
   EXPECT_EQ(s.weights.row_names[0], "PickBox: w0");
   EXPECT_EQ(s.weights.row_names[static_cast<std::size_t>(n)], "Deliver: w0");
-  const auto& deliver = s.policies[1].q.weights()[1];
+  const auto& deliver = s.policies[1].q.parameters()[1];
   for (int i = 0; i < n; ++i) EXPECT_EQ(s.weights.values(n + i, 1), deliver[i]);
 }
 
@@ -235,7 +235,7 @@ TEST(TrainingJob, EvaluatePoliciesGivesGapsToTheOptimum) {
   learn::TrainConfig c = small_config(2000, 5);
   const learn::Policy trained = make_policy(c, {maps[0]}, learn::train_sarsa({maps[0]}, c));
   learn::Policy zero = trained;  // all-zero weights: always the first legal action
-  zero.q = learn::LinearQ(c.features.size(), learn::WeightsMode::Single);
+  zero.q = learn::QFunction(c.features.size(), learn::WeightsMode::Single);
   const Evaluation e = evaluate_policies({trained, zero}, maps);
   ASSERT_EQ(e.policies.size(), 2u);
   ASSERT_EQ(e.map_names, (std::vector<std::string>{"small_1", "small_2"}));

@@ -1,0 +1,63 @@
+#pragma once
+/// The action-value function Q(s, a) of a policy: linear (thesis eq. 4.1) or a small neural network
+/// (learn/Mlp.h), with one head for all actions (WeightsMode::Single) or one per action type (PerAction).
+/// Trainer, evaluation, planner raters and policy files all go through this class, so a neural policy is
+/// used exactly like a linear one.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "grid/GridEnv.h"
+#include "learn/LinearQ.h"
+#include "learn/Mlp.h"
+
+namespace eurosim::learn {
+
+enum class Approximator : std::uint8_t { Linear, Neural };
+const char* to_string(Approximator a);
+
+class QFunction {
+ public:
+  /// A linear function with zero weights (thesis eq. 4.1).
+  QFunction(int features = 0, WeightsMode mode = WeightsMode::Single);
+  /// A network per head with hidden layers `hidden`, initialised from `init_seed`. The value is
+  /// Q = output_scale · y(F(s, a)): the network learns Q in units of output_scale (reward scaling).
+  static QFunction neural(int features, WeightsMode mode, const std::vector<int>& hidden, double output_scale,
+                          std::uint64_t init_seed);
+
+  Approximator approximator() const { return neural_ ? Approximator::Neural : Approximator::Linear; }
+  WeightsMode mode() const { return linear_.mode(); }
+  int features() const { return linear_.features(); }
+  int heads() const { return mode() == WeightsMode::Single ? 1 : 2; }
+  int head(grid::GridAction a) const { return mode() == WeightsMode::Single ? 0 : LinearQ::type_index(a); }
+  /// Parameters per head: linear [w0, w1..wn]; neural the network's flat vector (learn/Mlp.h).
+  int parameter_count() const { return neural_ ? mlp_.parameter_count() : features() + 1; }
+  double output_scale() const { return scale_; }
+  const Mlp& network() const { return mlp_; }
+
+  double value(grid::GridAction a, const double* f) const;
+
+  /// The head's output y (Q / output_scale) and its gradient ∂y/∂θ of the acting head (parameter_count()
+  /// values): [1, F] for the linear function.
+  double gradient(grid::GridAction a, const double* f, double* grad) const;
+
+  /// Explanation of Q(s, a) by feature: `weight[i]` = ∂Q/∂Fi (the weight wi for the linear function) and
+  /// the returned bias = Q − Σ weight[i]·Fi, so that bias + Σ weight[i]·Fi = Q (gradient × input
+  /// attribution for the network).
+  double attribution(grid::GridAction a, const double* f, double* weight) const;
+
+  std::vector<Eigen::VectorXd>& parameters() { return neural_ ? theta_ : linear_.weights(); }
+  const std::vector<Eigen::VectorXd>& parameters() const { return neural_ ? theta_ : linear_.weights(); }
+  /// The linear function, or null for a neural one (weight tables and heat maps).
+  const LinearQ* linear() const { return neural_ ? nullptr : &linear_; }
+  bool finite() const;
+
+ private:
+  LinearQ linear_;  // mode and features always; the weights only when linear
+  bool neural_ = false;
+  Mlp mlp_;
+  double scale_ = 1.0;
+  std::vector<Eigen::VectorXd> theta_;
+};
+
+}  // namespace eurosim::learn
