@@ -322,7 +322,7 @@ void add_settings_options(CLI::App* cmd, ExperimentArgs& a) {
 }  // namespace
 
 void add_experiment_commands(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand("experiment", "Reproduce the thesis's chapter 5 experiments: tables and figures");
+  CLI::App* cmd = app.add_subcommand("experiment", "The thesis's chapter 5 experiments and EuroSim's stability and generalisation ones: tables and figures");
   cmd->require_subcommand(1);
   CLI::App* list_cmd = cmd->add_subcommand("list", "The experiments, with their variants and default run counts");
   list_cmd->callback([&action] { action = [] { return list(); }; });

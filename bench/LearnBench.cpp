@@ -28,13 +28,16 @@ void BM_BaselineRandomEpisodes(benchmark::State& state, const std::string& map) 
   state.counters["decisions/s"] = benchmark::Counter(static_cast<double>(decisions), benchmark::Counter::kIsRate);
 }
 
-void BM_TrainSarsa(benchmark::State& state, const std::string& map, const std::string& params, eurosim::learn::WeightsMode mode) {
+void BM_TrainSarsa(benchmark::State& state, const std::string& map, const std::string& params, eurosim::learn::WeightsMode mode,
+                   const std::string& features = "ActionStates",
+                   eurosim::learn::Approximator approximator = eurosim::learn::Approximator::Linear) {
   const eurosim::GridSpec g = thesis_map(map);
   std::string error;
   eurosim::learn::TrainConfig c;
-  c.features = *eurosim::learn::parse_feature_set("ActionStates", error);
+  c.features = *eurosim::learn::parse_feature_set(features, error);
   c.params = *eurosim::learn::find_params_preset(params);
   c.weights = mode;
+  c.approximator = approximator;
   c.episodes = 1000;
   std::uint64_t decisions = 0;
   for (auto _ : state) {
@@ -63,6 +66,13 @@ BENCHMARK_CAPTURE(BM_TrainSarsa, small_1, std::string("small_1"), std::string("n
 BENCHMARK_CAPTURE(BM_BaselineRandomEpisodes, medium_1, std::string("medium_1"));
 BENCHMARK_CAPTURE(BM_TrainSarsa, medium_1, std::string("medium_1"), std::string("normal"), WeightsMode::Single)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSarsa, medium_1_tuned_per_action, std::string("medium_1"), std::string("tuned"), WeightsMode::PerAction)->Unit(benchmark::kMillisecond);
+// Issue 9's learners on medium_1: the stable linear and neural recipes (Rollout feature), same 1000 episodes.
+BENCHMARK_CAPTURE(BM_TrainSarsa, medium_1_stable_linear, std::string("medium_1"), std::string("stable"), WeightsMode::PerAction,
+                  std::string("ActionStates+Rollout"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSarsa, medium_1_neural_no_rollout, std::string("medium_1"), std::string("stable-neural"), WeightsMode::PerAction,
+                  std::string("ActionStates"), eurosim::learn::Approximator::Neural)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSarsa, medium_1_stable_neural, std::string("medium_1"), std::string("stable-neural"), WeightsMode::PerAction,
+                  std::string("ActionStates+Rollout"), eurosim::learn::Approximator::Neural)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BaselineRandomEpisodes, large_1, std::string("large_1"));
 BENCHMARK_CAPTURE(BM_TrainSarsa, large_1, std::string("large_1"), std::string("normal"), WeightsMode::Single)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SolveGreedyBaseline, medium_1, std::string("medium_1"))->Unit(benchmark::kMicrosecond);

@@ -8,6 +8,13 @@
 #include <cmath>
 
 namespace eurosim::plot {
+namespace {
+
+/// A computed coordinate as a pixel index: clamped far outside any canvas before the conversion, so that it
+/// is defined for every input (NaN gives 0).
+int pixel(double v) { return std::isnan(v) ? 0 : static_cast<int>(std::clamp(v, -1e7, 1e7)); }
+
+}  // namespace
 
 /// Per-pixel coverage (0..1) over a clipped box of the canvas; shapes merge by maximum so that a polyline
 /// or a dash pattern is blended once.
@@ -16,10 +23,10 @@ struct Canvas::Coverage {
   std::vector<float> values;
 
   Coverage(const Canvas& canvas, float min_x, float min_y, float max_x, float max_y) {
-    x0 = std::max(0, static_cast<int>(std::floor(min_x)));
-    y0 = std::max(0, static_cast<int>(std::floor(min_y)));
-    const int x1 = std::min(canvas.width_, static_cast<int>(std::ceil(max_x)) + 1);
-    const int y1 = std::min(canvas.height_, static_cast<int>(std::ceil(max_y)) + 1);
+    x0 = std::max(0, pixel(std::floor(min_x)));
+    y0 = std::max(0, pixel(std::floor(min_y)));
+    const int x1 = std::min(canvas.width_, pixel(std::ceil(max_x)) + 1);
+    const int y1 = std::min(canvas.height_, pixel(std::ceil(max_y)) + 1);
     w = std::max(0, x1 - x0);
     h = std::max(0, y1 - y0);
     values.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0.0f);
@@ -29,10 +36,10 @@ struct Canvas::Coverage {
   void add_segment(Point a, Point b, float width_px) {
     const float half = width_px / 2 + 0.5f;
     const float peak = std::min(width_px, 1.0f);  // hairlines get fainter rather than thicker
-    const int xa = std::max(x0, static_cast<int>(std::floor(std::min(a.x, b.x) - half)));
-    const int xb = std::min(x0 + w - 1, static_cast<int>(std::ceil(std::max(a.x, b.x) + half)));
-    const int ya = std::max(y0, static_cast<int>(std::floor(std::min(a.y, b.y) - half)));
-    const int yb = std::min(y0 + h - 1, static_cast<int>(std::ceil(std::max(a.y, b.y) + half)));
+    const int xa = std::max(x0, pixel(std::floor(std::min(a.x, b.x) - half)));
+    const int xb = std::min(x0 + w - 1, pixel(std::ceil(std::max(a.x, b.x) + half)));
+    const int ya = std::max(y0, pixel(std::floor(std::min(a.y, b.y) - half)));
+    const int yb = std::min(y0 + h - 1, pixel(std::ceil(std::max(a.y, b.y) + half)));
     const float dx = b.x - a.x, dy = b.y - a.y;
     const float length2 = dx * dx + dy * dy;
     for (int y = ya; y <= yb; ++y) {
@@ -76,11 +83,11 @@ Placement place(const Font& font, Point anchor, std::string_view text, const Tex
   if (style.v == VAlign::bottom) ay += font.descent(style.size_px);
   // Whole-pixel origins keep glyphs as crisp as the rasteriser made them.
   if (style.vertical) {
-    p.ox = static_cast<int>(std::lround(anchor.x - ay));
-    p.oy = static_cast<int>(std::lround(anchor.y + ax));
+    p.ox = pixel(std::round(anchor.x - ay));
+    p.oy = pixel(std::round(anchor.y + ax));
   } else {
-    p.ox = static_cast<int>(std::lround(anchor.x - ax));
-    p.oy = static_cast<int>(std::lround(anchor.y - ay));
+    p.ox = pixel(std::round(anchor.x - ax));
+    p.oy = pixel(std::round(anchor.y - ay));
   }
   return p;
 }
@@ -139,10 +146,10 @@ void Canvas::composite(const Coverage& mask, Color colour) {
 void Canvas::fill_rect(Rect r, Color colour) {
   if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.w) || !std::isfinite(r.h)) return;
   if (r.w <= 0 || r.h <= 0) return;
-  const int xa = std::max(0, static_cast<int>(std::floor(r.x)));
-  const int xb = std::min(width_ - 1, static_cast<int>(std::ceil(r.right())) - 1);
-  const int ya = std::max(0, static_cast<int>(std::floor(r.y)));
-  const int yb = std::min(height_ - 1, static_cast<int>(std::ceil(r.bottom())) - 1);
+  const int xa = std::max(0, pixel(std::floor(r.x)));
+  const int xb = std::min(width_ - 1, pixel(std::ceil(r.right())) - 1);
+  const int ya = std::max(0, pixel(std::floor(r.y)));
+  const int yb = std::min(height_ - 1, pixel(std::ceil(r.bottom())) - 1);
   for (int y = ya; y <= yb; ++y) {
     const auto fy = static_cast<float>(y);
     const float cy = std::min(r.bottom(), fy + 1) - std::max(r.y, fy);
@@ -220,7 +227,7 @@ void Canvas::fill_polygon(const std::vector<Point>& points, Color colour) {
       for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
         const float xa = std::max(crossings[k], static_cast<float>(mask.x0));
         const float xb = std::min(crossings[k + 1], static_cast<float>(mask.x0 + mask.w));
-        for (int x = static_cast<int>(std::floor(xa)); static_cast<float>(x) < xb; ++x) {
+        for (int x = pixel(std::floor(xa)); static_cast<float>(x) < xb; ++x) {
           const auto fx = static_cast<float>(x);
           const float overlap = std::min(xb, fx + 1) - std::max(xa, fx);
           if (overlap > 0 && x >= mask.x0 && x < mask.x0 + mask.w) mask.at(x, y) += overlap / kSub;
