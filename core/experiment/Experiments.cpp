@@ -430,9 +430,11 @@ ExperimentSpec stability() {
       "the greedy policy is played on the training map and the best snapshot is kept); + the Rollout feature "
       "with the 'stable' parameters (undiscounted, step 0.3 normalised by the feature vector's norm) = stable "
       "linear; the same with a 32x32 tanh network ('stable-neural': step 0.03, TD error clipped to ±100 Pf) = "
-      "stable neural. On the Large maps the two stable learners train 3,000 episodes (the Rollout feature "
+      "stable neural. Run r of every learner on a map has the same seed. On the Large maps the two stable "
+      "learners train 3,000 episodes (the Rollout feature "
       "costs a greedy completion per candidate action there), the others 30,000.";
   e.scoring = Scoring::Performance;
+  e.shared_seeds = true;
   const std::vector<std::string> maps = {"medium_1", "medium_2", "large_1", "large_2"};
   const std::vector<std::string> columns = {"Medium 1", "Medium 2", "Large 1", "Large 2"};
   TableSpec mean = table("S.1", "Mean Pf of the 20 seeds of each learner, on the map it was trained on",
@@ -471,8 +473,9 @@ ExperimentSpec generalisation() {
       "per episode); snapshot selection plays the greedy policy on 10 other generated maps (gen-medium-2001 to "
       "2010). Each policy is evaluated once on 20 held-out generated maps (gen-medium-3001 to 3020, seeds never "
       "trained or selected on) and on the thesis's Medium and Large maps, in Pf. Learners as in the stability "
-      "experiment.";
+      "experiment; run r of every learner has the same seed.";
   e.scoring = Scoring::Performance;
+  e.shared_seeds = true;
   const std::vector<std::string> train = generated("medium", 1001, 100);
   const std::vector<std::string> select = generated("medium", 2001, 10);
   const std::vector<std::string> held_out = generated("medium", 3001, 20);

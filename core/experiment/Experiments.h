@@ -105,6 +105,9 @@ struct ExperimentSpec {
   std::vector<std::pair<std::string, double>> thesis_edge_scores;
   double thesis_edge_maximum = kNoValue;
   std::vector<MapGroup> map_groups;
+  /// Run r of every variant with the same training maps gets the same seed (learners compared on the same
+  /// seeds); otherwise seeds follow the variant's whole training configuration (the thesis experiments).
+  bool shared_seeds = false;
 
   /// The group called `name`, or null.
   const MapGroup* find_group(const std::string& name) const;

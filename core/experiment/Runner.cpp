@@ -223,7 +223,12 @@ Settings resolve(const ExperimentSpec& e, Settings s) {
 std::vector<JobSpec> plan_jobs(const ExperimentSpec& e, const Settings& s) {
   std::vector<JobSpec> jobs;
   for (const Variant& v : e.variants) {
-    const std::uint64_t base = Rng::derive(s.seed, fnv1a(config_key(v)));
+    std::string seed_key = config_key(v);
+    if (e.shared_seeds) {
+      seed_key = "maps";
+      for (const std::string& m : v.train_maps) seed_key += "|" + m;
+    }
+    const std::uint64_t base = Rng::derive(s.seed, fnv1a(seed_key));
     const double scaled = std::round(static_cast<double>(s.episodes) * v.thesis_episodes / kThesisEpisodes);
     const int episodes = static_cast<int>(std::clamp(scaled, 1.0, 1e9));
     for (int r = 0; r < s.runs; ++r) {

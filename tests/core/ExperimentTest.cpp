@@ -218,6 +218,21 @@ TEST(ExperimentPlan, JobsAndSeeds) {
   EXPECT_NE(plan_jobs(mm, other)[0].seed, jobs[0].seed);
 }
 
+TEST(ExperimentPlan, BeyondTheThesisLearnersShareTheirSeeds) {
+  const ExperimentSpec& e = *find_experiment("stability");
+  const std::vector<JobSpec> jobs = plan_jobs(e, resolve(e, {}));
+  std::map<std::string, std::uint64_t> seed_of;  // "map|run" -> seed
+  std::set<std::uint64_t> seeds;
+  for (const JobSpec& j : jobs) {
+    const std::string key = e.find_variant(j.variant)->train_maps.front() + "|" + std::to_string(j.run);
+    const auto [it, fresh] = seed_of.emplace(key, j.seed);
+    EXPECT_EQ(it->second, j.seed) << j.variant << " run " << j.run;  // every learner: the same seed
+    if (fresh) seeds.insert(j.seed);
+  }
+  EXPECT_EQ(seed_of.size(), 4u * 20u);
+  EXPECT_EQ(seeds.size(), seed_of.size());  // different maps and runs: different seeds
+}
+
 TEST(ExperimentPlan, FastModeAndDefaults) {
   const ExperimentSpec& e = *find_experiment("edge-cases");
   EXPECT_EQ(resolve(e, {}).runs, 100);
