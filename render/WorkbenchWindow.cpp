@@ -908,7 +908,11 @@ void WorkbenchWindow::training_tab() {
     ImGui::TextUnformatted("learning curve: mean Pf per bucket, moving average bold");
     const double per_point = static_cast<double>(job->spec().config.episodes) / std::max(1, job->spec().config.curve_points);
     line_chart("curve", curves, 140.0f, "episode", per_point);
-    ImGui::TextUnformatted("weights: features x runs (thesis figure 5.1)");
+    if (job->spec().config.approximator == learn::Approximator::Neural) {
+      ImGui::TextDisabled("a neural value function has no weight table: plans explain it by gradient x input");
+    } else {
+      ImGui::TextUnformatted("weights: features x runs (thesis figure 5.1)");
+    }
     std::vector<std::string> columns;
     for (int c : snap.weights.column_runs) columns.push_back("run " + std::to_string(c));
     std::vector<double> values;
