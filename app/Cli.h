@@ -57,6 +57,10 @@ std::optional<Map> load_grid_map_reporting(const std::string& path, const std::s
 /// leaves `out` empty and succeeds.
 bool load_policy_reporting(const std::string& path, std::optional<learn::Policy>& out);
 
+/// True when `policy` (read from `path`) can rate the actions of `map`: a field policy on a field map, a grid
+/// policy on a grid map; otherwise prints `PATH: features: why` and returns false.
+bool policy_fits_map(const std::string& path, const learn::Policy& policy, const Map& map);
+
 /// Path of the default map (maps/eurobot2015.json of the source tree, or $EUROSIM_MAP when set).
 std::string default_map_path();
 /// The policy the workbench opens with: $EUROSIM_POLICY, else policies/default.json of the source tree.

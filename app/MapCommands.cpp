@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "Cli.h"
+#include "goap/FieldPolicyRater.h"
 #include "ExitCodes.h"
 #include "world/MapFile.h"
 #include "world/MapSummary.h"
@@ -69,6 +70,19 @@ bool load_policy_reporting(const std::string& path, std::optional<learn::Policy>
   }
   out = std::move(r.policy);
   return true;
+}
+
+bool policy_fits_map(const std::string& path, const learn::Policy& policy, const Map& map) {
+  std::string problem;
+  if (map.kind == MapKind::Field) {
+    problem = goap::field_policy_problem(policy.features, policy.q);
+  } else if (learn::is_field_set(policy.features)) {
+    problem = "features \"" + policy.features.name + "\" are field features: a grid map needs a grid policy "
+              "(PosBoard, ActionStates or NoPosition)";
+  }
+  if (problem.empty()) return true;
+  std::cerr << path << ": features: " << problem << "\n";
+  return false;
 }
 
 std::optional<Map> load_grid_map_reporting(const std::string& path, const std::string& command) {

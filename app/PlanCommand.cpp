@@ -37,10 +37,10 @@ void print_plan(const goap::PlanResult& r, double seconds) {
   std::cout << "status " << goap::to_string(r.status) << ": " << r.steps.size() << " steps, reward "
             << r.reward << "; expanded " << r.stats.expanded << ", generated " << r.stats.generated << " in "
             << std::fixed << std::setprecision(3) << seconds * 1000.0 << " ms\n\n" << std::defaultfloat;
-  std::cout << "  step  action        target                      start   time         Q\n";
+  std::cout << "  step  action            target                      start   time         Q\n";
   for (std::size_t i = 0; i < r.steps.size(); ++i) {
     const goap::PlanStep& s = r.steps[i];
-    std::cout << "  " << std::setw(4) << i + 1 << "  " << std::left << std::setw(14) << goap::to_string(s.action.kind)
+    std::cout << "  " << std::setw(4) << i + 1 << "  " << std::left << std::setw(18) << goap::to_string(s.action.kind)
               << std::setw(26) << s.target << std::right << std::fixed << std::setprecision(0) << std::setw(7)
               << s.start_time << std::setw(7) << s.duration << std::defaultfloat;
     if (std::isnan(s.q)) {  // not rated: no policy, or an action a grid-trained policy never saw
@@ -57,7 +57,7 @@ void print_explanation(const goap::PlanExplanation& e) {
     std::cout << "\nDecision " << d.step << " at t = " << d.time << ", carrying " << d.carried << ": "
               << d.candidates.size() << " candidates\n";
     for (const goap::CandidateExplanation& c : d.candidates) {
-      std::cout << (c.chosen ? "  > " : "    ") << std::left << std::setw(13) << goap::to_string(c.action.kind)
+      std::cout << (c.chosen ? "  > " : "    ") << std::left << std::setw(16) << goap::to_string(c.action.kind)
                 << std::setw(26) << c.target << std::right << " Q " << std::fixed << std::setprecision(2) << std::setw(9)
                 << c.q << "   = " << c.bias;
       for (const auto& t : c.terms) {
@@ -72,6 +72,7 @@ goap::Goal::Kind goal_kind(const std::string& name) {
   if (name == "tower") return goap::Goal::Kind::BuildTower;
   if (name == "popcorn") return goap::Goal::Kind::DeliverPopcorn;
   if (name == "clappers") return goap::Goal::Kind::FlipClapperboards;
+  if (name == "carpets") return goap::Goal::Kind::LayCarpets;
   return goap::Goal::Kind::EndOfMatch;
 }
 
@@ -101,6 +102,7 @@ int run_plan(const PlanArgs& a) {
   if (!map) return kExitBadInput;
   std::optional<learn::Policy> policy;
   if (!load_policy_reporting(a.policy, policy)) return kExitBadInput;
+  if (policy && !policy_fits_map(a.policy, *policy, *map)) return kExitBadInput;
   const std::string heuristic = a.heuristic.empty() ? (policy ? "policy" : "admissible") : a.heuristic;
   if ((heuristic == "policy" || a.explain) && !policy) {
     std::cerr << "eurosim plan: " << (a.explain ? "--explain" : "--heuristic policy") << " needs --policy\n";
@@ -166,8 +168,8 @@ void add_plan_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"policy", "admissible"}));
   cmd->add_option("--goal", a->goal,
                   "end (most points until the end), tower (deliver one more load), popcorn (deliver a cup), "
-                  "clappers (close every own clapperboard)")
-      ->check(CLI::IsMember({"end", "tower", "popcorn", "clappers"}))
+                  "clappers (close every own clapperboard), carpets (lay every preloaded carpet)")
+      ->check(CLI::IsMember({"end", "tower", "popcorn", "clappers", "carpets"}))
       ->capture_default_str();
   cmd->add_option("--budget", a->budget, "Nodes the search may expand")->check(CLI::Range(1, 100000000))->capture_default_str();
   cmd->add_flag("--explain", a->explain, "Every candidate of every decision: Q-value and feature contributions");

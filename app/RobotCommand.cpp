@@ -35,6 +35,7 @@ bool resolve_inputs(RobotArgs& a, std::optional<Map>& map, std::optional<learn::
     return false;
   }
   if (!load_policy_reporting(a.policy, policy)) return false;
+  if (policy && !policy_fits_map(a.policy, *policy, *map)) return false;
   if (policy) a.emulator.policy = {&policy->q, policy->features};
   if (a.server_key.empty()) return true;
   std::string error;

@@ -71,6 +71,7 @@ int run_sim(const SimArgs& a) {
   }
   std::optional<learn::Policy> policy;
   if (!load_policy_reporting(a.policy, policy)) return kExitBadInput;
+  if (policy && !policy_fits_map(a.policy, *policy, *map)) return kExitBadInput;
   match::MatchConfig config;
   config.opponent = *match::parse_opponent_kind(a.opponent);
   config.emergency_stop = !a.no_emergency_stop;

@@ -28,6 +28,7 @@ add_library(eurosim_core
   goap/Explanation.cpp
   goap/StateFile.cpp
   goap/FieldDomain.cpp
+  goap/FieldFeatures.cpp
   goap/FieldPolicyRater.cpp
   nav/NavMesh.cpp
   nav/PathQuery.cpp

@@ -44,6 +44,7 @@ struct Goal {
     BuildTower,         ///< deliver at least one more load of boxes to a depot
     DeliverPopcorn,     ///< deliver a cup
     FlipClapperboards,  ///< until none of the team's clapperboards is open
+    LayCarpets,         ///< until every preloaded carpet lies on a walkway (or none is free)
   };
   Kind kind = Kind::EndOfMatch;
   int priority = 0;     ///< higher first when goals are chosen by priority

@@ -1,37 +1,40 @@
 #pragma once
-/// A policy trained on grid maps rating actions on the 2015 field. The features are computed from the
-/// field's decision state in the same [0, 1] ranges as on the grid (see docs/planner.md for what carries
-/// over); PickBox and stand deliveries are rated, the actions the grid never had (PickPopcorn, cup
-/// deliveries, FlipClapper) are not: their Q is NaN and the policy search tries them last.
+/// A field policy rating the field's actions: Q(s, a) from the field features (goap/FieldFeatures.h) and the
+/// head of the action's type, so every candidate of every type has a finite value. Grid policies are not
+/// field policies: `field_policy_problem` says why, for the boundaries (CLI, workbench) to reject them.
+#include <optional>
+#include <string>
+
 #include "goap/FieldDomain.h"
+#include "goap/FieldFeatures.h"
 #include "goap/Planner.h"
-#include "learn/Features.h"
 #include "learn/QFunction.h"
 
 namespace eurosim::goap {
 
+/// Empty when `q` with `features` can rate every field action; else what is missing, e.g. "features
+/// \"ActionStates\" are grid features: a field policy needs field features (Field...) and a head for every
+/// field action type (pick_stand, ..., climb)".
+std::string field_policy_problem(const learn::FeatureSet& features, const learn::QFunction& q);
+
 class FieldPolicyRater final : public ActionRater {
  public:
-  FieldPolicyRater(const FieldDomain& domain, const learn::QFunction& q, learn::FeatureSet features)
-      : domain_(domain), q_(q), features_(std::move(features)) {}
+  /// `q` with `features` must be a field policy (field_policy_problem empty).
+  FieldPolicyRater(const FieldDomain& domain, const learn::QFunction& q, learn::FeatureSet features);
 
   double q(const WorldState& s, PlanAction a) const override;
   void terms(const WorldState& s, PlanAction a, double& bias, std::vector<Term>& out) const override;
 
-  /// True for the actions a grid-trained policy can rate.
-  bool rated(PlanAction a) const;
-  /// Writes F(s, a) for a rated action.
-  void extract(const WorldState& s, PlanAction a, double* out) const;
+  /// Where the opponent is (the match sets it before every plan); none: the features' "no opponent" value.
+  void set_opponent(std::optional<Vec2> p) { opponent_ = p; }
+  /// Writes F(s, a) (features().size() values).
+  void extract(const WorldState& s, PlanAction a, double* out) const { fx_.extract(s, a, opponent_, out); }
+  const FieldFeatureExtractor& extractor() const { return fx_; }
 
  private:
-  double value(learn::Feature f, const WorldState& s, PlanAction a) const;
-  double nearest_box(const WorldState& s, PlanAction a, int rank) const;
-  double rollout(const WorldState& s, PlanAction a) const;
-  static grid::GridAction head_action(PlanAction a);
-
-  const FieldDomain& domain_;
   const learn::QFunction& q_;
-  learn::FeatureSet features_;
+  FieldFeatureExtractor fx_;
+  std::optional<Vec2> opponent_;
 };
 
 }  // namespace eurosim::goap

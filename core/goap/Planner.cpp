@@ -43,8 +43,15 @@ std::uint64_t configuration(const WorldState& s) {
   flags(s.depot_open);
   flags(s.cup_available);
   flags(s.clapper_open);
+  flags(s.bulb_available);
+  flags(s.walkway_open);
+  for (int v : s.machine_popcorn) mix(static_cast<std::uint64_t>(v));
+  for (int v : s.drops) mix(static_cast<std::uint64_t>(v));
+  for (int v : s.spotlight_points) mix(static_cast<std::uint64_t>(v));
   for (long long w : {static_cast<long long>(s.location), static_cast<long long>(s.carried),
-                      static_cast<long long>(s.carried_cups), static_cast<long long>(s.crashed),
+                      static_cast<long long>(s.carried_cups), static_cast<long long>(s.carried_popcorn),
+                      static_cast<long long>(s.carried_bulb), static_cast<long long>(s.carpets_left),
+                      static_cast<long long>(s.climbed), static_cast<long long>(s.crashed),
                       static_cast<long long>(s.timed_out), std::llround(s.robot.x * 1000),
                       std::llround(s.robot.y * 1000), std::llround(s.heading_rad * 1e6)}) {
     mix(static_cast<std::uint64_t>(w));

@@ -35,6 +35,25 @@ const std::vector<FeatureInfo>& table() {
        "min(1, distance target -> nearest open stand (another one when delivering) / (W + H)), 1 when none"},
       {Feature::GreedyRollout, "GreedyRollout",
        "clamp((Pf after the action and a nearest-first greedy completion - Pf now) / the map's Pf bound, 0, 1)"},
+      {Feature::FieldPoints, "FieldPoints", "min(1, Eurobot points the action scores / 30)"},
+      {Feature::FieldDuration, "FieldDuration", "min(1, the action's duration / 20 s)"},
+      {Feature::FieldPointRate, "FieldPointRate", "min(1, points / duration / 5 per s)"},
+      {Feature::FieldTimeLeft, "FieldTimeLeft", "match time left after the action / match length"},
+      {Feature::FieldHeldStands, "FieldHeldStands", "stands held after the action / stand capacity"},
+      {Feature::FieldHeldBulb, "FieldHeldBulb", "1 when the bulb is held after the action, else 0"},
+      {Feature::FieldHeldPopcorn, "FieldHeldPopcorn", "popcorn in the held cup after the action / cup capacity"},
+      {Feature::FieldHeldValue, "FieldHeldValue", "min(1, points of the held load when set down / 30)"},
+      {Feature::FieldOnOffer, "FieldOnOffer", "points still on offer after the action / on offer at the start"},
+      {Feature::FieldNearestStand, "FieldNearestStand",
+       "min(1, finish point -> nearest stand on the table / (W + H)), 1 when none"},
+      {Feature::FieldNearestBuild, "FieldNearestBuild", "min(1, finish point -> nearest building slot / (W + H))"},
+      {Feature::FieldNearestOutlet, "FieldNearestOutlet",
+       "min(1, finish point -> nearest open cinema or basket / (W + H)), 1 when none"},
+      {Feature::FieldTargetX, "FieldTargetX", "target x in the team's frame (0 at its own side border) / W"},
+      {Feature::FieldTargetY, "FieldTargetY", "target y / H"},
+      {Feature::FieldOpponentToTarget, "FieldOpponentToTarget",
+       "min(1, opponent -> target / (W + H)), 1 without an opponent"},
+      {Feature::FieldOpponentNear, "FieldOpponentNear", "min(opponent -> target, 500 mm) / 500 mm, 1 without one"},
   };
   return kTable;
 }
@@ -59,12 +78,42 @@ const char* to_string(Feature f) { return table()[static_cast<std::size_t>(f)].n
 
 std::vector<FeatureInfo> describe_features() { return table(); }
 
+bool is_field_feature(Feature f) { return f >= Feature::FieldPoints; }
+
+bool is_field_set(const FeatureSet& set) {
+  return !set.features.empty() && is_field_feature(set.features.front());
+}
+
+namespace {
+
+std::optional<FeatureSet> parse_field_set(const std::string& spec, const std::vector<std::string>& parts,
+                                          std::string& error) {
+  FeatureSet set{spec, {}};
+  for (int f = static_cast<int>(Feature::FieldPoints); f <= static_cast<int>(Feature::FieldTargetY); ++f) {
+    set.features.push_back(static_cast<Feature>(f));
+  }
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    if (parts[i] != "Opponent") {
+      error = "unknown field feature add-on \"" + parts[i] + "\" (expected Opponent)";
+      return std::nullopt;
+    }
+    if (std::find(set.features.begin(), set.features.end(), Feature::FieldOpponentNear) == set.features.end()) {
+      set.features.push_back(Feature::FieldOpponentToTarget);
+      set.features.push_back(Feature::FieldOpponentNear);
+    }
+  }
+  return set;
+}
+
+}  // namespace
+
 std::optional<FeatureSet> parse_feature_set(const std::string& spec, std::string& error) {
   std::vector<std::string> parts;
   std::stringstream in(spec);
   for (std::string part; std::getline(in, part, '+');) parts.push_back(part);
+  if (!parts.empty() && parts[0] == "Field") return parse_field_set(spec, parts, error);
   if (parts.empty() || (parts[0] != "PosBoard" && parts[0] != "ActionStates" && parts[0] != "NoPosition")) {
-    error = "expected a base extractor PosBoard, ActionStates or NoPosition first, got \"" +
+    error = "expected a base extractor PosBoard, ActionStates or NoPosition (grid maps) or Field first, got \"" +
             (parts.empty() ? std::string() : parts[0]) + "\"";
     return std::nullopt;
   }
@@ -190,6 +239,7 @@ double FeatureExtractor::value(Feature f, const grid::GridState& s, grid::GridAc
       return best;
     }
     case Feature::GreedyRollout: return rollout(s, a);
+    default: break;  // the field's features: goap/FieldFeatures.h
   }
   return 0.0;
 }

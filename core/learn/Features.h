@@ -35,8 +35,26 @@ enum class Feature : std::uint8_t {
   DynamicThreat,       ///< min(distance target–opponent, L) / L with L = 5 cells (1 without an opponent)
   DistanceToStand,     ///< target to the nearest open stand (another one when delivering) / D (1 when none)
   GreedyRollout,       ///< Pf gained by the action and a greedy-baseline completion after it / the map's Pf bound
+  // The 2015 field (goap/FieldFeatures.h computes them; distances in mm over W + H, positions in the team's
+  // own frame, so that one policy plays both colours):
+  FieldPoints,         ///< Eurobot points the action scores / 30
+  FieldDuration,       ///< the action's duration / 20 s, clipped to 1
+  FieldPointRate,      ///< points per second of the action / 5, clipped to 1
+  FieldTimeLeft,       ///< match time left after the action / match length
+  FieldHeldStands,     ///< stands held after the action / stand capacity
+  FieldHeldBulb,       ///< 1 when the bulb is held after the action
+  FieldHeldPopcorn,    ///< popcorn in the cup held after the action / cup capacity
+  FieldHeldValue,      ///< what the load held after the action would score when set down / 30
+  FieldOnOffer,        ///< points still on offer after the action / points on offer at the start
+  FieldNearestStand,   ///< finish point to the nearest stand still on the table / (W + H); 1 when none
+  FieldNearestBuild,   ///< finish point to the nearest building area slot / (W + H)
+  FieldNearestOutlet,  ///< finish point to the nearest open cinema or basket / (W + H); 1 when none
+  FieldTargetX,        ///< the target's x in the team's frame (0 at its own border) / W
+  FieldTargetY,        ///< the target's y / H
+  FieldOpponentToTarget,  ///< opponent to the action's target / (W + H); 1 without an opponent
+  FieldOpponentNear,   ///< min(opponent to the target, 500 mm) / 500 mm; 1 without an opponent
 };
-inline constexpr int kFeatureCount = 19;
+inline constexpr int kFeatureCount = 35;
 inline constexpr int kMaxFeatures = kFeatureCount;
 
 const char* to_string(Feature f);
@@ -62,8 +80,14 @@ struct FeatureSet {
   int size() const { return static_cast<int>(features.size()); }
 };
 
-/// The set for `spec`, or nullopt with `error` naming the unknown part and the accepted names.
+/// The set for `spec`, or nullopt with `error` naming the unknown part and the accepted names. On the 2015
+/// field the base is "Field" (every field feature but the opponent's), with the add-on "Opponent".
 std::optional<FeatureSet> parse_feature_set(const std::string& spec, std::string& error);
+
+/// True for the 2015 field's features (FieldPoints..FieldOpponentNear).
+bool is_field_feature(Feature f);
+/// True when the set is a field set ("Field..."): its policies rate field actions, one head per action type.
+bool is_field_set(const FeatureSet& set);
 
 /// Computes feature vectors for one map. Holds pairwise distances between the map's boxes and stands so
 /// that extraction is a few table look-ups per feature.

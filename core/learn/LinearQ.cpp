@@ -2,17 +2,17 @@
 
 namespace eurosim::learn {
 
-LinearQ::LinearQ(int features, WeightsMode mode) : mode_(mode), features_(features) {
-  w_.assign(mode == WeightsMode::Single ? 1 : 2, Eigen::VectorXd::Zero(features + 1));
+LinearQ::LinearQ(int features, WeightsMode mode, int types) : mode_(mode), features_(features), types_(types) {
+  w_.assign(mode == WeightsMode::Single ? 1 : static_cast<std::size_t>(types), Eigen::VectorXd::Zero(features + 1));
 }
 
-double LinearQ::value(grid::GridAction a, const double* f) const {
-  const Eigen::VectorXd& w = w_[mode_ == WeightsMode::Single ? 0 : static_cast<std::size_t>(type_index(a))];
+double LinearQ::value(int type, const double* f) const {
+  const Eigen::VectorXd& w = w_[mode_ == WeightsMode::Single ? 0 : static_cast<std::size_t>(type)];
   return w[0] + w.tail(features_).dot(Eigen::Map<const Eigen::VectorXd>(f, features_));
 }
 
-void LinearQ::update(grid::GridAction a, const double* f, double alpha_delta) {
-  Eigen::VectorXd& w = w_[mode_ == WeightsMode::Single ? 0 : static_cast<std::size_t>(type_index(a))];
+void LinearQ::update(int type, const double* f, double alpha_delta) {
+  Eigen::VectorXd& w = w_[mode_ == WeightsMode::Single ? 0 : static_cast<std::size_t>(type)];
   w[0] += alpha_delta;
   w.tail(features_) += alpha_delta * Eigen::Map<const Eigen::VectorXd>(f, features_);
 }

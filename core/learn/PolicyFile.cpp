@@ -6,6 +6,13 @@
 namespace eurosim::learn {
 namespace {
 
+/// The weight keys of a policy: "all" for single weights, else one per action type of its domain.
+std::vector<std::string> head_keys(WeightsMode mode, bool field) {
+  if (mode == WeightsMode::Single) return {"all"};
+  if (!field) return {"pick_box", "deliver"};
+  return std::vector<std::string>(std::begin(kFieldHeadNames), std::end(kFieldHeadNames));
+}
+
 Json weights_json(const Eigen::VectorXd& w) {
   Json a = Json::array();
   for (int i = 0; i < w.size(); ++i) a.push_back(w[i]);
@@ -70,19 +77,25 @@ class PolicyParser {
     if (const Json* a = JsonReader::optional(root, "approximator")) {
       if (auto k = r_.choice(*a, "approximator", {"linear", "neural"})) approx = static_cast<Approximator>(*k);
     }
+    // A field policy (field features) has one head per field action type: a file that leaves one out is
+    // rejected with the type's name (weights.climb: required), so that every candidate has a value.
+    const bool field = is_field_set(p.features);
+    const int types = field ? kFieldActionTypes : kGridActionTypes;
     if (approx == Approximator::Linear) {
       if (JsonReader::optional(root, "network")) r_.error("network", "only used with \"approximator\": \"neural\"");
-      p.q = QFunction(p.features.size(), wm);
+      p.q = QFunction(p.features.size(), wm, types);
     } else {
       std::vector<int> hidden;
       double scale = 1.0;
       if (!network(root, hidden, scale)) return;
-      p.q = QFunction::neural(p.features.size(), wm, hidden, scale, 0);
+      p.q = QFunction::neural(p.features.size(), wm, hidden, scale, 0, types);
     }
     const Json* w = r_.required(root, "", "weights");
-    const std::vector<std::string> keys = wm == WeightsMode::Single ? std::vector<std::string>{"all"}
-                                                                     : std::vector<std::string>{"pick_box", "deliver"};
-    if (!w || !r_.object(*w, "weights", {"all", "pick_box", "deliver"})) return;
+    const std::vector<std::string> keys = head_keys(wm, field);
+    if (!w || !w->is_object()) {
+      if (w) r_.error("weights", "expected an object, got " + describe_json(*w));
+      return;
+    }
     for (std::size_t k = 0; k < keys.size(); ++k) {
       const std::string path = join_path("weights", keys[k]);
       const Json* v = r_.required(*w, "weights", keys[k].c_str());
@@ -103,7 +116,8 @@ class PolicyParser {
     }
     for (const auto& item : w->items()) {
       if (std::find(keys.begin(), keys.end(), item.key()) == keys.end()) {
-        r_.error(join_path("weights", item.key()), std::string("not used with weights_mode \"") + to_string(wm) + "\"");
+        r_.error(join_path("weights", item.key()), std::string("not used with weights_mode \"") + to_string(wm) + "\"" +
+                                                       (field ? " on the field" : " on the grid"));
       }
     }
   }
@@ -232,12 +246,8 @@ std::string serialize_policy(const Policy& p) {
     j["network"] = {{"hidden", p.q.network().hidden()}, {"activation", "tanh"}, {"output_scale", p.q.output_scale()}};
   }
   j["weights_mode"] = to_string(p.q.mode());
-  if (p.q.mode() == WeightsMode::Single) {
-    j["weights"]["all"] = weights_json(p.q.parameters()[0]);
-  } else {
-    j["weights"]["pick_box"] = weights_json(p.q.parameters()[0]);
-    j["weights"]["deliver"] = weights_json(p.q.parameters()[1]);
-  }
+  const std::vector<std::string> keys = head_keys(p.q.mode(), is_field_set(p.features));
+  for (std::size_t k = 0; k < keys.size(); ++k) j["weights"][keys[k]] = weights_json(p.q.parameters()[k]);
   j["params"] = {{"preset", p.params_name}, {"alpha", p.params.alpha}, {"gamma", p.params.gamma},
                  {"rho", p.params.rho}, {"alpha_decay", p.params.alpha_decay}};
   if (p.params.lambda != 0.0) {  // SARSA(0) policies keep the format they always had

@@ -6,11 +6,11 @@ namespace eurosim::learn {
 
 const char* to_string(Approximator a) { return a == Approximator::Linear ? "linear" : "neural"; }
 
-QFunction::QFunction(int features, WeightsMode mode) : linear_(features, mode) {}
+QFunction::QFunction(int features, WeightsMode mode, int types) : linear_(features, mode, types) {}
 
 QFunction QFunction::neural(int features, WeightsMode mode, const std::vector<int>& hidden, double output_scale,
-                            std::uint64_t init_seed) {
-  QFunction q(features, mode);
+                            std::uint64_t init_seed, int types) {
+  QFunction q(features, mode, types);
   q.neural_ = true;
   q.mlp_ = Mlp(features, hidden);
   q.scale_ = output_scale;
@@ -22,12 +22,12 @@ QFunction QFunction::neural(int features, WeightsMode mode, const std::vector<in
   return q;
 }
 
-double QFunction::value(grid::GridAction a, const double* f) const {
+double QFunction::value(int a, const double* f) const {
   if (!neural_) return linear_.value(a, f);
   return scale_ * mlp_.value(theta_[static_cast<std::size_t>(head(a))].data(), f);
 }
 
-double QFunction::gradient(grid::GridAction a, const double* f, double* grad) const {
+double QFunction::gradient(int a, const double* f, double* grad) const {
   if (!neural_) {
     grad[0] = 1.0;
     for (int i = 0; i < features(); ++i) grad[i + 1] = f[i];
@@ -36,7 +36,7 @@ double QFunction::gradient(grid::GridAction a, const double* f, double* grad) co
   return mlp_.gradient(theta_[static_cast<std::size_t>(head(a))].data(), f, grad, nullptr);
 }
 
-double QFunction::attribution(grid::GridAction a, const double* f, double* weight) const {
+double QFunction::attribution(int a, const double* f, double* weight) const {
   if (!neural_) {
     const Eigen::VectorXd& w = linear_.weights()[static_cast<std::size_t>(head(a))];
     for (int i = 0; i < features(); ++i) weight[i] = w[i + 1];

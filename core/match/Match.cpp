@@ -25,9 +25,15 @@ goap::FieldPlanningConfig planning_config(const motion::MotionParams& m, double 
   goap::FieldPlanningConfig c;
   c.match_s = match_s;
   c.pick_stand_s = m.pick_stand_s();
+  c.pick_bulb_s = m.pick_bulb_s();
+  c.build_s = m.build_s();
   c.pick_cup_s = m.pick_cup_s();
-  c.deliver_s = m.deliver_s();
+  c.collect_popcorn_s = m.collect_popcorn_s();
+  c.deliver_cup_s = m.deliver_cup_s();
+  c.empty_popcorn_s = m.empty_popcorn_s();
   c.flip_clapper_s = m.flip_clapper_s();
+  c.lay_carpet_s = m.lay_carpet_s();
+  c.climb_s = m.climb_s();
   return c;
 }
 
@@ -74,6 +80,10 @@ class Match::Robot final : public goap::TravelModel {
       rater_ = std::make_unique<goap::FieldPolicyRater>(*domain_, *m.config_.policy.q, m.config_.policy.features);
     }
     ws_ = domain_->initial_state();
+    for (std::size_t i = 0; i < m.map_.elements.size(); ++i) {
+      const Element& e = m.map_.elements[i];
+      if (e.type == ElementType::Carpet && e.held_by == spec_.name) carpets_.push_back({static_cast<std::uint32_t>(i)});
+    }
   }
 
   // ---- TravelModel: the planner's estimates come from the same paths and motion model as execution.
@@ -132,6 +142,8 @@ class Match::Robot final : public goap::TravelModel {
     }
     // Carried elements ride on the robot.
     for (ElementId id : carried_) m_.board_.elements[id.index].position_mm = pose_.position_mm;
+    for (ElementId id : carpets_) m_.board_.elements[id.index].position_mm = pose_.position_mm;
+    if (bulb_) m_.board_.elements[bulb_->index].position_mm = pose_.position_mm;
     if (cup_) m_.board_.elements[cup_->index].position_mm = pose_.position_mm;
   }
 
@@ -143,7 +155,7 @@ class Match::Robot final : public goap::TravelModel {
     s.radius_mm = spec_.radius_mm;
     s.state = state_;
     s.moving = motors_ != nullptr ? remote_moving_ : phase_ == Phase::Travel && t - phase_start_ < motion_plan_.duration_s();
-    s.gripper_closed = !carried_.empty();
+    s.gripper_closed = !carried_.empty() || bulb_.has_value();
     const bool final_drive = phase_ == Phase::Travel && t - phase_start_ + kEpsS >= final_start_s_;
     s.final_drive = final_drive;
     s.arm_out = (phase_ == Phase::Handling || final_drive) && current_action().kind == goap::ActionKind::FlipClapper;
@@ -207,6 +219,7 @@ class Match::Robot final : public goap::TravelModel {
     forget_legs_through(nav_->sync_elements(m_.board_));
     if (avoid_) set_avoidance(Disc{other.center, other.radius + m_.config_.opponent_margin_mm});
     refresh_world(t);
+    if (rater_) rater_->set_opponent(other.center);
     plan_ = make_plan();
     step_ = 0;
     if (plan_.steps.empty()) {
@@ -217,7 +230,7 @@ class Match::Robot final : public goap::TravelModel {
                                                        goap::to_string(plan_.status)});
     decision_ = -1;
     if (m_.config_.record_decisions) {
-      MatchDecision d{t, spec_.name, plan_, pose_, std::nullopt};
+      MatchDecision d{t, spec_.name, plan_, pose_, ws_, std::nullopt};
       if (rater_) {
         goap::PlanExplanation e = goap::explain(*domain_, *rater_, ws_, plan_);
         if (!e.decisions.empty()) d.explanation = std::move(e.decisions.front());
@@ -238,7 +251,7 @@ class Match::Robot final : public goap::TravelModel {
       return goap::plan(*domain_, ws_, req);
     }
     for (goap::Goal::Kind g : {goap::Goal::Kind::BuildTower, goap::Goal::Kind::DeliverPopcorn,
-                               goap::Goal::Kind::FlipClapperboards}) {
+                               goap::Goal::Kind::FlipClapperboards, goap::Goal::Kind::LayCarpets}) {
       req.goal.kind = g;
       goap::PlanResult r = goap::plan(*domain_, ws_, req);
       if (!r.steps.empty() && r.status != goap::PlanStatus::NoPlan) return r;
@@ -292,18 +305,18 @@ class Match::Robot final : public goap::TravelModel {
       transition(t, ControllerState::CalculatePlan, "plan invalid");
       return;
     }
-    const Vec2 goal = domain_->target_point(a);
+    const Vec2 goal = domain_->target_point(ws_, a);
     const CachedLeg& path = cached_leg(pose_.position_mm, goal);
     if (!path.reachable) {
       m_.events_.push_back({t, spec_.name, "no_path", plan_.steps[step_].target});
       transition(t, ControllerState::CalculatePlan, "no path");
       return;
     }
-    // The path ends at the approach point; the final straight drive (into the target, or along the border
-    // with the arm out) follows without stopping the plan.
+    // The path ends at the approach point; the final straight drive (into the target, along the border
+    // with the arm out, or up the stairs) follows without stopping the plan.
     remaining_path_ = path.waypoints;
     final_start_s_ = motion::travel_time(motion_, pose_, remaining_path_);
-    const Vec2 finish = domain_->finish_point(a);
+    const Vec2 finish = domain_->finish_point(ws_, a);
     if (distance(goal, finish) > 1e-9) remaining_path_.push_back(finish);
     motion_plan_ = motion::MotionPlan(motion_, pose_, remaining_path_);
     if (motors_ != nullptr) {
@@ -322,15 +335,7 @@ class Match::Robot final : public goap::TravelModel {
     }
   }
 
-  double handling_s(goap::PlanAction a) const {
-    switch (a.kind) {
-      case goap::ActionKind::PickBox: return motion_.pick_stand_s();
-      case goap::ActionKind::PickPopcorn: return motion_.pick_cup_s();
-      case goap::ActionKind::DeliverGoods: return motion_.deliver_s();
-      case goap::ActionKind::FlipClapper: return motion_.flip_clapper_s();
-    }
-    return 0.0;
-  }
+  double handling_s(goap::PlanAction a) const { return domain_->config().handling_s(a.kind); }
 
   void emergency_stop(double t, const Disc& other) {
     if (motors_ != nullptr) {
@@ -347,33 +352,11 @@ class Match::Robot final : public goap::TravelModel {
     transition(t, ControllerState::EmergencyStop, "threat in the direction of travel");
   }
 
-  /// The action's effect on the board and on the planner's state.
+  /// The action's effect on the board and on the planner's state (step 4 of a controller update: act).
   void finish_step(double t) {
     const goap::PlanAction a = current_action();
     m_.timings_.push_back({spec_.name, goap::to_string(a.kind), estimate_s_, t - action_start_});
-    const std::string& target = plan_.steps[step_].target;
-    BoardState& b = m_.board_;
-    switch (a.kind) {
-      case goap::ActionKind::PickBox: {
-        const ElementId id = domain_->box_element(a.target);
-        b.elements[id.index].held_by = spec_.name;
-        carried_.push_back(id);
-        m_.events_.push_back({t, spec_.name, "pick", target});
-        break;
-      }
-      case goap::ActionKind::PickPopcorn: {
-        const ElementId id = domain_->cup_element(a.target);
-        b.elements[id.index].held_by = spec_.name;
-        cup_ = id;
-        m_.events_.push_back({t, spec_.name, "pick", target});
-        break;
-      }
-      case goap::ActionKind::DeliverGoods: deliver(t, a, target); break;
-      case goap::ActionKind::FlipClapper:
-        b.elements[domain_->clapper_element(a.target).index].closed = true;
-        m_.events_.push_back({t, spec_.name, "flip", target});
-        break;
-    }
+    act_on_board(t, a, plan_.steps[step_].target);
     domain_->apply(ws_, a);
     ++m_.board_revision_;
     if (avoid_) {
@@ -384,30 +367,102 @@ class Match::Robot final : public goap::TravelModel {
     ++step_;
   }
 
-  void deliver(double t, goap::PlanAction a, const std::string& target) {
+  void act_on_board(double t, goap::PlanAction a, const std::string& target) {
     BoardState& b = m_.board_;
-    if (domain_->is_cinema(a.target)) {
-      if (cup_) {
-        ElementState& cup = b.elements[cup_->index];
-        cup.held_by.clear();
-        cup.placed = true;
-        cup.position_mm = pose_.position_mm;
-        cup_.reset();
-      }
-      m_.events_.push_back({t, spec_.name, "deliver", "cup to " + target});
-      return;
+    const auto take = [&](ElementId id) {
+      b.elements[id.index].held_by = spec_.name;
+      m_.events_.push_back({t, spec_.name, "pick", target});
+    };
+    switch (a.kind) {
+      case goap::ActionKind::PickStand:
+        take(domain_->element_of(a));
+        carried_.push_back(domain_->element_of(a));
+        break;
+      case goap::ActionKind::PickBulb:
+        take(domain_->element_of(a));
+        bulb_ = domain_->element_of(a);
+        break;
+      case goap::ActionKind::PickCup:
+        take(domain_->element_of(a));
+        cup_ = domain_->element_of(a);
+        break;
+      case goap::ActionKind::CollectPopcorn: collect_popcorn(t, a, target); break;
+      case goap::ActionKind::BuildSpotlight: build(t, a, target); break;
+      case goap::ActionKind::DeliverCup:
+      case goap::ActionKind::EmptyPopcorn: set_cup_down(t, a, target); break;
+      case goap::ActionKind::FlipClapper:
+        b.elements[domain_->element_of(a).index].closed = true;
+        m_.events_.push_back({t, spec_.name, "flip", target});
+        break;
+      case goap::ActionKind::LayCarpet: lay_carpet(t, a, target); break;
+      case goap::ActionKind::Climb:
+        ++b.team(spec_.team).robots_on_stairs;
+        m_.events_.push_back({t, spec_.name, "climb", target});
+        break;
+      case goap::ActionKind::PickBox:
+      case goap::ActionKind::DeliverGoods: break;
     }
+  }
+
+  void collect_popcorn(double t, goap::PlanAction a, const std::string& target) {
+    if (!cup_) return;
+    ElementState& machine = m_.board_.elements[domain_->element_of(a).index];
+    ElementState& cup = m_.board_.elements[cup_->index];
+    const int taken = std::min(machine.popcorn, spec_.capabilities.cup_capacity_popcorn - cup.popcorn);
+    machine.popcorn -= std::max(0, taken);
+    cup.popcorn += std::max(0, taken);
+    m_.events_.push_back({t, spec_.name, "collect", std::to_string(std::max(0, taken)) + " popcorn from " + target});
+  }
+
+  /// The stack goes down on the zone's next slot, the bulb on top when the robot holds it.
+  void build(double t, goap::PlanAction a, const std::string& target) {
+    BoardState& b = m_.board_;
+    const Vec2 at = domain_->drop_point(ws_, a);
     const int stack = m_.next_stack_++;
-    for (std::size_t i = 0; i < carried_.size(); ++i) {
-      ElementState& e = b.elements[carried_[i].index];
+    std::vector<ElementId> levels = carried_;
+    if (bulb_) levels.push_back(*bulb_);
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+      ElementState& e = b.elements[levels[i].index];
       e.held_by.clear();
-      e.position_mm = pose_.position_mm;
+      e.position_mm = at;
       e.stack = stack;
       e.level = static_cast<int>(i);
       e.upright = true;
     }
-    m_.events_.push_back({t, spec_.name, "deliver", std::to_string(carried_.size()) + " stands to " + target});
+    m_.events_.push_back({t, spec_.name, "deliver",
+                          std::to_string(carried_.size()) + " stands" + (bulb_ ? " and the bulb" : "") + " to " + target});
     carried_.clear();
+    bulb_.reset();
+  }
+
+  /// DeliverCup: the cup stands in the cinema. EmptyPopcorn: its popcorn goes into the basket and the empty
+  /// cup is left in front of it.
+  void set_cup_down(double t, goap::PlanAction a, const std::string& target) {
+    if (!cup_) return;
+    ElementState& cup = m_.board_.elements[cup_->index];
+    cup.held_by.clear();
+    cup.placed = true;
+    cup.position_mm = domain_->drop_point(ws_, a);
+    if (a.kind == goap::ActionKind::EmptyPopcorn) {
+      m_.board_.team(spec_.team).popcorn_in_basket += cup.popcorn;
+      m_.events_.push_back({t, spec_.name, "empty", std::to_string(cup.popcorn) + " popcorn into " + target});
+      cup.popcorn = 0;
+    } else {
+      m_.events_.push_back({t, spec_.name, "deliver", "cup to " + target});
+    }
+    cup_.reset();
+  }
+
+  void lay_carpet(double t, goap::PlanAction a, const std::string& target) {
+    if (carpets_.empty()) return;
+    ElementState& c = m_.board_.elements[carpets_.back().index];
+    carpets_.pop_back();
+    c.held_by.clear();
+    const Rect w = bounds(m_.map_.zones[static_cast<std::size_t>(domain_->target(a).zone)].shapes.front());
+    c.position_mm = {(w.min.x + w.max.x) / 2.0, (w.min.y + w.max.y) / 2.0};
+    c.walkway = domain_->stairway_index(a);
+    c.steps_covered = 4;
+    m_.events_.push_back({t, spec_.name, "carpet", target});
   }
 
   /// Reads the real robot: its pose, whether it moves; one event per lost contact.
@@ -475,7 +530,7 @@ class Match::Robot final : public goap::TravelModel {
   bool remote_started_ = false;  ///< it reported moving (or being there) since the last drive
   bool motors_ok_ = true;
   std::unique_ptr<goap::FieldDomain> domain_;
-  std::unique_ptr<goap::ActionRater> rater_;
+  std::unique_ptr<goap::FieldPolicyRater> rater_;
   goap::WorldState ws_;
   ControllerState state_ = ControllerState::Ready;
   goap::PlanResult plan_;
@@ -486,8 +541,10 @@ class Match::Robot final : public goap::TravelModel {
   motion::MotionPlan motion_plan_;
   std::vector<Vec2> remaining_path_;
   Pose pose_;
-  std::vector<ElementId> carried_;
+  std::vector<ElementId> carried_;   ///< stands in the grippers, bottom first
+  std::optional<ElementId> bulb_;    ///< the bulb on top of them
   std::optional<ElementId> cup_;
+  std::vector<ElementId> carpets_;   ///< preloaded carpets not laid yet
   double stop_until_ = 0.0;
   double action_start_ = 0.0;
   double estimate_s_ = 0.0;

@@ -60,6 +60,7 @@ struct MatchDecision {
   std::string robot;
   goap::PlanResult plan;
   Pose pose;                                    ///< where the robot was when it planned
+  goap::WorldState state;                       ///< the planner's state it planned from
   /// The policy's view of the first decision: every candidate with its Q-value and feature terms (only
   /// with a policy; the A* planner without one has no values to show).
   std::optional<goap::DecisionExplanation> explanation;

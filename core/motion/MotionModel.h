@@ -22,6 +22,11 @@ struct MotionParams {
   double cup_grab_s = 1.0;                ///< take a cup
   double release_s = 1.0;                 ///< open everything and back off from a delivered load
   double side_arm_s = 0.75;               ///< move a side arm out (or in) for a clapperboard
+  double bulb_lift_s = 1.0;               ///< lift the bulb from its platform onto the stack
+  double machine_lever_s = 2.0;           ///< work a popcorn machine's lever until the cup is full or it is empty
+  double pour_s = 1.5;                    ///< tip the cup over the basket and set it down
+  double carpet_drop_s = 2.0;             ///< face the stairs and unroll a carpet over the 4 steps
+  double climb_settle_s = 3.0;            ///< settle on the top step after the drive up
 
   /// Speeds from the map's robot, default actuator timings.
   static MotionParams from(const RobotSpec& robot);
@@ -30,6 +35,13 @@ struct MotionParams {
   double pick_cup_s() const { return cup_grab_s; }
   double deliver_s() const { return release_s; }
   double flip_clapper_s() const { return 2.0 * side_arm_s; }
+  double pick_bulb_s() const { return bulb_lift_s; }
+  double build_s() const { return release_s; }
+  double collect_popcorn_s() const { return machine_lever_s; }
+  double deliver_cup_s() const { return release_s; }
+  double empty_popcorn_s() const { return pour_s; }
+  double lay_carpet_s() const { return carpet_drop_s; }
+  double climb_s() const { return climb_settle_s; }
 };
 
 /// Duration of a rest-to-rest move over `distance` with speed limit `v` and acceleration `a`. [Units: s]

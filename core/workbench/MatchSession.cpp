@@ -163,11 +163,16 @@ std::vector<Vec2> MatchSession::route(int d, int from_step) const {
   if (d < 0 || static_cast<std::size_t>(d) >= decisions().size()) return pts;
   const match::MatchDecision& dec = decisions()[static_cast<std::size_t>(d)];
   const goap::FieldDomain& domain = match_->domain_of(dec.robot);
-  for (std::size_t i = static_cast<std::size_t>(std::max(0, from_step)); i < dec.plan.steps.size(); ++i) {
+  // Replayed from the state the plan was made in: where a load goes down depends on the loads before it.
+  goap::WorldState s = dec.state;
+  for (std::size_t i = 0; i < dec.plan.steps.size(); ++i) {
     const goap::PlanAction a = dec.plan.steps[i].action;
-    pts.push_back(domain.target_point(a));
-    const Vec2 f = domain.finish_point(a);
-    if (distance(f, pts.back()) > 1e-6) pts.push_back(f);
+    if (i >= static_cast<std::size_t>(std::max(0, from_step))) {
+      pts.push_back(domain.target_point(s, a));
+      const Vec2 f = domain.finish_point(s, a);
+      if (distance(f, pts.back()) > 1e-6) pts.push_back(f);
+    }
+    domain.apply(s, a);
   }
   return pts;
 }
@@ -184,12 +189,12 @@ std::vector<Vec2> MatchSession::preview(int d, int c) const {
   const RobotSpec& spec = domain.robot();
   const std::unique_ptr<match::Navigator> nav = match::make_navmesh_navigator(map_, spec.radius_mm, spec.team);
   nav->sync_elements(*boards_[board_of_tick_[k]]);
-  const Vec2 goal = domain.target_point(a);
+  const Vec2 goal = domain.target_point(dec.state, a);
   const match::NavPath p = nav->path(dec.pose.position_mm, goal);
   if (!p.found) return {};
   std::vector<Vec2> pts{dec.pose.position_mm};
   pts.insert(pts.end(), p.waypoints.begin(), p.waypoints.end());
-  const Vec2 f = domain.finish_point(a);
+  const Vec2 f = domain.finish_point(dec.state, a);
   if (distance(f, goal) > 1e-6) pts.push_back(f);
   return pts;
 }

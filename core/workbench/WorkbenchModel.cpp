@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "goap/FieldPolicyRater.h"
 #include "world/MapFile.h"
 
 namespace eurosim::workbench {
@@ -133,7 +134,9 @@ void WorkbenchModel::report(bool error, std::string text) { messages_.push_back(
 
 match::MatchConfig WorkbenchModel::base_config() const {
   match::MatchConfig c = session_ ? session_->config() : match::MatchConfig{};
-  c.policy = policy_ ? match::PolicyRef{&policy_->q, policy_->features} : match::PolicyRef{};
+  // A policy rates the actions of its own world only: a field policy the match's, a grid policy the grid's.
+  const bool field_policy = policy_ && goap::field_policy_problem(policy_->features, policy_->q).empty();
+  c.policy = field_policy ? match::PolicyRef{&policy_->q, policy_->features} : match::PolicyRef{};
   if (!session_ && match_map_.opponent && match_map_.opponent->behaviour == OpponentBehaviour::Patrol) {
     c.opponent = match::OpponentKind::Patrol;
   }
@@ -145,7 +148,8 @@ void WorkbenchModel::start_session(const match::MatchConfig& config) {
   selected_candidate = -1;
   if (match_map_.kind != MapKind::Field) {
     session_.reset();
-    grid_episode_ = policy_ ? std::make_unique<GridEpisode>(match_map_, *policy_) : nullptr;
+    grid_episode_ = policy_ && !learn::is_field_set(policy_->features) ? std::make_unique<GridEpisode>(match_map_, *policy_)
+                                                                          : nullptr;
     grid_step = 0;
     return;
   }
@@ -194,6 +198,11 @@ bool WorkbenchModel::load_policy(const std::string& path) {
     }
     policy_ = std::move(*r.policy);
     policy_path_ = path;
+    const bool field = learn::is_field_set(policy_->features);
+    if (field != (match_map_.kind == MapKind::Field)) {
+      report(false, path + ": a " + (field ? "field" : "grid") + " policy; this " + to_string(match_map_.kind) +
+                        " map plays without it" + (field ? "" : " (A* goal by goal)"));
+    }
   }
   if (session_ || match_map_.kind == MapKind::Grid) start_session(base_config());
   return true;

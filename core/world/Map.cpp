@@ -4,6 +4,12 @@
 
 namespace eurosim {
 
+bool operator==(const RobotCapabilities& a, const RobotCapabilities& b) {
+  return a.stand_capacity == b.stand_capacity && a.bulb == b.bulb && a.cups == b.cups && a.popcorn == b.popcorn &&
+         a.cup_capacity_popcorn == b.cup_capacity_popcorn && a.clapper_arm == b.clapper_arm &&
+         a.carpets == b.carpets && a.climb == b.climb;
+}
+
 bool Zone::has_role(ZoneRole r) const { return std::find(roles.begin(), roles.end(), r) != roles.end(); }
 
 bool Zone::contains(Vec2 p) const {

@@ -66,6 +66,22 @@ struct Element {
   std::string held_by;                 ///< robot name when preloaded (carpets), empty when on the table
 };
 
+/// What a robot can do besides driving: the map's `robots[i].capabilities` (every key optional). A map
+/// without the key gets these defaults, which are what EuroSim's robot could do before capabilities existed
+/// (stacks of 4 stands, one cup, a clapperboard arm); the real field's map declares the full 2015 robot.
+struct RobotCapabilities {
+  int stand_capacity = 4;          ///< stands held as one stack [Limit: 1..8]
+  bool bulb = false;               ///< can put the team's bulb on top of its stack (spotlights)
+  int cups = 1;                    ///< cups it can carry at once [Limit: 0..1]
+  bool popcorn = false;            ///< can take popcorn from the team's machines into a held cup and pour a
+                                   ///< cup into the team's basket
+  int cup_capacity_popcorn = 14;   ///< popcorn a held cup takes at most, its own included [Limit: 1..40]
+  bool clapper_arm = true;         ///< has the side arm that closes clapperboards
+  int carpets = 0;                 ///< preloaded carpets: the map's carpet elements held by this robot [Limit: 0..4]
+  bool climb = false;              ///< can climb the team's stairway (the thesis gives that to a second robot)
+  friend bool operator==(const RobotCapabilities& a, const RobotCapabilities& b);
+};
+
 /// Our team's robot. Speeds are the limits the motion model and the planner's time estimates use.
 struct RobotSpec {
   std::string name;
@@ -76,6 +92,7 @@ struct RobotSpec {
   double max_accel_mm_s2 = 800.0;         ///< [Limit: > 0]
   double max_turn_rad_s = 3.0;            ///< [Limit: > 0]
   double max_turn_accel_rad_s2 = 6.0;     ///< [Limit: > 0]
+  RobotCapabilities capabilities;
 };
 
 enum class OpponentBehaviour : std::uint8_t { Static, Patrol };

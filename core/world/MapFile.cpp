@@ -236,7 +236,7 @@ class MapParser {
   RobotSpec robot(const Json& j, const std::string& path) {
     RobotSpec rs;
     if (!r_.object(j, path, {"id", "team", "start", "radius_mm", "max_speed_mm_s", "max_accel_mm_s2",
-                             "max_turn_rad_s", "max_turn_accel_rad_s2"})) {
+                             "max_turn_rad_s", "max_turn_accel_rad_s2", "capabilities"})) {
       return rs;
     }
     rs.name = id(j, path);
@@ -247,7 +247,31 @@ class MapParser {
     rs.max_accel_mm_s2 = positive(j, path, "max_accel_mm_s2", rs.max_accel_mm_s2, kMaxSpeed);
     rs.max_turn_rad_s = positive(j, path, "max_turn_rad_s", rs.max_turn_rad_s, 1000.0);
     rs.max_turn_accel_rad_s2 = positive(j, path, "max_turn_accel_rad_s2", rs.max_turn_accel_rad_s2, 1000.0);
+    if (const Json* c = JsonReader::optional(j, "capabilities")) rs.capabilities = capabilities(*c, join_path(path, "capabilities"));
     return rs;
+  }
+
+  RobotCapabilities capabilities(const Json& j, const std::string& path) {
+    RobotCapabilities c;
+    if (!r_.object(j, path, {"stand_capacity", "bulb", "cups", "popcorn", "cup_capacity_popcorn", "clapper_arm",
+                             "carpets", "climb"})) {
+      return c;
+    }
+    const auto integer = [&](const char* key, int lo, int hi, int& out) {
+      if (const Json* v = JsonReader::optional(j, key)) out = r_.integer(*v, join_path(path, key), lo, hi).value_or(out);
+    };
+    const auto flag = [&](const char* key, bool& out) {
+      if (const Json* v = JsonReader::optional(j, key)) out = r_.boolean(*v, join_path(path, key)).value_or(out);
+    };
+    integer("stand_capacity", 1, 8, c.stand_capacity);
+    flag("bulb", c.bulb);
+    integer("cups", 0, 1, c.cups);
+    flag("popcorn", c.popcorn);
+    integer("cup_capacity_popcorn", 1, 40, c.cup_capacity_popcorn);
+    flag("clapper_arm", c.clapper_arm);
+    integer("carpets", 0, 4, c.carpets);
+    flag("climb", c.climb);
+    return c;
   }
 
   OpponentSpec opponent(const Json& j, const std::string& path) {
@@ -392,8 +416,9 @@ OrderedJson ordered_value(const Json& j) {
       "carried_boxes", "obstacles", "zones", "elements", "robots", "opponent", "id", "type", "team", "roles",
       "forbidden_to", "shapes", "shape", "x_min_mm", "y_min_mm", "x_max_mm", "y_max_mm", "x_mm", "y_mm",
       "theta_rad", "radius_mm", "points_mm", "popcorn", "held_by", "start", "cell", "threat_distance_cells",
-      "max_speed_mm_s", "max_accel_mm_s2", "max_turn_rad_s", "max_turn_accel_rad_s2", "speed_mm_s", "behaviour",
-      "waypoints_mm"};
+      "max_speed_mm_s", "max_accel_mm_s2", "max_turn_rad_s", "max_turn_accel_rad_s2", "capabilities",
+      "stand_capacity", "bulb", "cups", "popcorn", "cup_capacity_popcorn", "clapper_arm", "carpets", "climb",
+      "speed_mm_s", "behaviour", "waypoints_mm"};
   if (j.is_object()) return ordered(j, kOrder);
   if (j.is_array()) {
     OrderedJson a = OrderedJson::array();
@@ -439,10 +464,18 @@ Json field_json(const Map& m) {
   }
   j["robots"] = Json::array();
   for (const RobotSpec& r : m.robots) {
-    j["robots"].push_back({{"id", r.name}, {"team", to_string(r.team)}, {"start", pose_json(r.start)},
-                           {"radius_mm", num(r.radius_mm)}, {"max_speed_mm_s", num(r.max_speed_mm_s)},
-                           {"max_accel_mm_s2", num(r.max_accel_mm_s2)}, {"max_turn_rad_s", num(r.max_turn_rad_s)},
-                           {"max_turn_accel_rad_s2", num(r.max_turn_accel_rad_s2)}});
+    Json rj{{"id", r.name}, {"team", to_string(r.team)}, {"start", pose_json(r.start)},
+            {"radius_mm", num(r.radius_mm)}, {"max_speed_mm_s", num(r.max_speed_mm_s)},
+            {"max_accel_mm_s2", num(r.max_accel_mm_s2)}, {"max_turn_rad_s", num(r.max_turn_rad_s)},
+            {"max_turn_accel_rad_s2", num(r.max_turn_accel_rad_s2)}};
+    // Default capabilities are left out, so that maps written before capabilities existed stay as they were.
+    if (!(r.capabilities == RobotCapabilities{})) {
+      const RobotCapabilities& c = r.capabilities;
+      rj["capabilities"] = {{"stand_capacity", c.stand_capacity}, {"bulb", c.bulb}, {"cups", c.cups},
+                            {"popcorn", c.popcorn}, {"cup_capacity_popcorn", c.cup_capacity_popcorn},
+                            {"clapper_arm", c.clapper_arm}, {"carpets", c.carpets}, {"climb", c.climb}};
+    }
+    j["robots"].push_back(rj);
   }
   if (m.opponent) {
     const OpponentSpec& o = *m.opponent;

@@ -104,8 +104,16 @@ MapSummary summarize_map(const Map& map) {
   }
   for (const Obstacle& o : map.obstacles) s.obstacles.push_back(o.name);
   for (const RobotSpec& r : map.robots) {
+    const RobotCapabilities& c = r.capabilities;
+    std::string can = "stacks of " + std::to_string(c.stand_capacity) + " stands";
+    if (c.bulb) can += ", the bulb";
+    if (c.cups > 0) can += ", a cup (" + std::to_string(c.cup_capacity_popcorn) + " popcorn)";
+    if (c.popcorn && c.cups > 0) can += ", popcorn machines and basket";
+    if (c.clapper_arm) can += ", clapperboards";
+    if (c.carpets > 0) can += ", " + std::to_string(c.carpets) + " carpets";
+    if (c.climb) can += ", climbing";
     s.robots.push_back(r.name + " (" + to_string(r.team) + ") at " + pose_text(r.start) + ", r " +
-                       format_number(r.radius_mm) + " mm");
+                       format_number(r.radius_mm) + " mm; can do " + can);
   }
   if (map.opponent) {
     const OpponentSpec& o = *map.opponent;

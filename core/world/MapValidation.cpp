@@ -212,6 +212,27 @@ void check_start(const Map& map, const Pose& start, double radius, Team team, co
   }
 }
 
+/// Capabilities must agree with the map: the robot can only lay carpets the map preloads on it (carpet
+/// elements it holds), and a cup it can take must fit its cup holder.
+void check_capabilities(const Map& map, const RobotSpec& r, const std::string& path, Diagnostics& out) {
+  const RobotCapabilities& c = r.capabilities;
+  int held = 0;
+  int fullest_cup = 0;
+  for (const Element& e : map.elements) {
+    if (e.type == ElementType::Carpet && e.held_by == r.name) ++held;
+    if (e.type == ElementType::Cup && e.held_by.empty()) fullest_cup = std::max(fullest_cup, e.popcorn);
+  }
+  if (c.carpets > held) {
+    out.add(path + ".carpets", "expected at most the carpet elements the map preloads on \"" + r.name + "\" (" +
+                                   std::to_string(held) + "), got " + std::to_string(c.carpets));
+  }
+  if (c.cups > 0 && fullest_cup > c.cup_capacity_popcorn) {
+    out.add(path + ".cup_capacity_popcorn", "a cup of this map holds " + std::to_string(fullest_cup) +
+                                                " popcorn, more than the robot's cup takes (" +
+                                                std::to_string(c.cup_capacity_popcorn) + ")");
+  }
+}
+
 void validate_field(const Map& map, Diagnostics& out) {
   IdRegistry ids(out);
   for (std::size_t i = 0; i < map.obstacles.size(); ++i) {
@@ -237,6 +258,7 @@ void validate_field(const Map& map, Diagnostics& out) {
     const std::string path = index_path("robots", i);
     ids.add(r.name, path);
     check_start(map, r.start, r.radius_mm, r.team, path + ".start", out);
+    check_capabilities(map, r, path + ".capabilities", out);
   }
   if (map.opponent) {
     const OpponentSpec& o = *map.opponent;

@@ -70,7 +70,8 @@ TEST(Cli, MapShowSummarisesTheField) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* line : {"stand                  8       8       0      16", "cup                    0       0       5       5",
                            "bulb                   0       0       4       4", "clapperboard           3       3       0       6",
-                           "popcorn_machine        0       0       4       4", "starting_area   2", "cinema          6",
+                           "popcorn_machine        2       2       0       4", "starting_area   2",
+                           "can do stacks of 4 stands, the bulb, a cup (14 popcorn), popcorn machines and basket, clapperboards, 2 carpets", "cinema          6",
                            "Obstacles: stairs", "building.common (common): building_area", "total                            139     139"}) {
     EXPECT_NE(r.out.find(line), std::string::npos) << "missing \"" << line << "\" in\n" << r.out;
   }
@@ -313,7 +314,7 @@ TEST(Cli, SimPrintsTheTimelineAndTheScoreBreakdown) {
 TEST(Cli, SimRejectsImpossibleValues) {
   EXPECT_EQ(run_eurosim("sim --map " + kMap + " --opponent ghost").exit_code, 2);
   EXPECT_EQ(run_eurosim("sim --map " + kMap + " --runs 0").exit_code, 2);
-  const CliRun p = run_eurosim("sim --map " + kMap + " --opponent patrol");
+  const CliRun p = run_eurosim("sim --map " + eurosim::test::data_dir() + "/field_without_patrol.json --opponent patrol");
   EXPECT_EQ(p.exit_code, 2);
   EXPECT_NE(p.err.find("waypoints"), std::string::npos) << p.err;
   EXPECT_EQ(run_eurosim("sim --map " + kThesis + "small_1.json").exit_code, 2);

@@ -38,7 +38,7 @@ TEST(Features, UnknownNamesAreRejectedWithTheAcceptedOnes) {
 TEST(Features, EveryFeatureStaysInZeroOneOverThousandsOfRandomStates) {
   std::string error;
   const FeatureSet all = *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent+Stand+Rollout", error);
-  ASSERT_EQ(all.size(), kFeatureCount);
+  ASSERT_EQ(all.size(), static_cast<int>(Feature::GreedyRollout) + 1);  // every grid feature (field ones: FieldPlanner)
   Rng rng(3);
   long checked = 0;
   for (int m = 0; m < 80; ++m) {

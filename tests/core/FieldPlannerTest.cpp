@@ -72,35 +72,46 @@ TEST(FieldPlanner, FlippingTheClapperboardsIsTimeOptimal) {
   EXPECT_DOUBLE_EQ(r.reward, 15.0);
 }
 
-TEST(FieldPlanner, AGridTrainedPolicyRatesStandActionsAndExplainsThem) {
-  const learn::TrainResult trained = test::train_quick_policy(3000);
+TEST(FieldPlanner, AFieldPolicyRatesEveryCandidateFinitelyAndItsTermsSumToQ) {
   const FieldDomain d(field());
-  const FieldPolicyRater rater(d, trained.q, test::quick_policy_features());
+  const FieldPolicyRater rater(d, test::field_test_policy(), test::field_policy_features());
+  Rng rng(11);
+  int rated = 0;
+  std::vector<PlanAction> candidates;
+  std::vector<ActionRater::Term> terms;
+  for (int i = 0; i < 200; ++i) {
+    WorldState s = random_state(d, rng, static_cast<int>(rng.below(14)));
+    d.candidates(s, candidates);
+    for (const PlanAction a : candidates) {
+      const double q = rater.q(s, a);
+      ASSERT_TRUE(std::isfinite(q)) << to_string(a.kind) << " " << d.target_name(a);
+      double bias = 0.0;
+      rater.terms(s, a, bias, terms);
+      double sum = bias;
+      for (const auto& t : terms) {
+        EXPECT_GE(t.value, 0.0) << t.feature;
+        EXPECT_LE(t.value, 1.0) << t.feature;
+        sum += t.contribution;
+      }
+      EXPECT_NEAR(sum, q, 1e-9 * std::max(1.0, std::abs(q)));
+      ++rated;
+    }
+  }
+  EXPECT_GT(rated, 1000);
   PlanRequest req;
   req.heuristic = HeuristicKind::Policy;
   req.rater = &rater;
   const PlanResult r = plan(d, d.initial_state(), req);
   ASSERT_EQ(r.status, PlanStatus::Found);
-  ASSERT_FALSE(r.steps.empty());
-  EXPECT_EQ(r.steps[0].action.kind, ActionKind::PickBox);  // rated actions are tried before unrated ones
+  for (const PlanStep& step : r.steps) EXPECT_TRUE(std::isfinite(step.q));
   const PlanExplanation e = explain(d, rater, d.initial_state(), r);
-  int rated = 0;
-  for (const DecisionExplanation& dec : e.decisions) {
-    for (const CandidateExplanation& cand : dec.candidates) {
-      if (!rater.rated(cand.action)) {
-        EXPECT_TRUE(std::isnan(cand.q));
-        continue;
-      }
-      ++rated;
-      double sum = cand.bias;
-      for (const auto& t : cand.terms) {
-        EXPECT_GE(t.value, 0.0) << t.feature;
-        EXPECT_LE(t.value, 1.0) << t.feature;
-        sum += t.contribution;
-      }
-      EXPECT_NEAR(sum, cand.q, 1e-9 * std::max(1.0, std::abs(cand.q)));
-    }
-  }
-  EXPECT_GT(rated, 20);
   EXPECT_NO_THROW(to_json(e).dump());
+}
+
+TEST(FieldPlanner, GridPoliciesAreNotFieldPoliciesAndSayWhatIsMissing) {
+  const std::string why = field_policy_problem(test::quick_policy_features(), test::train_quick_policy(10).q);
+  EXPECT_NE(why.find("grid features"), std::string::npos) << why;
+  EXPECT_NE(why.find("pick_bulb"), std::string::npos) << why;
+  EXPECT_NE(why.find("lay_carpet"), std::string::npos) << why;
+  EXPECT_EQ(field_policy_problem(test::field_policy_features(), test::field_test_policy()), "");
 }

@@ -345,6 +345,8 @@ TEST(MapEditorCommands, RobotAndOpponentStart) {
 
 TEST(MapEditorCommands, OpponentBehaviourAndWaypoints) {
   MapEditor ed = opened(kEurobot);
+  ASSERT_EQ(ed.map().opponent->waypoints_mm.size(), 4u);  // the shipped patrol
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(ed.delete_waypoint(0).ok);
   ASSERT_TRUE(ed.set_opponent_behaviour(OpponentBehaviour::Patrol).ok);
   EXPECT_EQ(ed.map().opponent->behaviour, OpponentBehaviour::Patrol);
   ASSERT_TRUE(ed.add_waypoint({2500, 1500}).ok);
@@ -373,9 +375,9 @@ TEST(MapEditorCommands, FailedCommandsNameTheProblemAndChangeNothing) {
   expect_refused(ed, [&] { return ed.move_zone("moon", {100, 100}); }, "no zone with id \"moon\"");
   expect_refused(ed, [&] { return ed.set_robot_start("r2", {{100, 100}, 0}); }, "no robot with id \"r2\"");
   expect_refused(ed, [&] { return ed.set_opponent_start({{100, 100}, 7}); }, "theta_rad 7 is outside [-2π, 2π]");
-  expect_refused(ed, [&] { return ed.move_waypoint(0, {100, 100}); }, "no waypoint 0 (the opponent has 0)");
-  expect_refused(ed, [&] { return ed.delete_waypoint(-1); }, "no waypoint -1 (the opponent has 0)");
-  expect_refused(ed, [&] { return ed.add_waypoint({100, 100}, 2); }, "waypoint index 2 is outside 0..0");
+  expect_refused(ed, [&] { return ed.move_waypoint(4, {100, 100}); }, "no waypoint 4 (the opponent has 4)");
+  expect_refused(ed, [&] { return ed.delete_waypoint(-1); }, "no waypoint -1 (the opponent has 4)");
+  expect_refused(ed, [&] { return ed.add_waypoint({100, 100}, 6); }, "waypoint index 6 is outside 0..4");
   expect_refused(ed, [&] { return ed.paint_cell({1, 1}, GridCellKind::Box); },
                  "paint cell (1, 1) box: needs a grid map (this is a field map)");
   EXPECT_EQ(ed.redo_labels(), (std::vector<std::string>{"move stand.yellow.1"}));  // failures kept the redo step
@@ -539,6 +541,7 @@ TEST(MapEditorValidation, ElementOnTheStairsGivesTheMessageOfMapCheck) {
 
 TEST(MapEditorValidation, PatrolWithoutWaypointsIsReportedLikeTheLoader) {
   MapEditor ed = opened(kEurobot);
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(ed.delete_waypoint(0).ok);
   ASSERT_TRUE(ed.set_opponent_behaviour(OpponentBehaviour::Patrol).ok);
   ASSERT_EQ(ed.diagnostics().size(), 1u);
   EXPECT_EQ(ed.diagnostics().items()[0].where, "opponent.waypoints_mm");
@@ -575,11 +578,11 @@ TEST(MapEditorPick, FindsElementsAndTheOpponentTopmostFirst) {
   EXPECT_EQ(hits[1].kind, PickKind::Zone);
   EXPECT_EQ(hits[1].name, "walkway.yellow.1");
 
-  ASSERT_TRUE(ed.add_waypoint({1500, 1500}).ok);
+  ASSERT_TRUE(ed.add_waypoint({1500, 1500}).ok);  // after the shipped patrol's 4
   hits = ed.pick({1515, 1500}, 0.0);
   ASSERT_FALSE(hits.empty());
   EXPECT_EQ(hits[0].kind, PickKind::Waypoint);
-  EXPECT_EQ(hits[0].index, 0);
+  EXPECT_EQ(hits[0].index, 4);
   for (const workbench::PickHit& h : ed.pick({1500, 1530}, 5.0)) EXPECT_NE(h.kind, PickKind::Waypoint);
 }
 

@@ -16,17 +16,11 @@ namespace {
 
 const Map& field() { return test::eurobot2015(); }
 
-/// A quickly trained grid policy, so that decisions carry explanations.
-const learn::TrainResult& policy() {
-  static const learn::TrainResult r = test::train_quick_policy(1500);
-  return r;
-}
-
 match::MatchConfig with_policy(match::OpponentKind opponent = match::OpponentKind::Static) {
   match::MatchConfig c;
   c.opponent = opponent;
   c.seed = 3;
-  c.policy = {&policy().q, test::quick_policy_features()};
+  c.policy = {&test::field_test_policy(), test::field_policy_features()};  // decisions carry explanations
   return c;
 }
 
@@ -168,7 +162,7 @@ TEST(MatchSession, DecisionsExplainEveryCandidateAndPreviewTheirPaths) {
     ++previews;
     EXPECT_EQ(p.front(), dec.pose.position_mm);
     const goap::FieldDomain& domain = s.match().domain_of(dec.robot);
-    EXPECT_EQ(p.back(), domain.finish_point(dec.explanation->candidates[c].action));
+    EXPECT_EQ(p.back(), domain.finish_point(dec.state, dec.explanation->candidates[c].action));
   }
   EXPECT_EQ(previews, static_cast<int>(dec.explanation->candidates.size()));  // every candidate is reachable
   EXPECT_TRUE(s.preview(d, 999).empty());

@@ -3,6 +3,7 @@
 // ActionStates+Time+StaticThreat, trained briefly on a generated Medium grid map.
 #include <string>
 
+#include "common/Random.h"
 #include "grid/MapGenerator.h"
 #include "learn/SarsaTrainer.h"
 
@@ -21,6 +22,25 @@ inline learn::TrainResult train_quick_policy(int episodes) {
   c.weights = learn::WeightsMode::PerAction;
   c.episodes = episodes;
   return learn::train_sarsa({{"m", "", grid_map.grid}}, c);
+}
+
+/// A field policy (Field+Opponent, one head per field action type) with fixed pseudo-random weights: for
+/// tests that need finite Q-values on the field without training.
+inline learn::FeatureSet field_policy_features() {
+  std::string error;
+  return *learn::parse_feature_set("Field+Opponent", error);
+}
+
+inline const learn::QFunction& field_test_policy() {
+  static const learn::QFunction q = [] {
+    learn::QFunction f(field_policy_features().size(), learn::WeightsMode::PerAction, learn::kFieldActionTypes);
+    Rng rng(7);
+    for (Eigen::VectorXd& w : f.parameters()) {
+      for (Eigen::Index i = 0; i < w.size(); ++i) w[i] = 20.0 * rng.uniform() - 10.0;
+    }
+    return f;
+  }();
+  return q;
 }
 
 }  // namespace eurosim::test

@@ -9,7 +9,6 @@
 #include "LearnFixtures.h"
 #include "TestUtil.h"
 #include "goap/FieldDomain.h"
-#include "goap/FieldPolicyRater.h"
 #include "common/Random.h"
 #include "goap/GridDomain.h"
 #include "goap/GridPolicyRater.h"
@@ -372,32 +371,4 @@ TEST(StableFeatures, GreedyOverTheRolloutFeatureNeverLosesToTheGreedyBaseline) {
       EXPECT_GE(rollout, greedy) << preset << " seed " << seed;
     }
   }
-}
-
-TEST(StableFeatures, OnTheEurobotFieldEveryNewFeatureIsInRange) {
-  const goap::FieldDomain domain(test::eurobot2015());
-  std::string error;
-  const FeatureSet set = *parse_feature_set("ActionStates+Stand+Rollout", error);
-  const QFunction q = QFunction::neural(set.size(), WeightsMode::PerAction, {6}, 100.0, 1);
-  const goap::FieldPolicyRater rater(domain, q, set);
-  const goap::WorldState s = domain.initial_state();
-  std::vector<goap::PlanAction> actions;
-  domain.candidates(s, actions);
-  int rated = 0;
-  for (const goap::PlanAction a : actions) {
-    if (!rater.rated(a)) continue;
-    ++rated;
-    double f[kMaxFeatures];
-    rater.extract(s, a, f);
-    for (int i = 0; i < set.size(); ++i) {
-      EXPECT_GE(f[i], 0.0) << set.name << " feature " << i;
-      EXPECT_LE(f[i], 1.0) << set.name << " feature " << i;
-    }
-    // Picking a stand leads to deliveries in the completion: the rollout feature sees points ahead.
-    if (a.kind == goap::ActionKind::PickBox) {
-      EXPECT_GT(f[set.size() - 1], 0.0);
-    }
-    EXPECT_TRUE(std::isfinite(rater.q(s, a)));
-  }
-  EXPECT_GT(rated, 0);
 }

@@ -101,6 +101,34 @@ def enclose(m):
 
 
 case("unreachable_start.json", FIELD, enclose, "robots[0].start", "unreachable start")
+
+
+def caps(**kv):
+    return lambda m: m["robots"][0].update(capabilities=kv)
+
+
+def carpets_held(n):
+    def mutate(m):
+        for i in range(n):
+            m["elements"].append({"id": "carpet.yellow.%d" % (i + 1), "type": "carpet", "team": "yellow",
+                                  "x_mm": 250, "y_mm": 1000, "held_by": "main"})
+        m["robots"][0]["capabilities"] = {"carpets": 3}
+    return mutate
+
+
+case("caps_zero_capacity.json", FIELD, caps(stand_capacity=0), "robots[0].capabilities.stand_capacity",
+     "expected an integer in [1, 8], got 0")
+case("caps_fractional_capacity.json", FIELD, caps(stand_capacity=2.5), "robots[0].capabilities.stand_capacity",
+     "expected an integer in [1, 8], got 2.5")
+case("caps_two_cups.json", FIELD, caps(cups=2), "robots[0].capabilities.cups", "expected an integer in [0, 1], got 2")
+case("caps_bulb_not_bool.json", FIELD, caps(bulb="yes"), "robots[0].capabilities.bulb", "expected true or false")
+case("caps_unknown_key.json", FIELD, caps(jetpack=True), "robots[0].capabilities.jetpack", "unknown key")
+case("caps_more_carpets_than_held.json", FIELD, carpets_held(2), "robots[0].capabilities.carpets",
+     'expected at most the carpet elements the map preloads on "main" (2), got 3')
+case("caps_cup_too_small.json", FIELD, caps(cup_capacity_popcorn=3), "robots[0].capabilities.cup_capacity_popcorn",
+     "a cup of this map holds 4 popcorn, more than the robot's cup takes (3)")
+case("caps_not_object.json", FIELD, lambda m: m["robots"][0].update(capabilities=[4]), "robots[0].capabilities",
+     "expected an object")
 case("grid_box_on_blocked.json", GRID, lambda m: m["boxes"].append([5, 5]), "boxes[2]", "already taken by grid.blocked[0]")
 case("grid_cell_out_of_range.json", GRID, lambda m: m["boxes"].append([10, 3]), "boxes[2][0]",
      "expected an integer in [0, 9], got 10")
