@@ -5,6 +5,8 @@ add_executable(eurosim
   MapCommands.cpp
   GuiCommand.cpp
   GridCommands.cpp
+  FieldSolveCommand.cpp
+  FieldTrainCommand.cpp
   TrainCommands.cpp
   PlanCommand.cpp
   SimCommand.cpp

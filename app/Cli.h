@@ -25,6 +25,39 @@ void add_gui_command(CLI::App& app, Action& action);
 void add_replay_command(CLI::App& app, Action& action);
 /// Adds `map generate` (needs the `map` subcommand) and `solve`.
 void add_grid_commands(CLI::App& app, Action& action);
+/// `eurosim solve` on a field map (app/FieldSolveCommand.cpp).
+struct FieldSolveOptions {
+  double duration_s = 90.0;
+  std::string opponent = "static";
+  double time_limit_s = 60.0;
+  int beam_width = 128;
+  std::string out;
+  bool json = false;
+};
+void add_field_solve_options(CLI::App* solve, FieldSolveOptions& o);
+int solve_field_map(const std::string& path, const Map& map, const FieldSolveOptions& o);
+
+/// `eurosim train` on a field map (app/FieldTrainCommand.cpp): what the options say, resolved.
+struct FieldTrainRequest {
+  std::string map;
+  std::string features = "Field+Opponent";
+  std::string weights = "per-action";
+  learn::SarsaParams params;
+  std::string params_name = "field";
+  std::string approximator = "linear";
+  std::vector<int> hidden = {32, 32};
+  double output_scale = 10.0;
+  std::vector<std::string> opponents = {"static"};
+  double duration_s = 90.0;
+  int episodes = 3000;
+  std::uint64_t seed = 1;
+  int runs = 1;
+  int jobs = 0;
+  int select_every = 0;
+  std::string out;
+};
+int train_field_command(const FieldTrainRequest& r);
+
 /// Adds `sim`.
 void add_sim_command(CLI::App& app, Action& action);
 /// Adds `robot` (the robot emulator on ZeroMQ).

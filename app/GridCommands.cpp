@@ -58,6 +58,7 @@ struct SolveArgs {
   std::string objective = "pf";
   std::string method = "auto";
   bool json = false;
+  FieldSolveOptions field;  ///< field maps only
 };
 
 std::string action_text(const GridSpec& g, grid::GridAction a) {
@@ -88,8 +89,13 @@ void print_table(const Map& map, const grid::Solution& s, const std::string& obj
 }
 
 int solve(const SolveArgs& a) {
-  std::optional<Map> map = load_grid_map_reporting(a.map, "solve");
+  std::optional<Map> map = load_map_reporting(a.map);
   if (!map) return kExitBadInput;
+  if (map->kind == MapKind::Field) {
+    FieldSolveOptions f = a.field;
+    f.json = a.json;
+    return solve_field_map(a.map, *map, f);
+  }
   const grid::Objective obj = a.objective == "gs" ? grid::Objective::GameScore : grid::Objective::Performance;
   const grid::GridEnv env(map->grid);
   const auto start = std::chrono::steady_clock::now();
@@ -145,8 +151,8 @@ void add_grid_commands(CLI::App& app, Action& action) {
   gen->callback([&action, g] { action = [g] { return generate(*g); }; });
 
   auto s = std::make_shared<SolveArgs>();
-  CLI::App* solve_cmd = app.add_subcommand("solve", "Optimal score and action sequence of a grid map");
-  solve_cmd->add_option("--map", s->map, "Grid map file")->required();
+  CLI::App* solve_cmd = app.add_subcommand("solve", "Optimal (or best-known) plan of a grid map or the field, with its bound");
+  solve_cmd->add_option("--map", s->map, "Grid map file, or a field map (maps/eurobot2015.json)")->required();
   solve_cmd->add_option("--objective", s->objective, "pf (performance, eq. 5.1) or gs (game score, eq. 5.2)")
       ->check(CLI::IsMember({"pf", "gs"}))
       ->capture_default_str();
@@ -154,6 +160,7 @@ void add_grid_commands(CLI::App& app, Action& action) {
                         "auto (exact when it fits, else beam search with an upper bound), exact, beam, greedy, random")
       ->check(CLI::IsMember({"auto", "exact", "beam", "greedy", "random"}))
       ->capture_default_str();
+  add_field_solve_options(solve_cmd, s->field);
   solve_cmd->add_flag("--json", s->json, "Print the result as JSON");
   solve_cmd->callback([&action, s] { action = [s] { return solve(*s); }; });
 }

@@ -12,6 +12,10 @@
 #include "ExitCodes.h"
 #include "Version.h"
 #include "common/AtomicFile.h"
+#include "common/JsonReader.h"
+#include "field/FieldModel.h"
+#include "field/PlanFile.h"
+#include "world/MapFile.h"
 #include "learn/PolicyFile.h"
 #include "match/Match.h"
 #include "match/MatchRecord.h"
@@ -23,9 +27,36 @@
 namespace eurosim::app {
 namespace {
 
+/// Reads a plan file and resolves its steps on our robot's domain; prints the problems otherwise.
+bool load_plan_reporting(const std::string& path, const Map& map, std::vector<goap::PlanAction>& out) {
+  const field::PlanLoadResult r = field::load_plan_file(path);
+  if (!r.ok()) {
+    for (const std::string& line : r.problems.format(path)) std::cerr << line << "\n";
+    return false;
+  }
+  const field::FieldModel model(map, 0, r.plan->duration_s);
+  Diagnostics problems;
+  if (r.plan->robot != map.robots[0].name) {
+    problems.add("robot", "the plan is for robot " + describe_json(Json(r.plan->robot)) + ", the map's is " +
+                              describe_json(Json(map.robots[0].name)));
+  }
+  const auto actions = field::resolve_plan(*r.plan, model.domain(), problems);
+  if (!actions || !problems.empty()) {
+    for (const std::string& line : problems.format(path)) std::cerr << line << "\n";
+    return false;
+  }
+  if (!r.plan->map_hash.empty() && r.plan->map_hash != learn::content_hash(serialize_map(map))) {
+    std::cerr << path << ": map_hash: made for another version of map " << describe_json(Json(r.plan->map)) << "; playing it anyway\n";
+  }
+  out = *actions;
+  return true;
+}
+
 struct SimArgs {
   std::string map;
   std::string policy;
+  std::string strategy = "auto";
+  std::string plan;               ///< plan file (eurosim solve --out): Strategy::Plan
   std::string opponent = "static";
   std::uint64_t seed = 1;
   int runs = 1;
@@ -73,6 +104,18 @@ int run_sim(const SimArgs& a) {
   if (!load_policy_reporting(a.policy, policy)) return kExitBadInput;
   if (policy && !policy_fits_map(a.policy, *policy, *map)) return kExitBadInput;
   match::MatchConfig config;
+  config.strategy = *match::parse_strategy(a.plan.empty() || a.strategy != "auto" ? a.strategy : "plan");
+  if (config.strategy == match::Strategy::Policy && !policy) {
+    std::cerr << "eurosim sim: --strategy policy needs --policy (e.g. policies/default.json)\n";
+    return kExitBadInput;
+  }
+  if (config.strategy == match::Strategy::Plan) {
+    if (a.plan.empty()) {
+      std::cerr << "eurosim sim: --strategy plan needs --plan FILE (eurosim solve --map ... -o FILE writes one)\n";
+      return kExitBadInput;
+    }
+    if (!load_plan_reporting(a.plan, *map, config.plan)) return kExitBadInput;
+  }
   config.opponent = *match::parse_opponent_kind(a.opponent);
   config.emergency_stop = !a.no_emergency_stop;
   if (policy) config.policy = {&policy->q, policy->features};
@@ -169,7 +212,16 @@ void add_sim_command(CLI::App& app, Action& action) {
   a->map = default_map_path();
   CLI::App* cmd = app.add_subcommand("sim", "Run full 90 s matches headless: event timeline and score breakdown");
   cmd->add_option("--map", a->map, "Field map")->capture_default_str();
-  cmd->add_option("--policy", a->policy, "Policy for the planner (default: A* goal by goal)");
+  cmd->add_option("--policy", a->policy, "Field policy for the planner (policies/default.json is the shipped one)");
+  cmd->add_option("--strategy", a->strategy,
+                  "How our robot plans: policy (the planner ranks actions by the policy's Q), astar (A* goal by goal: "
+                  "a stack, a cup, the clapperboards, the carpets), admissible (A* for the most points to the end, "
+                  "within the node budget), plan (play --plan FILE); auto: policy with --policy, plan with --plan, "
+                  "else astar")
+      ->check(CLI::IsMember({"auto", "policy", "astar", "admissible", "plan"}))
+      ->capture_default_str();
+  cmd->add_option("--plan", a->plan, "Plan file to play (eurosim solve --map MAP -o FILE): its steps in order, those that "
+                                     "no longer apply skipped");
   cmd->add_option("--opponent", a->opponent, "static, patrol (the map's waypoints), random (random walk) or rival (the same AI)")
       ->check(CLI::IsMember({"static", "patrol", "random", "rival"}))
       ->capture_default_str();

@@ -5,12 +5,14 @@
 #include <iomanip>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "Cli.h"
 #include "ExitCodes.h"
+#include "field/FieldTrainer.h"
 #include "grid/GridSolver.h"
 #include "learn/PolicyFile.h"
 #include "workbench/TrainingJob.h"
@@ -41,7 +43,47 @@ struct TrainArgs {
   int runs = 1;
   int jobs = 0;
   std::string out;
+  std::vector<std::string> opponents = {"static"};  ///< field maps only
+  double duration_s = 90.0;                         ///< field maps only
+  std::set<std::string> given;                      ///< the options on the command line
 };
+
+/// The field trainer's request: the field's defaults (field features, per-action heads, the "field"
+/// recipe, 3,000 matches), then what the command line gave.
+FieldTrainRequest field_request(const TrainArgs& a) {
+  FieldTrainRequest r;
+  const auto given = [&](const char* o) { return a.given.count(o) > 0; };
+  r.map = a.maps.front();
+  if (given("--features")) r.features = a.features;
+  if (given("--weights")) r.weights = a.weights;
+  r.params = field::field_params();
+  if (given("--params")) {
+    r.params = *learn::find_params_preset(a.params);
+    r.params_name = a.params;
+  }
+  if (given("--alpha")) r.params.alpha = a.alpha;
+  if (given("--gamma")) r.params.gamma = a.gamma;
+  if (given("--rho")) r.params.rho = a.rho;
+  if (given("--alpha-decay")) r.params.alpha_decay = a.alpha_decay;
+  if (given("--lambda")) r.params.lambda = a.lambda;
+  if (given("--traces")) r.params.traces = *learn::parse_traces(a.traces);
+  if (given("--rho-decay")) r.params.rho_decay = a.rho_decay;
+  if (given("--normalised-step")) r.params.normalised_step = a.normalised_step;
+  if (given("--delta-clip")) r.params.delta_clip = a.delta_clip;
+  r.approximator = a.approximator;
+  std::string error;
+  learn::parse_hidden_layers(a.hidden, r.hidden, error);
+  if (given("--output-scale")) r.output_scale = a.output_scale;
+  r.opponents = a.opponents;
+  r.duration_s = a.duration_s;
+  if (given("--episodes")) r.episodes = a.episodes;
+  r.seed = a.seed;
+  r.runs = a.runs;
+  r.jobs = a.jobs;
+  r.select_every = a.select_every;
+  r.out = a.out;
+  return r;
+}
 
 bool load_grid_maps(const std::vector<std::string>& paths, std::vector<learn::TrainMap>& out) {
   for (const std::string& path : paths) {
@@ -78,6 +120,11 @@ class ProgressBar {
 };
 
 int train(const TrainArgs& a) {
+  if (a.maps.size() == 1) {
+    const std::optional<Map> first = load_map_reporting(a.maps.front());
+    if (!first) return kExitBadInput;
+    if (first->kind == MapKind::Field) return train_field_command(field_request(a));
+  }
   std::vector<learn::TrainMap> maps;
   if (!load_grid_maps(a.maps, maps)) return kExitBadInput;
   std::string error;
@@ -219,7 +266,14 @@ int eval(const EvalArgs& a) {
 void add_train_commands(CLI::App& app, Action& action) {
   auto t = std::make_shared<TrainArgs>();
   CLI::App* train_cmd = app.add_subcommand("train", "Train a SARSA(lambda) policy with a linear or neural value function");
-  train_cmd->add_option("--map", t->maps, "Grid maps; several: a random one per episode")->required();
+  train_cmd->add_option("--map", t->maps, "Grid maps (several: a random one per episode), or one field map")->required();
+  train_cmd->add_option("--opponent", t->opponents, "Field maps: the training opponents, one per match in turn "
+                                                    "(static, patrol, random, rival; several allowed)")
+      ->check(CLI::IsMember({"static", "patrol", "random", "rival"}))
+      ->capture_default_str();
+  train_cmd->add_option("--duration", t->duration_s, "Field maps: match length in seconds")
+      ->check(CLI::Range(1.0, 90.0))
+      ->capture_default_str();
   train_cmd->add_option("--features", t->features,
                         "Extractor: PosBoard|ActionStates|NoPosition[+Time][+NoDetect|+StaticThreat|+DynamicThreat][+Opponent]")
       ->capture_default_str();
@@ -268,7 +322,12 @@ void add_train_commands(CLI::App& app, Action& action) {
   train_cmd->add_option("--runs", t->runs, "Independent runs")->check(CLI::Range(1, 10000))->capture_default_str();
   train_cmd->add_option("--jobs", t->jobs, "Parallel runs (0: every core)")->check(CLI::Range(0, 256));
   train_cmd->add_option("-o,--output", t->out, "Policy file to write (the best run when --runs > 1)")->required();
-  train_cmd->callback([&action, t] { action = [t] { return train(*t); }; });
+  train_cmd->callback([&action, t, train_cmd] {
+    for (const CLI::Option* o : train_cmd->get_options()) {
+      if (o->count() > 0) t->given.insert(o->get_name());
+    }
+    action = [t] { return train(*t); };
+  });
 
   auto e = std::make_shared<EvalArgs>();
   CLI::App* eval_cmd = app.add_subcommand("eval", "Evaluate a policy greedily on grid maps, beside the optimum");

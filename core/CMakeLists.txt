@@ -45,6 +45,11 @@ add_library(eurosim_core
   experiment/Runner.cpp
   experiment/Report.cpp
   match/NavMeshNavigator.cpp
+  match/NavTravel.cpp
+  field/FieldModel.cpp
+  field/FieldSolver.cpp
+  field/FieldTrainer.cpp
+  field/PlanFile.cpp
   workbench/MapEditor.cpp
   workbench/TrainingJob.cpp
   workbench/MatchSession.cpp

@@ -18,6 +18,7 @@ add_executable(eurosim_tests
   core/PolicyFileTest.cpp
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp
+  core/FieldActionsTest.cpp
   core/NavMeshTest.cpp
   core/MotionTest.cpp
   core/MatchTest.cpp

@@ -1,6 +1,7 @@
 #include "goap/Domain.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace eurosim::goap {
 
@@ -13,6 +14,35 @@ bool operator==(const WorldState& a, const WorldState& b) {
          a.machine_popcorn == b.machine_popcorn && a.walkway_open == b.walkway_open &&
          a.carpets_left == b.carpets_left && a.drops == b.drops && a.spotlight_points == b.spotlight_points &&
          a.climbed == b.climbed;
+}
+
+std::uint64_t configuration_hash(const WorldState& s) {
+  std::uint64_t h = 14695981039346656037ULL;
+  const auto mix = [&h](std::uint64_t v) {
+    for (int i = 0; i < 8; ++i, v >>= 8) h = (h ^ (v & 0xFF)) * 1099511628211ULL;
+  };
+  const auto flags = [&](const std::vector<std::uint8_t>& v) {
+    for (std::uint8_t f : v) h = (h ^ f) * 1099511628211ULL;
+    h = (h ^ 0x7C) * 1099511628211ULL;
+  };
+  flags(s.box_available);
+  flags(s.depot_open);
+  flags(s.cup_available);
+  flags(s.clapper_open);
+  flags(s.bulb_available);
+  flags(s.walkway_open);
+  for (int v : s.machine_popcorn) mix(static_cast<std::uint64_t>(v));
+  for (int v : s.drops) mix(static_cast<std::uint64_t>(v));
+  for (int v : s.spotlight_points) mix(static_cast<std::uint64_t>(v));
+  for (long long w : {static_cast<long long>(s.location), static_cast<long long>(s.carried),
+                      static_cast<long long>(s.carried_cups), static_cast<long long>(s.carried_popcorn),
+                      static_cast<long long>(s.carried_bulb), static_cast<long long>(s.carpets_left),
+                      static_cast<long long>(s.climbed), static_cast<long long>(s.crashed),
+                      static_cast<long long>(s.timed_out), std::llround(s.robot.x * 1000),
+                      std::llround(s.robot.y * 1000), std::llround(s.heading_rad * 1e6)}) {
+    mix(static_cast<std::uint64_t>(w));
+  }
+  return h;
 }
 
 const char* to_string(ActionKind k) {

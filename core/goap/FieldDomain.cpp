@@ -191,7 +191,7 @@ std::vector<Vec2> FieldDomain::drop_slots(const Zone& z, const std::vector<Vec2>
   // Candidate offsets nearest first; a slot must lie inside the zone (a basket is a trough behind the
   // border: the cup is left in front of it), keep the robot on the table and stay clear of other slots.
   std::vector<Vec2> offsets;
-  for (int dx = -2; dx <= 2; ++dx) {
+  for (int dx = basket ? 0 : -2; dx <= (basket ? 0 : 2); ++dx) {  // a basket's cups stand in a row along it
     for (int dy = -2; dy <= 2; ++dy) offsets.push_back({dx * kSlotSpacingMm, dy * kSlotSpacingMm});
   }
   std::stable_sort(offsets.begin(), offsets.end(), [](Vec2 a, Vec2 b) {
@@ -353,9 +353,14 @@ double FieldDomain::straight_time(Vec2 from, double heading_rad, Vec2 to) const 
          profile_time(d, robot_.max_speed_mm_s, robot_.max_accel_mm_s2);
 }
 
-double FieldDomain::arrival_heading(const WorldState& s, Vec2 to) const {
-  if (travel_ != nullptr) return travel_->arrival_heading(s.robot, s.heading_rad, to);
-  return distance(s.robot, to) > 1e-9 ? std::atan2(to.y - s.robot.y, to.x - s.robot.x) : s.heading_rad;
+double FieldDomain::arrival_heading(Vec2 from, double heading_rad, Vec2 to) const {
+  if (travel_ != nullptr) return travel_->arrival_heading(from, heading_rad, to);
+  return distance(from, to) > 1e-9 ? std::atan2(to.y - from.y, to.x - from.x) : heading_rad;
+}
+
+double FieldDomain::travel_time_no_turn(Vec2 from, Vec2 to) const {
+  if (travel_ != nullptr) return travel_->travel_time_no_turn(from, to);
+  return profile_time(distance(from, to), robot_.max_speed_mm_s, robot_.max_accel_mm_s2);
 }
 
 double FieldDomain::travel_time(Vec2 from, double heading_rad, Vec2 to) const {
@@ -365,7 +370,7 @@ double FieldDomain::travel_time(Vec2 from, double heading_rad, Vec2 to) const {
 
 double FieldDomain::duration(const WorldState& s, PlanAction a) const {
   const Vec2 to = target_point(s, a);
-  return travel_time(s.robot, s.heading_rad, to) + final_drive_s(s, a, arrival_heading(s, to)) +
+  return travel_time(s.robot, s.heading_rad, to) + final_drive_s(s, a, arrival_heading(s.robot, s.heading_rad, to)) +
          config_.handling_s(a.kind);
 }
 
@@ -493,7 +498,7 @@ bool FieldDomain::terminal(const WorldState& s) const {
 void FieldDomain::advance(WorldState& s, PlanAction a, double duration) const {
   const Vec2 to = target_point(s, a);
   const Vec2 end = finish_point(s, a);
-  s.heading_rad = distance(to, end) > 1e-9 ? std::atan2(end.y - to.y, end.x - to.x) : arrival_heading(s, to);
+  s.heading_rad = distance(to, end) > 1e-9 ? std::atan2(end.y - to.y, end.x - to.x) : arrival_heading(s.robot, s.heading_rad, to);
   s.robot = end;
   s.time += duration;
   const auto t = static_cast<std::size_t>(a.target);

@@ -64,6 +64,8 @@ class TravelModel {
   virtual double travel_time(Vec2 from, double heading_rad, Vec2 to) const = 0;
   /// The heading on arrival at `to` (the direction of the path's last segment). [Units: rad]
   virtual double arrival_heading(Vec2 from, double heading_rad, Vec2 to) const = 0;
+  /// travel_time from the best heading: the path's time without its first rotation. [Units: s]
+  virtual double travel_time_no_turn(Vec2 from, Vec2 to) const = 0;
 };
 
 /// One thing an action type acts on, with the points the robot drives to.
@@ -99,6 +101,10 @@ class FieldDomain final : public Domain {
   /// Rotate-then-drive time from `from` (heading `heading_rad`) to `to` along the travel model's path
   /// (thesis eq. 4.2–4.4 with trapezoidal velocity profiles). [Units: s]
   double travel_time(Vec2 from, double heading_rad, Vec2 to) const;
+  /// travel_time from the best heading (no first rotation): the least time any heading allows. [Units: s]
+  double travel_time_no_turn(Vec2 from, Vec2 to) const;
+  /// The heading on arrival at `to` from `from` (independent of the heading at `from`). [Units: rad]
+  double arrival_heading(Vec2 from, double heading_rad, Vec2 to) const;
 
   /// Where the robot's path ends before it performs `a` in `s` (the approach point).
   Vec2 target_point(const WorldState& s, PlanAction a) const;
@@ -142,7 +148,6 @@ class FieldDomain final : public Domain {
   Vec2 grasp_point(Vec2 approach, Vec2 element) const;
   double straight_time(Vec2 from, double heading_rad, Vec2 to) const;
   bool footprint_clear(Vec2 p) const;
-  double arrival_heading(const WorldState& s, Vec2 to) const;
   std::size_t slot_of(const WorldState& s, PlanAction a) const;
   bool preconditions(const WorldState& s, PlanAction a) const;
   /// The state right after `a` in `s`, without the points (applicable() looks one action ahead with it).

@@ -27,38 +27,6 @@ struct OpenEntry {
   }
 };
 
-/// Everything that decides the future except time and score, hashed (FNV-1a 64); states with the same
-/// configuration differ only in how good the way there was, so the search keeps the better one. A 64-bit
-/// collision between two of the at most millions of states of one search is vanishingly unlikely.
-std::uint64_t configuration(const WorldState& s) {
-  std::uint64_t h = 14695981039346656037ULL;
-  const auto mix = [&h](std::uint64_t v) {
-    for (int i = 0; i < 8; ++i, v >>= 8) h = (h ^ (v & 0xFF)) * 1099511628211ULL;
-  };
-  const auto flags = [&](const std::vector<std::uint8_t>& v) {
-    for (std::uint8_t f : v) h = (h ^ f) * 1099511628211ULL;
-    h = (h ^ 0x7C) * 1099511628211ULL;
-  };
-  flags(s.box_available);
-  flags(s.depot_open);
-  flags(s.cup_available);
-  flags(s.clapper_open);
-  flags(s.bulb_available);
-  flags(s.walkway_open);
-  for (int v : s.machine_popcorn) mix(static_cast<std::uint64_t>(v));
-  for (int v : s.drops) mix(static_cast<std::uint64_t>(v));
-  for (int v : s.spotlight_points) mix(static_cast<std::uint64_t>(v));
-  for (long long w : {static_cast<long long>(s.location), static_cast<long long>(s.carried),
-                      static_cast<long long>(s.carried_cups), static_cast<long long>(s.carried_popcorn),
-                      static_cast<long long>(s.carried_bulb), static_cast<long long>(s.carpets_left),
-                      static_cast<long long>(s.climbed), static_cast<long long>(s.crashed),
-                      static_cast<long long>(s.timed_out), std::llround(s.robot.x * 1000),
-                      std::llround(s.robot.y * 1000), std::llround(s.heading_rad * 1e6)}) {
-    mix(static_cast<std::uint64_t>(w));
-  }
-  return h;
-}
-
 /// The end-of-match goal maximises the domain's objective (cost = the domain's cost, −reward on the grid);
 /// every other goal is reached as fast as possible (cost = duration).
 double step_cost(const Goal& goal, const ActionOutcome& o) {
@@ -72,7 +40,7 @@ class Search {
   PlanResult run() {
     nodes_.push_back({start_, 0.0, -1, {}, 0});
     push(0, 0.0);
-    best_g_[configuration(start_)] = 0.0;
+    best_g_[configuration_hash(start_)] = 0.0;
     std::vector<PlanAction> actions;
     while (!open_.empty()) {
       // Step 1. Budget: node count, and the caller's clock every 256 expansions.
@@ -80,7 +48,7 @@ class Search {
       const OpenEntry top = open_.top();
       open_.pop();
       const Node& node = nodes_[static_cast<std::size_t>(top.node)];
-      if (node.g > best_g_[configuration(node.state)]) continue;  // a better way here was found since
+      if (node.g > best_g_[configuration_hash(node.state)]) continue;  // a better way here was found since
       // Step 2. Goal test on expansion: under an admissible heuristic the first goal expanded is optimal.
       if (r_.goal.satisfied(d_, start_, node.state)) return finish(top.node, PlanStatus::Found);
       ++stats_.expanded;
@@ -102,7 +70,7 @@ class Search {
     const ActionOutcome o = d_.apply(child.state, a);
     child.g += step_cost(r_.goal, o);
     ++stats_.generated;
-    const std::uint64_t key = configuration(child.state);
+    const std::uint64_t key = configuration_hash(child.state);
     auto it = best_g_.find(key);
     if (it != best_g_.end() && it->second <= child.g) return;
     best_g_[key] = child.g;

@@ -78,6 +78,11 @@ struct WorldState {
   friend bool operator==(const WorldState& a, const WorldState& b);
 };
 
+/// Everything in `s` that decides the future except time and score, hashed (FNV-1a 64): two states with the
+/// same configuration differ only in how good the way there was, so a search keeps the better one. A 64-bit
+/// collision between two of the at most millions of states of one search is vanishingly unlikely.
+std::uint64_t configuration_hash(const WorldState& s);
+
 /// What applying an action did.
 struct ActionOutcome {
   double duration = 0.0;  ///< time the action took (travel + handling)

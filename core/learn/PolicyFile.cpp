@@ -26,7 +26,7 @@ class PolicyParser {
   std::optional<Policy> parse(const Json& root) {
     if (!r_.object(root, "", {"format", "version", "program_version", "features", "feature_names", "weights_mode",
                               "weights", "params", "rewards", "seed", "episodes", "maps", "learning_curve",
-                              "status", "message", "approximator", "network", "selection"})) {
+                              "status", "message", "approximator", "network", "selection", "training"})) {
       return std::nullopt;
     }
     if (!r_.header(root, kPolicyFormat, kPolicyVersion, "policy")) return std::nullopt;
@@ -205,10 +205,26 @@ class PolicyParser {
       if (auto st = r_.choice(*s, "status", {"ok", "diverged"})) p.status = *st == 0 ? "ok" : "diverged";
     }
     if (const Json* m = JsonReader::optional(root, "message")) p.message = r_.string(*m, "message", true).value_or("");
-    if (const Json* sel = JsonReader::optional(root, "selection"); sel && r_.object(*sel, "selection", {"every", "episode", "pf"})) {
+    const bool field = is_field_set(p.features);
+    const char* selected = field ? "score" : "pf";  // a field policy is selected by its match score
+    if (const Json* sel = JsonReader::optional(root, "selection");
+        sel && r_.object(*sel, "selection", {"every", "episode", field ? "score" : "pf"})) {
       p.select_every = r_.required_integer(*sel, "selection", "every", 1, 1000000000).value_or(0);
       p.selected_episode = r_.required_integer(*sel, "selection", "episode", 0, 1000000000).value_or(0);
-      p.selected_pf = r_.required_number(*sel, "selection", "pf", -1e12, 1e12).value_or(0.0);
+      p.selected_pf = r_.required_number(*sel, "selection", selected, -1e12, 1e12).value_or(0.0);
+    }
+    if (const Json* t = JsonReader::optional(root, "training")) {
+      if (!field) r_.error("training", "only field policies (field features) say what they were trained against");
+      if (r_.object(*t, "training", {"opponents", "match_s"})) {
+        p.match_s = r_.required_number(*t, "training", "match_s", 0.1, 90.0).value_or(0.0);
+        const Json* o = r_.required(*t, "training", "opponents");
+        if (o && r_.array(*o, "training.opponents", 1)) {
+          for (std::size_t i = 0; i < o->size(); ++i) {
+            const auto k = r_.choice((*o)[i], index_path("training.opponents", i), {"static", "patrol", "random", "rival"});
+            if (k) p.opponents.push_back(std::vector<std::string>{"static", "patrol", "random", "rival"}[*k]);
+          }
+        }
+      }
     }
   }
 
@@ -265,9 +281,11 @@ std::string serialize_policy(const Policy& p) {
   j["learning_curve"] = p.curve;
   j["status"] = p.status;
   if (!p.message.empty()) j["message"] = p.message;
+  const bool field = is_field_set(p.features);
   if (p.select_every > 0) {
-    j["selection"] = {{"every", p.select_every}, {"episode", p.selected_episode}, {"pf", p.selected_pf}};
+    j["selection"] = {{"every", p.select_every}, {"episode", p.selected_episode}, {field ? "score" : "pf", p.selected_pf}};
   }
+  if (field && !p.opponents.empty()) j["training"] = {{"opponents", p.opponents}, {"match_s", p.match_s}};
   return j.dump(2) + "\n";
 }
 

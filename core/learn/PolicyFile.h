@@ -36,7 +36,10 @@ struct Policy {
   std::string message;           ///< why training stopped early
   int select_every = 0;          ///< snapshot selection (TrainConfig::select_every); 0: the last weights
   int selected_episode = 0;      ///< episodes trained by the kept snapshot
-  double selected_pf = 0.0;      ///< its mean greedy Pf on the selection maps
+  double selected_pf = 0.0;      ///< its mean greedy Pf on the selection maps (field: its mean match score)
+  // Field policies ("training" in the file):
+  std::vector<std::string> opponents;  ///< the opponents it was trained against ("static", "rival", ...)
+  double match_s = 0.0;                ///< the match length it was trained for [Units: s]
 };
 
 struct PolicyLoadResult {

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "goap/FieldPolicyRater.h"
+#include "match/NavTravel.h"
 
 namespace eurosim::match {
 namespace {
@@ -21,6 +22,8 @@ RobotSpec rival_spec(const OpponentSpec& o, const RobotSpec& ours) {
   return r;
 }
 
+}  // namespace
+
 goap::FieldPlanningConfig planning_config(const motion::MotionParams& m, double match_s) {
   goap::FieldPlanningConfig c;
   c.match_s = match_s;
@@ -36,8 +39,6 @@ goap::FieldPlanningConfig planning_config(const motion::MotionParams& m, double 
   c.climb_s = m.climb_s();
   return c;
 }
-
-}  // namespace
 
 const char* to_string(ControllerState s) {
   switch (s) {
@@ -60,6 +61,26 @@ const char* to_string(OpponentKind k) {
   return "?";
 }
 
+const char* to_string(Strategy s) {
+  switch (s) {
+    case Strategy::Auto: return "auto";
+    case Strategy::Policy: return "policy";
+    case Strategy::AStar: return "astar";
+    case Strategy::Admissible: return "admissible";
+    case Strategy::Plan: return "plan";
+    case Strategy::External: return "external";
+  }
+  return "?";
+}
+
+std::optional<Strategy> parse_strategy(const std::string& name) {
+  for (Strategy s : {Strategy::Auto, Strategy::Policy, Strategy::AStar, Strategy::Admissible, Strategy::Plan,
+                     Strategy::External}) {
+    if (name == to_string(s)) return s;
+  }
+  return std::nullopt;
+}
+
 std::optional<OpponentKind> parse_opponent_kind(const std::string& name) {
   if (name == "static") return OpponentKind::Static;
   if (name == "patrol") return OpponentKind::Patrol;
@@ -70,37 +91,22 @@ std::optional<OpponentKind> parse_opponent_kind(const std::string& name) {
 
 /// One robot run by the controller FSM of section 4.1: plans with the GOAP planner, drives along NavMesh
 /// paths with the motion model, acts on the board, and stops when the opponent is in the way.
-class Match::Robot final : public goap::TravelModel {
+class Match::Robot {
  public:
-  Robot(Match& m, const RobotSpec& spec, std::unique_ptr<Navigator> nav, Motors* motors = nullptr)
-      : m_(m), spec_(spec), motion_(motion::MotionParams::from(spec)), nav_(std::move(nav)), motors_(motors),
+  Robot(Match& m, const RobotSpec& spec, std::unique_ptr<Navigator> nav, Strategy strategy, Motors* motors = nullptr)
+      : m_(m), spec_(spec), motion_(motion::MotionParams::from(spec)), travel_(std::move(nav), motion_), motors_(motors),
         pose_(spec.start) {
-    domain_ = std::make_unique<goap::FieldDomain>(m.map_, spec_, planning_config(motion_, m.config_.duration_s), this);
+    domain_ = std::make_unique<goap::FieldDomain>(m.map_, spec_, planning_config(motion_, m.config_.duration_s), &travel_);
     if (m.config_.policy.q != nullptr) {
       rater_ = std::make_unique<goap::FieldPolicyRater>(*domain_, *m.config_.policy.q, m.config_.policy.features);
     }
+    strategy_ = strategy == Strategy::Auto ? (rater_ ? Strategy::Policy : Strategy::AStar) : strategy;
+    if (strategy_ == Strategy::Policy && !rater_) strategy_ = Strategy::AStar;  // documented: no policy, no values
     ws_ = domain_->initial_state();
     for (std::size_t i = 0; i < m.map_.elements.size(); ++i) {
       const Element& e = m.map_.elements[i];
       if (e.type == ElementType::Carpet && e.held_by == spec_.name) carpets_.push_back({static_cast<std::uint32_t>(i)});
     }
-  }
-
-  // ---- TravelModel: the planner's estimates come from the same paths and motion model as execution.
-  Vec2 approach(Vec2 target) const override { return nav_->nearest_free(target); }
-
-  double travel_time(Vec2 from, double heading, Vec2 to) const override {
-    const CachedLeg& leg = cached_leg(from, to);
-    if (!leg.reachable) return 1e6;  // never fits in a match
-    if (!leg.moves) return 0.0;
-    // Only the first rotation depends on the heading; the rest of the leg was timed once.
-    const double turn = std::abs(motion::angle_between(heading, leg.first_heading));
-    return motion::profile_time(turn, motion_.max_turn_rad_s, motion_.max_turn_accel_rad_s2) + leg.rest_s;
-  }
-
-  double arrival_heading(Vec2 from, double heading, Vec2 to) const override {
-    const CachedLeg& leg = cached_leg(from, to);
-    return leg.moves ? leg.last_heading : heading;
   }
 
   const std::string& name() const { return spec_.name; }
@@ -123,8 +129,18 @@ class Match::Robot final : public goap::TravelModel {
     }
   }
 
-  /// At the end of the match: freeze where the robot is and kill every actuator.
+  /// At the end of the match: an action that is done by then still takes effect; then freeze where the
+  /// robot is and kill every actuator.
   void kill(double t) {
+    if (motors_ == nullptr && state_ == ControllerState::PerformPlan && phase_ != Phase::None) {
+      double handling_start = phase_start_;
+      if (phase_ == Phase::Travel) handling_start += motion_plan_.duration_s();
+      const double done = handling_start + handling_s(current_action());
+      if (done <= t + kEpsS) {
+        pose_ = motion_plan_.end_pose();
+        finish_step(done);
+      }
+    }
     if (motors_ != nullptr) {
       motors_->stop();
     } else if (phase_ == Phase::Travel) {
@@ -185,43 +201,25 @@ class Match::Robot final : public goap::TravelModel {
     ws_.heading_rad = pose_.theta_rad;
   }
 
-  void forget_legs_through(const std::vector<Disc>& freed) {
-    if (freed.empty()) return;
-    const auto near = [&](const CachedLeg& leg) {
-      Vec2 a = leg.from;
-      for (const Vec2& b : leg.waypoints) {
-        for (const Disc& d : freed) {
-          if (segment_point_distance(a, b, d.center) < d.radius) return true;
-        }
-        a = b;
-      }
-      return false;
-    };
-    for (auto it = path_cache_.begin(); it != path_cache_.end();) {
-      it = near(it->second) ? path_cache_.erase(it) : std::next(it);
-    }
-  }
-
-  static double segment_point_distance(Vec2 a, Vec2 b, Vec2 p) {
-    const Vec2 ab{b.x - a.x, b.y - a.y};
-    const double len2 = ab.x * ab.x + ab.y * ab.y;
-    const double u = len2 > 0.0 ? std::clamp(((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / len2, 0.0, 1.0) : 0.0;
-    return distance(p, {a.x + u * ab.x, a.y + u * ab.y});
-  }
-
-  void set_avoidance(std::optional<Disc> opponent) {
-    nav_->set_opponent(opponent);
-    path_cache_.clear();
-  }
+  void set_avoidance(std::optional<Disc> opponent) { travel_.set_opponent(opponent); }
 
   void calculate_plan(double t, const Disc& other) {
     // Elements that left the table since the last plan are no longer in the way.
-    forget_legs_through(nav_->sync_elements(m_.board_));
+    travel_.sync_elements(m_.board_);
     if (avoid_) set_avoidance(Disc{other.center, other.radius + m_.config_.opponent_margin_mm});
     refresh_world(t);
     if (rater_) rater_->set_opponent(other.center);
-    plan_ = make_plan();
+    plan_ = make_plan(t, other.center);
     step_ = 0;
+    if (plan_.steps.empty() && avoid_) {
+      // Nothing reachable round the opponent: wait, then plan again as if the way were clear (the emergency
+      // stop still guards the drive).
+      avoid_ = false;
+      set_avoidance(std::nullopt);
+      stop_until_ = t + m_.config_.emergency_wait_s;
+      transition(t, ControllerState::EmergencyStop, "nothing reachable round the opponent: waiting");
+      return;
+    }
     if (plan_.steps.empty()) {
       transition(t, ControllerState::Done, std::string("nothing left to plan (") + goap::to_string(plan_.status) + ")");
       return;
@@ -241,15 +239,19 @@ class Match::Robot final : public goap::TravelModel {
     transition(t, ControllerState::PerformPlan, "plan ready");
   }
 
-  /// With a policy: the thesis's planner to the end of the match. Without: A* goal by goal in priority order.
-  goap::PlanResult make_plan() const {
+  /// Policy: the thesis's planner to the end of the match. Admissible: A* to the end of the match within the
+  /// budget. Plan: the fixed plan's remaining steps. AStar: A* goal by goal in priority order.
+  goap::PlanResult make_plan(double t, Vec2 opponent) {
     goap::PlanRequest req;
     req.budget.max_expanded = m_.config_.plan_budget;
-    if (rater_) {
+    req.rater = rater_.get();  // Q-values in every plan when there is a policy
+    if (strategy_ == Strategy::Policy) {
       req.heuristic = goap::HeuristicKind::Policy;
-      req.rater = rater_.get();
       return goap::plan(*domain_, ws_, req);
     }
+    if (strategy_ == Strategy::Admissible) return goap::plan(*domain_, ws_, req);
+    if (strategy_ == Strategy::Plan) return fixed_plan(t);
+    if (strategy_ == Strategy::External) return external_plan(opponent);
     for (goap::Goal::Kind g : {goap::Goal::Kind::BuildTower, goap::Goal::Kind::DeliverPopcorn,
                                goap::Goal::Kind::FlipClapperboards, goap::Goal::Kind::LayCarpets}) {
       req.goal.kind = g;
@@ -257,6 +259,57 @@ class Match::Robot final : public goap::TravelModel {
       if (!r.steps.empty() && r.status != goap::PlanStatus::NoPlan) return r;
     }
     return {};
+  }
+
+  /// One step, chosen by the decider among the candidates (none: the robot is done).
+  goap::PlanResult external_plan(Vec2 opponent) {
+    goap::PlanResult r;
+    std::vector<goap::PlanAction> candidates;
+    domain_->candidates(ws_, candidates);
+    if (candidates.empty() || m_.config_.decider == nullptr) return r;
+    const goap::PlanAction a = m_.config_.decider->choose(m_, *domain_, ws_, candidates, opponent);
+    goap::PlanStep step;
+    step.action = a;
+    step.target = domain_->target_name(a);
+    step.start_time = ws_.time;
+    step.duration = domain_->duration(ws_, a);
+    step.reward = domain_->points(ws_, a);
+    r.status = goap::PlanStatus::Found;
+    r.reward = step.reward;
+    r.steps.push_back(step);
+    return r;
+  }
+
+  /// The fixed plan from its next step on: the steps that apply in turn; the others are skipped for good.
+  goap::PlanResult fixed_plan(double t) {
+    goap::PlanResult r;
+    r.status = goap::PlanStatus::Found;
+    fixed_index_.clear();
+    goap::WorldState s = ws_;
+    const std::vector<goap::PlanAction>& all = m_.config_.plan;
+    for (std::size_t i = fixed_next_; i < all.size(); ++i) {
+      if (!domain_->applicable(s, all[i])) {
+        if (r.steps.empty()) {  // not even the first remaining step applies: it is dropped
+          m_.events_.push_back({t, spec_.name, "skip", domain_->target_name(all[i]) + " (" + goap::to_string(all[i].kind) + ") no longer applies"});
+          fixed_next_ = i + 1;
+          continue;
+        }
+        break;  // later steps may apply again once this one is replanned
+      }
+      goap::PlanStep step;
+      step.action = all[i];
+      step.target = domain_->target_name(all[i]);
+      step.start_time = s.time;
+      if (rater_) step.q = rater_->q(s, all[i]);
+      const goap::ActionOutcome o = domain_->apply(s, all[i]);
+      step.duration = o.duration;
+      step.reward = o.reward;
+      r.reward += o.reward;
+      r.steps.push_back(step);
+      fixed_index_.push_back(i);
+    }
+    if (r.steps.empty()) r.status = goap::PlanStatus::NoPlan;
+    return r;
   }
 
   void perform(double t, const Disc& other, const SensorReadings& sensors) {
@@ -290,7 +343,14 @@ class Match::Robot final : public goap::TravelModel {
       phase_start_ += motion_plan_.duration_s();
     }
     const double done = phase_start_ + handling_s(current_action());
-    if (t + kEpsS >= done) finish_step(done);
+    if (t + kEpsS < done) return;
+    finish_step(done);
+    // Simulated drives go on with the next step at the exact time the last one ended, as the planner's
+    // times assume (real drives start it at the next controller update).
+    if (motors_ == nullptr && step_ < plan_.steps.size()) {
+      start_step(done);
+      if (phase_ == Phase::Travel) advance_pose(t);
+    }
   }
 
   void start_step(double t) {
@@ -306,7 +366,7 @@ class Match::Robot final : public goap::TravelModel {
       return;
     }
     const Vec2 goal = domain_->target_point(ws_, a);
-    const CachedLeg& path = cached_leg(pose_.position_mm, goal);
+    const NavTravel::Leg& path = travel_.leg(pose_.position_mm, goal);
     if (!path.reachable) {
       m_.events_.push_back({t, spec_.name, "no_path", plan_.steps[step_].target});
       transition(t, ControllerState::CalculatePlan, "no path");
@@ -358,6 +418,7 @@ class Match::Robot final : public goap::TravelModel {
     m_.timings_.push_back({spec_.name, goap::to_string(a.kind), estimate_s_, t - action_start_});
     act_on_board(t, a, plan_.steps[step_].target);
     domain_->apply(ws_, a);
+    if (strategy_ == Strategy::Plan && step_ < fixed_index_.size()) fixed_next_ = fixed_index_[step_] + 1;
     ++m_.board_revision_;
     if (avoid_) {
       avoid_ = false;
@@ -481,50 +542,10 @@ class Match::Robot final : public goap::TravelModel {
     remote_started_ = remote_started_ || moving || (!remaining_path_.empty() && distance(p.position_mm, remaining_path_.back()) < 1.0);
   }
 
-  struct CachedLeg {
-    Vec2 from;
-    std::vector<Vec2> waypoints;  ///< the path after `from`, as execution drives it
-    bool reachable = false;
-    bool moves = false;
-    double first_heading = 0.0;  ///< direction of the first drive
-    double last_heading = 0.0;   ///< direction of the last drive: the heading on arrival
-    double rest_s = 0.0;         ///< the leg's time after the first rotation
-  };
-
-  /// Legs between the points the planner asks about (approach points, the robot's position) are cached,
-  /// keys rounded to 0.1 mm, and execution drives the cached path, so that estimate and execution agree.
-  /// The opponent added or removed clears the cache; an element leaving the table drops only the legs whose
-  /// path came near it (the others are still collision-free; they may miss a shortcut it opened).
-  const CachedLeg& cached_leg(Vec2 from, Vec2 to) const {
-    const auto q = [](double v) { return static_cast<std::uint64_t>(std::llround(v * 10.0)) & 0xFFFFu; };
-    const std::uint64_t key = q(from.x) << 48 | q(from.y) << 32 | q(to.x) << 16 | q(to.y);
-    auto it = path_cache_.find(key);
-    if (it != path_cache_.end()) return it->second;
-    CachedLeg leg;
-    const NavPath p = nav_->path(from, to);
-    leg.from = from;
-    leg.waypoints = p.waypoints;
-    leg.reachable = p.found || distance(from, to) < 1e-6;
-    if (p.found) {
-      for (const Vec2& w : p.waypoints) {
-        if (distance(from, w) < 1e-6) continue;
-        leg.moves = true;
-        leg.first_heading = std::atan2(w.y - from.y, w.x - from.x);
-        break;
-      }
-      if (leg.moves) {
-        const motion::MotionPlan mp(motion_, {from, leg.first_heading}, p.waypoints);
-        leg.rest_s = mp.duration_s();
-        leg.last_heading = mp.end_pose().theta_rad;
-      }
-    }
-    return path_cache_.emplace(key, leg).first->second;
-  }
-
   Match& m_;
   RobotSpec spec_;
   motion::MotionParams motion_;
-  std::unique_ptr<Navigator> nav_;
+  NavTravel travel_;            ///< the planner's estimates come from the same paths and motion model as execution
   Motors* motors_ = nullptr;     ///< real drives (ours only), else the motion model
   bool remote_moving_ = false;   ///< the real robot's last report
   bool remote_started_ = false;  ///< it reported moving (or being there) since the last drive
@@ -550,19 +571,22 @@ class Match::Robot final : public goap::TravelModel {
   double estimate_s_ = 0.0;
   bool avoid_ = false;
   int decision_ = -1;  ///< index into the match's decisions of the current plan (when recorded)
-  mutable std::unordered_map<std::uint64_t, CachedLeg> path_cache_;
+  Strategy strategy_ = Strategy::AStar;
+  std::size_t fixed_next_ = 0;           ///< Strategy::Plan: the first step of the fixed plan not done or skipped
+  std::vector<std::size_t> fixed_index_;  ///< Strategy::Plan: the fixed plan's index of each step of plan_
 };
 
 Match::Match(const Map& map, MatchConfig config, const NavigatorFactory& navigators)
     : map_(map), config_(std::move(config)), board_(initial_board(map)), rng_(config_.seed) {
   const RobotSpec& our_spec = map.robots.at(0);
   record_.reserve(static_cast<std::size_t>(config_.duration_s / config_.tick_s) + 2);
-  ours_ = std::make_unique<Robot>(*this, our_spec, navigators(map, our_spec.radius_mm, our_spec.team), config_.motors.get());
+  ours_ = std::make_unique<Robot>(*this, our_spec, navigators(map, our_spec.radius_mm, our_spec.team), config_.strategy,
+                                  config_.motors.get());
   const OpponentSpec opp = map.opponent.value_or(OpponentSpec{});
   opp_pose_ = opp.start;
   if (config_.opponent == OpponentKind::Rival) {
     const RobotSpec spec = rival_spec(opp, our_spec);
-    rival_ = std::make_unique<Robot>(*this, spec, navigators(map, spec.radius_mm, spec.team));
+    rival_ = std::make_unique<Robot>(*this, spec, navigators(map, spec.radius_mm, spec.team), Strategy::Auto);
   } else if (config_.opponent != OpponentKind::Static) {
     opp_nav_ = navigators(map, opp.radius_mm, opp.team);
   }
@@ -572,6 +596,8 @@ Match::Match(const Map& map, MatchConfig config, const NavigatorFactory& navigat
 Match::~Match() = default;
 
 bool Match::finished() const { return ended_; }
+
+Team Match::our_team() const { return ours_->team(); }
 
 const goap::FieldDomain& Match::domain_of(const std::string& robot) const {
   return rival_ && robot == rival_->name() ? rival_->domain() : ours_->domain();
@@ -592,12 +618,18 @@ void Match::update_opponent() {
     const double next_d = distance(next.position_mm, ours_->pose().position_mm);
     if (next_d < now_d && next_d < contact + config_.stop_distance_mm) {
       opp_motion_start_ += config_.tick_s;
+      opp_waited_s_ += config_.tick_s;
+      // Waiting does not end a deadlock in a corner: after a while it gives way, on a new leg round us.
+      if (opp_waited_s_ + kEpsS < config_.opponent_give_way_s) return;
+    } else {
+      opp_waited_s_ = 0.0;
+      opp_pose_ = next;
       return;
     }
-    opp_pose_ = next;
-    return;
   }
-  opp_pose_ = opp_motion_.segments().empty() ? opp_pose_ : opp_motion_.end_pose();
+  const bool give_way = opp_waited_s_ > 0.0;
+  opp_waited_s_ = 0.0;
+  if (!give_way) opp_pose_ = opp_motion_.segments().empty() ? opp_pose_ : opp_motion_.end_pose();
   // The next leg: the next patrol waypoint, or a random free point for the random walk.
   Vec2 goal;
   if (config_.opponent == OpponentKind::Patrol && !opp.waypoints_mm.empty()) {
@@ -606,7 +638,9 @@ void Match::update_opponent() {
     goal = opp_nav_->nearest_free({rng_.uniform() * map_.field.width_mm, rng_.uniform() * map_.field.height_mm});
   }
   opp_nav_->sync_elements(board_);
+  if (give_way) opp_nav_->set_opponent(Disc{ours_->pose().position_mm, ours_->radius() + config_.opponent_margin_mm});
   const NavPath p = opp_nav_->path(opp_pose_.position_mm, goal);
+  if (give_way) opp_nav_->set_opponent(std::nullopt);
   motion::MotionParams mp;
   mp.max_speed_mm_s = opp.speed_mm_s;
   opp_motion_ = motion::MotionPlan(mp, opp_pose_, p.found ? p.waypoints : std::vector<Vec2>{});

@@ -26,14 +26,41 @@ namespace eurosim::match {
 enum class ControllerState : std::uint8_t { Ready, CalculatePlan, PerformPlan, EmergencyStop, Done };
 enum class OpponentKind : std::uint8_t { Static, Patrol, RandomWalk, Rival };
 
+/// How our robot chooses its actions at every CalculatePlan.
+enum class Strategy : std::uint8_t {
+  Auto,        ///< Policy when a policy is given, else AStar
+  Policy,      ///< the thesis's planner: depth first along the highest Q to the end of the match
+  AStar,       ///< A* goal by goal: the next stack, then a cup, the clapperboards, the carpets
+  Admissible,  ///< A* for the most points to the end of the match, within the node budget (best plan so far)
+  Plan,        ///< a fixed plan (MatchConfig::plan, e.g. the solver's): its steps in order, those that no
+               ///< longer apply skipped
+  External,    ///< one action at a time from MatchConfig::decider (a learner exploring; not on the CLI)
+};
+
 const char* to_string(ControllerState s);
 const char* to_string(OpponentKind k);
+const char* to_string(Strategy s);
 std::optional<OpponentKind> parse_opponent_kind(const std::string& name);
+std::optional<Strategy> parse_strategy(const std::string& name);
+
+/// The planner's handling times: the motion model's actuator timings, for a match of `match_s` seconds.
+goap::FieldPlanningConfig planning_config(const motion::MotionParams& m, double match_s);
 
 /// A trained policy for the planner (optional: without one the planner uses A* goal by goal).
 struct PolicyRef {
   const learn::QFunction* q = nullptr;
   learn::FeatureSet features;
+};
+
+class Match;
+
+/// Chooses our robot's next action one decision at a time (Strategy::External). Called at every
+/// CalculatePlan with the candidates that apply (never empty) and where the opponent is.
+class Decider {
+ public:
+  virtual ~Decider() = default;
+  virtual goap::PlanAction choose(const Match& m, const goap::FieldDomain& domain, const goap::WorldState& s,
+                                  const std::vector<goap::PlanAction>& candidates, Vec2 opponent) = 0;
 };
 
 struct MatchConfig {
@@ -44,9 +71,14 @@ struct MatchConfig {
   bool emergency_stop = true;
   double stop_distance_mm = 250.0;      ///< front reading that triggers the emergency stop
   double emergency_wait_s = 1.0;        ///< how long the robot stays stopped before replanning [Units: s]
-  double opponent_margin_mm = 100.0;    ///< added around the opponent on the NavMesh after an emergency stop
+  double opponent_give_way_s = 2.0;     ///< a scripted opponent that waited this long for us takes a new leg [Units: s]
+  double opponent_margin_mm = 250.0;    ///< added around the opponent on the NavMesh after an emergency stop: its
+                                        ///< clearance, at least the stop distance so that driving round it does not stop again
   SensorConfig sensors;
   PolicyRef policy;                     ///< our robot's policy; the rival uses the same
+  Strategy strategy = Strategy::Auto;   ///< ours; the rival plays Auto
+  std::vector<goap::PlanAction> plan;   ///< the fixed plan of Strategy::Plan
+  Decider* decider = nullptr;           ///< Strategy::External; must outlive the match
   std::uint64_t plan_budget = 20000;    ///< nodes per planning call
   bool record_decisions = false;        ///< keep every plan and its explanation (the workbench's plan stepper)
   /// Our robot's drives; null: simulated with the motion model. With real motors, call step() every tick_s of
@@ -69,7 +101,8 @@ struct MatchDecision {
 struct MatchEvent {
   double t = 0.0;
   std::string robot;   ///< "main", "opponent"
-  std::string kind;    ///< "state", "pick", "deliver", "flip", "emergency_stop", "collision", "replan", "no_path", "end"
+  std::string kind;    ///< "state", "pick", "deliver", "collect", "empty", "flip", "carpet", "climb", "emergency_stop",
+                       ///< "collision", "replan", "skip", "no_path", "motors", "end"
   std::string detail;
 };
 
@@ -137,6 +170,8 @@ class Match {
   const MatchConfig& config() const { return config_; }
   /// The planning domain of our robot (approach and finish points of its actions) and of the rival.
   const goap::FieldDomain& domain_of(const std::string& robot) const;
+  /// Our robot's team.
+  Team our_team() const;
   const Map& map() const { return map_; }
 
  private:
@@ -158,6 +193,7 @@ class Match {
   motion::MotionPlan opp_motion_;
   double opp_motion_start_ = 0.0;
   std::size_t opp_waypoint_ = 0;
+  double opp_waited_s_ = 0.0;  // how long the scripted opponent has been waiting for us
   std::unique_ptr<Navigator> opp_nav_;
   Rng rng_;
   std::vector<MatchEvent> events_;
