@@ -31,8 +31,16 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# The source tree's data, for the tests and benchmarks only: the program itself finds its data at run time
+# (app/DataPaths.h) and carries no source or build path.
 set(EUROSIM_MAPS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/maps")
 set(EUROSIM_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+# Install layout (GNU): bin/eurosim and share/eurosim/{maps,policies,assets}; the program looks for its data
+# at EUROSIM_DATA_RELATIVE from its own folder.
+set(CMAKE_INSTALL_DOCDIR "share/doc/eurosim" CACHE PATH "Documentation folder (relative to the prefix)")
+include(GNUInstallDirs)
+file(RELATIVE_PATH EUROSIM_DATA_RELATIVE "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/eurosim")
 
 add_subdirectory(core)
 # Fuzzing: the engine instrumented for coverage, and the fuzz targets; nothing else.
@@ -49,6 +57,8 @@ if(EUROSIM_GUI)
   add_subdirectory(render)
 endif()
 add_subdirectory(app)
+include(cmake/EuroSimInstall.cmake)
+include(cmake/EuroSimPackage.cmake)
 
 if(EUROSIM_TESTS)
   enable_testing()

@@ -14,13 +14,27 @@ add_executable(eurosim
   StopSignal.cpp
   ExperimentCommand.cpp
   ExperimentFigures.cpp
+  DataPaths.cpp
+  DoctorCommand.cpp
+  ClusterScripts.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(eurosim PRIVATE eurosim::core eurosim::plot eurosim::net CLI11::CLI11 Threads::Threads)
-target_compile_definitions(eurosim PRIVATE
-  EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
-  EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json"
-  EUROSIM_DEFAULT_POLICY="${CMAKE_SOURCE_DIR}/policies/default.json")
+# No path of the source or build tree goes into the program: only where its data lies relative to itself
+# (../share/eurosim; DataPaths.h). tests/install checks the installed binary for both trees' paths.
+target_compile_definitions(eurosim PRIVATE EUROSIM_DATA_RELATIVE="${EUROSIM_DATA_RELATIVE}")
+install(TARGETS eurosim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# A build-tree run finds its data the way an installed one does: CMake makes the data folder beside the
+# program (build/share/eurosim) with links to the source tree's folders, at configure time.
+get_filename_component(EUROSIM_STAGED_DATA "${CMAKE_CURRENT_BINARY_DIR}/${EUROSIM_DATA_RELATIVE}" ABSOLUTE)
+file(MAKE_DIRECTORY "${EUROSIM_STAGED_DATA}")
+foreach(link_target IN ITEMS "maps=maps" "policies=assets/policies" "assets=assets")
+  string(REPLACE "=" ";" link_target "${link_target}")
+  list(GET link_target 0 link_name)
+  list(GET link_target 1 target)
+  file(CREATE_LINK "${CMAKE_SOURCE_DIR}/${target}" "${EUROSIM_STAGED_DATA}/${link_name}" SYMBOLIC)
+endforeach()
 if(EUROSIM_GUI)
   target_link_libraries(eurosim PRIVATE eurosim::render)
   target_compile_definitions(eurosim PRIVATE EUROSIM_HAS_GUI=1)

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "DataPaths.h"
 #include "ExitCodes.h"
 #include "Version.h"
 
@@ -22,12 +23,12 @@ constexpr const char* kFooter =
 
 std::string default_map_path() {
   if (const char* env = std::getenv("EUROSIM_MAP"); env != nullptr && *env != '\0') return env;
-  return EUROSIM_DEFAULT_MAP;
+  return data_dirs().file("maps/eurobot2015.json");
 }
 
 std::string default_policy_path() {
   if (const char* env = std::getenv("EUROSIM_POLICY"); env != nullptr && *env != '\0') return env;
-  return EUROSIM_DEFAULT_POLICY;
+  return data_dirs().file("policies/default.json");
 }
 
 int run_cli(int argc, char** argv) {
@@ -35,6 +36,8 @@ int run_cli(int argc, char** argv) {
   app.footer(kFooter);
   app.set_version_flag("--version", std::string("eurosim ") + version_string());
   app.require_subcommand(0, 1);
+  bool paths = false;
+  app.add_flag("--paths", paths, "Print where the program looks for its data and what it found (as eurosim doctor)");
   Action action;
   add_map_commands(app, action);
   add_grid_commands(app, action);
@@ -47,6 +50,7 @@ int run_cli(int argc, char** argv) {
   add_keys_command(app, action);
   add_gui_command(app, action);
   add_replay_command(app, action);
+  add_doctor_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -60,6 +64,7 @@ int run_cli(int argc, char** argv) {
     return kExitBadInput;
   }
   if (action) return action();
+  if (paths) return run_doctor();
   // No subcommand: the GUI when it can be shown, otherwise help.
   if (gui_possible()) return open_default_gui();
   std::cout << app.help();

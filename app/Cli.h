@@ -41,6 +41,11 @@ void add_train_commands(CLI::App& app, Action& action);
 /// Adds `experiment list|run|plan|merge` (the thesis's chapter 5 experiments).
 void add_experiment_commands(CLI::App& app, Action& action);
 
+/// Adds `doctor`: where the program looks for its data, font and settings, and what it found there.
+void add_doctor_command(CLI::App& app, Action& action);
+/// The report of `eurosim doctor` (also `eurosim --paths`); exit 0 when everything was found, else 1.
+int run_doctor();
+
 /// Opens the GUI on the default map (used when `eurosim` runs without a subcommand and a display exists).
 int open_default_gui();
 
@@ -57,9 +62,9 @@ std::optional<Map> load_grid_map_reporting(const std::string& path, const std::s
 /// leaves `out` empty and succeeds.
 bool load_policy_reporting(const std::string& path, std::optional<learn::Policy>& out);
 
-/// Path of the default map (maps/eurobot2015.json of the source tree, or $EUROSIM_MAP when set).
+/// Path of the default map: $EUROSIM_MAP when set, else maps/eurobot2015.json of the data folder (DataPaths.h).
 std::string default_map_path();
-/// The policy the workbench opens with: $EUROSIM_POLICY, else policies/default.json of the source tree.
+/// The policy the workbench opens with: $EUROSIM_POLICY, else policies/default.json of the data folder.
 std::string default_policy_path();
 
 }  // namespace eurosim::app

@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include "Cli.h"
+#include "ClusterScripts.h"
+#include "DataPaths.h"
 #include "ExitCodes.h"
 #include "ExperimentFigures.h"
 #include "StopSignal.h"
@@ -26,6 +28,9 @@ using experiment::JobResult;
 using experiment::JobSpec;
 using experiment::Settings;
 
+/// The experiment maps shipped with the program (maps/thesis of its data folder).
+std::string default_maps() { return data_dirs().file("maps/thesis"); }
+
 struct ExperimentArgs {
   std::string name;
   int runs = 0;
@@ -34,7 +39,8 @@ struct ExperimentArgs {
   bool fast = false;
   int jobs = 0;
   std::string out;
-  std::string maps = std::string(EUROSIM_MAPS_DIR) + "/thesis";
+  std::string maps = default_maps();
+  std::string scheduler;  // plan: "slurm" or "parallel" writes that scheduler's scripts into --out
   std::vector<int> only;     // --job K: run just these jobs (cluster mode)
   bool resume = false;
   std::vector<std::string> dirs;  // merge
@@ -257,18 +263,55 @@ int run(const ExperimentArgs& a) {
   return kExitOk;
 }
 
-std::string shell_quote(const std::string& s) {
-  if (s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:") == std::string::npos) {
-    return s;
+/// The arguments of `experiment run` that run the jobs of `e` as planned, without the program and --job;
+/// --maps only when not the shipped maps (the machine that runs the job finds its own).
+std::string run_arguments(const ExperimentArgs& a, const ExperimentSpec& e, const Settings& s, const std::string& dir,
+                          const std::string& maps) {
+  std::ostringstream common;
+  common << "experiment run " << e.name << " --runs " << s.runs << " --episodes " << s.episodes << " --seed " << s.seed
+         << (s.fast ? " --fast" : "") << " --jobs 1";
+  if (a.maps != default_maps()) common << " --maps " << shell_quote(maps);
+  common << " --out " << shell_quote(dir);
+  return common.str();
+}
+
+/// `plan --scheduler slurm|parallel`: the scripts that run every job on that scheduler, then the merge.
+int write_scheduler_scripts(const ExperimentArgs& a, const std::vector<const ExperimentSpec*>& selected) {
+  if (a.out.empty()) {
+    std::cerr << "eurosim experiment plan: --scheduler needs --out (the folder for the scripts and results)\n";
+    return kExitBadInput;
   }
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
+  // Absolute paths: a scheduler runs the scripts from its own folder, possibly on another node.
+  ExperimentArgs absolute = a;
+  absolute.out = fs::absolute(a.out).lexically_normal().string();
+  const std::string maps = fs::absolute(a.maps).lexically_normal().string();
+  std::vector<ClusterJobs> experiments;
+  for (const ExperimentSpec* e : selected) {
+    const Settings s = settings_of(a, *e);
+    ClusterJobs c;
+    c.name = e->name;
+    c.out_dir = out_dir(absolute, *e, selected.size() > 1);
+    c.jobs = experiment::plan_jobs(*e, s).size();
+    c.run_arguments = run_arguments(a, *e, s, c.out_dir, maps) + " --resume";
+    c.merge_arguments = "experiment merge " + shell_quote(c.out_dir) + " --out " + shell_quote(c.out_dir);
+    if (a.maps != default_maps()) c.merge_arguments += " --maps " + shell_quote(maps);
+    experiments.push_back(std::move(c));
+  }
+  const ScriptsWritten w = a.scheduler == "slurm" ? write_slurm_scripts(absolute.out, experiments)
+                                                  : write_parallel_scripts(absolute.out, experiments);
+  if (!w.error.empty()) {
+    std::cerr << w.error << "\n";
+    return kExitFailure;
+  }
+  for (const std::string& f : w.files) std::cout << "wrote " << f << "\n";
+  std::cout << w.how_to_run << "\n";
+  return kExitOk;
 }
 
 int plan(const ExperimentArgs& a, const std::string& program) {
   std::vector<const ExperimentSpec*> selected;
   if (!select(a.name, selected)) return kExitBadInput;
+  if (!a.scheduler.empty()) return write_scheduler_scripts(a, selected);
   for (const ExperimentSpec* e : selected) {
     const Settings s = settings_of(a, *e);
     const std::string dir = out_dir(a, *e, selected.size() > 1);
@@ -276,12 +319,8 @@ int plan(const ExperimentArgs& a, const std::string& program) {
     std::cout << "# " << e->name << ": " << jobs.size() << " jobs (" << e->variants.size() << " variants x " << s.runs
               << " runs, " << s.episodes << " episodes). Run each line anywhere, in any order (each writes one file "
               << "into DIR/jobs), then: " << program << " experiment merge DIR... --out " << shell_quote(dir) << "\n";
-    std::ostringstream common;
-    common << program << " experiment run " << e->name << " --runs " << s.runs << " --episodes " << s.episodes
-           << " --seed " << s.seed << (s.fast ? " --fast" : "") << " --jobs 1";
-    if (a.maps != std::string(EUROSIM_MAPS_DIR) + "/thesis") common << " --maps " << shell_quote(a.maps);
-    common << " --out " << shell_quote(dir);
-    for (const JobSpec& j : jobs) std::cout << common.str() << " --job " << j.index << "\n";
+    const std::string common = program + " " + run_arguments(a, *e, s, dir, a.maps);
+    for (const JobSpec& j : jobs) std::cout << common << " --job " << j.index << "\n";
   }
   return kExitOk;
 }
@@ -344,7 +383,12 @@ void add_experiment_commands(CLI::App& app, Action& action) {
       "plan", "Print every job of an experiment as one command line, for a cluster scheduler or GNU parallel");
   plan_cmd->add_option("name", p->name, "Experiment (" + names_list() + ")")->required();
   add_settings_options(plan_cmd, *p);
-  plan_cmd->add_option("--out,-o", p->out, "Output folder the printed commands write to");
+  plan_cmd->add_option("--out,-o", p->out,
+                       "Output folder the printed commands write to (with --scheduler: the scripts too)");
+  plan_cmd->add_option("--scheduler", p->scheduler,
+                       "Instead of printing the commands, write a Slurm array job (DIR/slurm/submit.sh: one task per "
+                       "job, resumable, the merge as a dependent job) or a GNU parallel job file (DIR/parallel/run.sh)")
+      ->check(CLI::IsMember({"slurm", "parallel"}));
   plan_cmd->callback([&action, p] { action = [p] { return plan(*p, "eurosim"); }; });
 
   auto m = std::make_shared<ExperimentArgs>();

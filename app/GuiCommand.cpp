@@ -3,6 +3,7 @@
 #include <regex>
 
 #include "Cli.h"
+#include "DataPaths.h"
 #include "ExitCodes.h"
 #include "common/AtomicFile.h"
 #include "workbench/Settings.h"
@@ -60,6 +61,10 @@ int run(const GuiArgs& args) {
   options.measure_frames = args.frame_stats;
   options.policy_path = args.policy_path == "none" ? std::string() : args.policy_path;
   options.script = args.inline_script;
+  options.theme_path = data_dirs().file("assets/theme/board.json");
+  options.template_map_path = data_dirs().file("maps/eurobot2015.json");
+  options.maps_dir = data_dirs().maps();
+  options.default_policy_path = default_policy_path();
   if (!args.script_path.empty()) {
     std::string error;
     std::string text;

@@ -1,6 +1,8 @@
 # eurosim::plot — headless report figures (box plots, heat maps, line and bar charts) drawn into PNG files.
 # stb_truetype and stb_image_write only (Debian libstb-dev, implementations in libstb); no SDL, GL or ImGui.
-# Fonts: fonts-dejavu-core at run time (or EUROSIM_FONT).
+# Fonts: DejaVu Sans at run time, from Debian's fonts-dejavu-core or wherever fontconfig finds it (or
+# $EUROSIM_FONT); nothing is bundled.
+find_package(Fontconfig REQUIRED)
 find_library(EUROSIM_STB_LIBRARY NAMES stb REQUIRED)
 find_path(EUROSIM_STB_INCLUDE_DIR NAMES stb/stb_truetype.h REQUIRED)
 
@@ -20,5 +22,5 @@ add_library(eurosim::plot ALIAS eurosim_plot)
 target_include_directories(eurosim_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(eurosim_plot SYSTEM PRIVATE ${EUROSIM_STB_INCLUDE_DIR})
 # The core only for write_file_atomically.
-target_link_libraries(eurosim_plot PRIVATE eurosim::core ${EUROSIM_STB_LIBRARY})
+target_link_libraries(eurosim_plot PRIVATE eurosim::core ${EUROSIM_STB_LIBRARY} Fontconfig::Fontconfig)
 eurosim_warnings(eurosim_plot)

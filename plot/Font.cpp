@@ -1,12 +1,15 @@
 #include "plot/Font.h"
 
+#include <fontconfig/fontconfig.h>
 #include <stb/stb_truetype.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -58,13 +61,81 @@ std::vector<std::uint32_t> decode_utf8(std::string_view text) {
   return out;
 }
 
-std::string Font::default_path() {
-  const char* env = std::getenv("EUROSIM_FONT");
-  if (env != nullptr && *env != '\0') return env;
-  return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+namespace {
+
+bool same_family(const char* a, const std::string& b) {
+  if (std::strlen(a) != b.size()) return false;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+  }
+  return true;
 }
 
-const Font* Font::shared(std::string& error) { return cached(default_path(), error); }
+/// The file fontconfig has for `family`, or "" when it has none of that family (or no configuration).
+std::string fontconfig_file(const std::string& family) {
+  FcConfig* config = FcInitLoadConfigAndFonts();
+  if (config == nullptr) return "";
+  std::string file;
+  FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(family.c_str()));
+  if (pattern != nullptr) {
+    FcConfigSubstitute(config, pattern, FcMatchPattern);
+    FcDefaultSubstitute(pattern);
+    FcResult result = FcResultNoMatch;
+    FcPattern* match = FcFontMatch(config, pattern, &result);
+    FcChar8* found_family = nullptr;
+    FcChar8* found_file = nullptr;
+    if (match != nullptr && FcPatternGetString(match, FC_FAMILY, 0, &found_family) == FcResultMatch &&
+        FcPatternGetString(match, FC_FILE, 0, &found_file) == FcResultMatch &&
+        same_family(reinterpret_cast<const char*>(found_family), family)) {
+      file = reinterpret_cast<const char*>(found_file);
+    }
+    if (match != nullptr) FcPatternDestroy(match);
+    FcPatternDestroy(pattern);
+  }
+  FcConfigDestroy(config);
+  return file;
+}
+
+}  // namespace
+
+FontLookup find_font(const char* env_font, const std::string& debian_path, const std::string& family) {
+  FontLookup out;
+  if (env_font != nullptr && *env_font != '\0') {
+    out.path = env_font;
+    out.how = "$EUROSIM_FONT";
+    return out;
+  }
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(debian_path, ec)) {
+    out.path = debian_path;
+    out.how = "Debian's fonts-dejavu-core";
+    return out;
+  }
+  out.path = fontconfig_file(family);
+  if (!out.path.empty()) {
+    out.how = "fontconfig";
+    return out;
+  }
+  out.error = "no plot font: $EUROSIM_FONT is not set, " + debian_path + " does not exist and fontconfig knows no \"" +
+              family + "\" (install fonts-dejavu-core, or set EUROSIM_FONT to a .ttf file)";
+  return out;
+}
+
+FontLookup Font::lookup() { return find_font(std::getenv("EUROSIM_FONT"), kDebianDejaVuSans, "DejaVu Sans"); }
+
+std::string Font::default_path() {
+  const FontLookup found = lookup();
+  return found.path.empty() ? kDebianDejaVuSans : found.path;
+}
+
+const Font* Font::shared(std::string& error) {
+  const FontLookup found = lookup();
+  if (found.path.empty()) {
+    error = found.error;
+    return nullptr;
+  }
+  return cached(found.path, error);
+}
 
 const Font* Font::cached(const std::string& path, std::string& error) {
   // Keyed by path so that tests (and EUROSIM_FONT changes) can point at another file in the same process;

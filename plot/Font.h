@@ -17,11 +17,28 @@ struct TextMask {
   std::vector<std::uint8_t> coverage;  ///< row-major, width * height
 };
 
+/// Where the plot font was found, or why it was not.
+struct FontLookup {
+  std::string path;   ///< the font file ("" when none was found)
+  std::string how;    ///< "$EUROSIM_FONT", "Debian's fonts-dejavu-core" or "fontconfig"
+  std::string error;  ///< when none was found: every place tried and how to fix it
+};
+
+/// Debian's path of DejaVu Sans (package fonts-dejavu-core), the font the plots are drawn with.
+inline constexpr const char* kDebianDejaVuSans = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+/// The plot font: `env_font` ($EUROSIM_FONT) when set and not empty, taken as given even when it is missing
+/// (an explicit choice, reported when loaded); else `debian_path` when it exists; else the file fontconfig
+/// has for `family` (another distribution's path), when fontconfig knows that family itself — its
+/// substitute for a missing family is not taken, so the figures never silently change their font.
+FontLookup find_font(const char* env_font, const std::string& debian_path, const std::string& family);
+
 /// An immutable, thread-safe font (every query only reads the font file's bytes).
 class Font {
  public:
-  /// The path the plots use: the environment variable EUROSIM_FONT if set and not empty, else
-  /// /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf (Debian package fonts-dejavu-core).
+  /// The search of find_font for this process: $EUROSIM_FONT, kDebianDejaVuSans, fontconfig's "DejaVu Sans".
+  static FontLookup lookup();
+  /// lookup()'s path, or kDebianDejaVuSans when nothing was found (loading it then names the problem).
   static std::string default_path();
 
   /// The font at `path`, read once per path and kept for the life of the process (so the pointer stays
@@ -29,7 +46,7 @@ class Font {
   /// failures are not cached, so a font installed later is picked up.
   static const Font* cached(const std::string& path, std::string& error);
 
-  /// `cached(default_path(), error)`.
+  /// `cached(lookup().path, error)`; when no font was found, `error` lists where it was looked for.
   static const Font* shared(std::string& error);
 
   ~Font();

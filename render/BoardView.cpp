@@ -17,7 +17,6 @@ constexpr double kWheelZoomStep = 1.15;   // scale factor per wheel notch
 constexpr double kMinZoom = 0.25;         // relative to the fitted view
 constexpr double kMaxZoom = 50.0;
 constexpr double kPickTolerancePx = 4.0;  // how far outside a small footprint the cursor still hits it
-constexpr float kHoverLinePx = 2.0f;
 
 ImVec2 im(Vec2 p) { return ImVec2(static_cast<float>(p.x), static_cast<float>(p.y)); }
 
@@ -61,8 +60,8 @@ std::optional<HoverTarget> pick_element(const Element& e, Vec2 p, double toleran
 
 // ---- DrawListSink ----------------------------------------------------------------------------------------------
 
-DrawListSink::DrawListSink(ImDrawList& list, const ViewTransform& view, const Viewport& clip)
-    : list_(list), view_(view), clip_(clip) {}
+DrawListSink::DrawListSink(ImDrawList& list, const ViewTransform& view, const Viewport& clip, const Theme& theme)
+    : list_(list), theme_(theme), view_(view), clip_(clip) {}
 
 void DrawListSink::polygon(const Polygon& poly, DrawRole role, Team team, bool filled) {
   Polygon screen;
@@ -70,8 +69,8 @@ void DrawListSink::polygon(const Polygon& poly, DrawRole role, Team team, bool f
   for (const Vec2& p : poly.points) screen.points.push_back(view_.to_screen(p));
   if (screen.points.size() < 3 || !visible(screen)) return;
   if (filled && role == DrawRole::Table && table_cleared_) return;
-  const ImU32 colour = im_colour(colour_for(role, team));
-  const float width = line_width_px(role);
+  const ImU32 colour = im_colour(theme_.colour_for(role, team));
+  const float width = theme_.line_width_px(role);
   if (!filled) {
     stroke(screen, colour, width);
   } else if (role == DrawRole::ForbiddenZone) {
@@ -88,11 +87,11 @@ void DrawListSink::circle(Vec2 centre, double radius, DrawRole role, Team team, 
   const double r = std::max(radius * view_.scale_px_per_unit(), 1.0);  // keep tiny elements visible
   const Polygon box{{{c.x - r, c.y - r}, {c.x + r, c.y - r}, {c.x + r, c.y + r}}};
   if (!visible(box)) return;
-  const ImU32 colour = im_colour(colour_for(role, team));
+  const ImU32 colour = im_colour(theme_.colour_for(role, team));
   if (filled) {
     list_.AddCircleFilled(im(c), static_cast<float>(r), colour);
   } else {
-    list_.AddCircle(im(c), static_cast<float>(r), colour, 0, line_width_px(role));
+    list_.AddCircle(im(c), static_cast<float>(r), colour, 0, theme_.line_width_px(role));
   }
 }
 
@@ -100,11 +99,11 @@ void DrawListSink::segment(Vec2 a, Vec2 b, DrawRole role, Team team) {
   const Vec2 sa = view_.to_screen(a);
   const Vec2 sb = view_.to_screen(b);
   if (!visible(Polygon{{sa, sb, sa}})) return;
-  list_.AddLine(im(sa), im(sb), im_colour(colour_for(role, team)), line_width_px(role));
+  list_.AddLine(im(sa), im(sb), im_colour(theme_.colour_for(role, team)), theme_.line_width_px(role));
 }
 
 void DrawListSink::text(Vec2 at, const std::string& s, DrawRole role) {
-  list_.AddText(im(view_.to_screen(at)), im_colour(colour_for(role, Team::Common)), s.data(), s.data() + s.size());
+  list_.AddText(im(view_.to_screen(at)), im_colour(theme_.colour_for(role, Team::Common)), s.data(), s.data() + s.size());
 }
 
 void DrawListSink::fill(const Polygon& screen_poly, std::uint32_t colour, bool antialiased) {
@@ -134,7 +133,7 @@ void DrawListSink::stroke(const Polygon& screen_poly, std::uint32_t colour, floa
 
 void DrawListSink::hatch(const Polygon& field_poly, std::uint32_t colour, float width_px) {
   // Hatched in map units so that the lines stay attached to the zone while the view pans.
-  const double spacing = kHatchSpacingPx / view_.scale_px_per_unit();
+  const double spacing = theme_.hatch_spacing_px / view_.scale_px_per_unit();
   for (const auto& [a, b] : hatch_segments(field_poly.points, spacing)) {
     list_.AddLine(im(view_.to_screen(a)), im(view_.to_screen(b)), colour, width_px);
   }
@@ -248,10 +247,10 @@ void BoardView::draw(const Map& map, const Viewport& viewport, const std::option
   const ImVec2 lo = im({viewport.x_px, viewport.y_px});
   const ImVec2 hi = im({viewport.x_px + viewport.width_px, viewport.y_px + viewport.height_px});
   list.PushClipRect(lo, hi, true);
-  // The frame is cleared to the table's colour (kFrameClear): a field map's table needs no fill, only the
+  // The frame is cleared to the table's colour (Theme::frame_clear): a field map's table needs no fill, only the
   // board around it gets the background. Every full-size layer costs a software rasteriser (llvmpipe, CI)
   // about 2 ms per frame.
-  DrawListSink sink(list, view_, viewport);
+  DrawListSink sink(list, view_, viewport, *theme_);
   if (map.kind == MapKind::Field) {
     const Vec2 a = view_.to_screen({0.0, 0.0});
     const Vec2 b = view_.to_screen({map.field.width_mm, map.field.height_mm});
@@ -259,14 +258,14 @@ void BoardView::draw(const Map& map, const Viewport& viewport, const std::option
                           std::clamp(std::min(a.y, b.y), static_cast<double>(lo.y), static_cast<double>(hi.y))});
     const ImVec2 t1 = im({std::clamp(std::max(a.x, b.x), static_cast<double>(lo.x), static_cast<double>(hi.x)),
                           std::clamp(std::max(a.y, b.y), static_cast<double>(lo.y), static_cast<double>(hi.y))});
-    const ImU32 bg = im_colour(kBackground);
+    const ImU32 bg = im_colour(theme_->background);
     list.AddRectFilled(lo, ImVec2(hi.x, t0.y), bg);    // above the table
     list.AddRectFilled(ImVec2(lo.x, t1.y), hi, bg);    // below
     list.AddRectFilled(ImVec2(lo.x, t0.y), ImVec2(t0.x, t1.y), bg);  // left
     list.AddRectFilled(ImVec2(t1.x, t0.y), ImVec2(hi.x, t1.y), bg);  // right
     sink.set_table_cleared(true);
   } else {
-    list.AddRectFilled(lo, hi, im_colour(kBackground));
+    list.AddRectFilled(lo, hi, im_colour(theme_->background));
   }
   if (paint) {
     paint(sink);
@@ -277,7 +276,7 @@ void BoardView::draw(const Map& map, const Viewport& viewport, const std::option
     Polygon screen = outline(hover->outline);
     for (Vec2& p : screen.points) p = view_.to_screen(p);
     const std::vector<ImVec2> pts = im_points(screen);
-    list.AddPolyline(pts.data(), static_cast<int>(pts.size()), im_colour(kHover), ImDrawFlags_Closed, kHoverLinePx);
+    list.AddPolyline(pts.data(), static_cast<int>(pts.size()), im_colour(theme_->hover), ImDrawFlags_Closed, theme_->hover_line_px);
   }
   list.PopClipRect();
 }

@@ -13,12 +13,15 @@ struct ImDrawList;
 
 namespace eurosim::render {
 
+struct Theme;
+
 /// Draws DrawSink primitives on an ImDrawList through a view transform. Filled convex polygons go straight to
 /// the rasteriser, concave ones are triangulated first, forbidden zones are hatched; primitives wholly
 /// outside `clip` are skipped.
 class DrawListSink final : public DrawSink {
  public:
-  DrawListSink(ImDrawList& list, const ViewTransform& view, const Viewport& clip);
+  /// `theme` must outlive the sink.
+  DrawListSink(ImDrawList& list, const ViewTransform& view, const Viewport& clip, const Theme& theme);
   /// Skips filling the table (DrawRole::Table): the frame was cleared to its colour (see BoardView::draw).
   void set_table_cleared(bool cleared) { table_cleared_ = cleared; }
 
@@ -34,6 +37,7 @@ class DrawListSink final : public DrawSink {
   bool visible(const Polygon& screen_poly) const;
 
   ImDrawList& list_;
+  const Theme& theme_;
   ViewTransform view_;
   Viewport clip_;
   bool table_cleared_ = false;
@@ -53,6 +57,9 @@ std::optional<HoverTarget> pick(const Map& map, Vec2 field_point, double toleran
 /// The board widget. Owns only view state (transform, drag, hover), never game state.
 class BoardView {
  public:
+  /// Draws in the colours of `theme`, which must outlive the view.
+  explicit BoardView(const Theme& theme) : theme_(&theme) {}
+
   /// Draws the board into `viewport` (screen pixels) on ImGui's background draw list and, when
   /// `accept_input`, handles wheel zoom about the cursor, right/middle-drag pan and hover tooltips.
   /// Call once per frame between ImGui::NewFrame() and ImGui::Render().
@@ -86,6 +93,7 @@ class BoardView {
   void handle_input(const Viewport& viewport);
   void draw(const Map& map, const Viewport& viewport, const std::optional<HoverTarget>& hover, const Painter& paint) const;
 
+  const Theme* theme_;
   ViewTransform view_;
   Viewport fitted_to_{};
   double fit_scale_ = 1.0;

@@ -10,6 +10,7 @@ add_library(eurosim_render
   BoardView.cpp
   Gui.cpp
   PolygonFill.cpp
+  Theme.cpp
   OverlayTexture.cpp
   Plots.cpp
   WorkbenchWindow.cpp
@@ -21,5 +22,4 @@ target_include_directories(eurosim_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(eurosim_render
   PUBLIC eurosim::core eurosim::net
   PRIVATE SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL ${CMAKE_DL_LIBS})
-target_compile_definitions(eurosim_render PRIVATE EUROSIM_DEFAULT_MAP="${EUROSIM_MAPS_DIR}/eurobot2015.json")
 eurosim_warnings(eurosim_render)

@@ -225,12 +225,12 @@ bool check_drawable_size(SDL_Window* window, const GuiOptions& o, std::string& e
   return false;
 }
 
-void render_frame(SDL_Window* window) {
+void render_frame(SDL_Window* window, Rgba clear) {
   int w = 0;
   int h = 0;
   SDL_GL_GetDrawableSize(window, &w, &h);
   glViewport(0, 0, w, h);
-  glClearColor(kFrameClear.r / 255.0f, kFrameClear.g / 255.0f, kFrameClear.b / 255.0f, 1.0f);
+  glClearColor(clear.r / 255.0f, clear.g / 255.0f, clear.b / 255.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
@@ -249,7 +249,7 @@ std::string frame_stats(std::vector<double> ms) {
 /// work finished (glFinish), for frame statistics. [Units: ms]
 /// `ui_ms`, when given, receives the part spent building the UI (our code and ImGui, on the CPU).
 template <typename Ui>
-double timed_frame(SDL_Window* window, bool interactive, Ui&& ui, double* ui_ms = nullptr) {
+double timed_frame(SDL_Window* window, Rgba clear, bool interactive, Ui&& ui, double* ui_ms = nullptr) {
   const auto ms_since = [](Uint64 t) {
     return 1000.0 * static_cast<double>(SDL_GetPerformanceCounter() - t) / static_cast<double>(SDL_GetPerformanceFrequency());
   };
@@ -262,13 +262,13 @@ double timed_frame(SDL_Window* window, bool interactive, Ui&& ui, double* ui_ms 
   ui(io);
   ImGui::Render();
   if (ui_ms != nullptr) *ui_ms = ms_since(start);
-  render_frame(window);
+  render_frame(window, clear);
   glFinish();
   return ms_since(start);
 }
 
 /// Runs frames until the user quits or, in screenshot mode, until the PNG of the last frame is written.
-int main_loop(const GuiOptions& options, SDL_Window* window, std::string& error) {
+int main_loop(const GuiOptions& options, const Theme& theme, SDL_Window* window, std::string& error) {
   const bool interactive = options.screenshot_path.empty() && options.measure_frames == 0;
   workbench::WorkbenchModel model(options.map, options.map_path, options.policy_path);
   model.set_live_connector(net::connect_live);
@@ -286,7 +286,8 @@ int main_loop(const GuiOptions& options, SDL_Window* window, std::string& error)
       return 2;
     }
   }
-  WorkbenchWindow workbench(model, interactive ? options.settings_path : std::string());
+  WorkbenchWindow workbench(model, interactive ? options.settings_path : std::string(), theme,
+                            {options.template_map_path, options.maps_dir, options.default_policy_path});
   std::vector<double> frame_ms;
   std::vector<double> build_ms;
   const double fixed_dt = 1.0 / 60.0;  // screenshots and measurements advance playback by exactly one frame
@@ -303,7 +304,7 @@ int main_loop(const GuiOptions& options, SDL_Window* window, std::string& error)
     const double dt = interactive ? static_cast<double>(now - last) / static_cast<double>(SDL_GetPerformanceFrequency()) : fixed_dt;
     last = now;
     double ui_ms = 0.0;
-    const double ms = timed_frame(window, interactive, [&](ImGuiIO& io) {
+    const double ms = timed_frame(window, theme.frame_clear(), interactive, [&](ImGuiIO& io) {
       workbench.frame(io.DisplaySize.x, io.DisplaySize.y, std::min(dt, 0.25), interactive);
     }, &ui_ms);
     if (frame > 10) {  // the first frames build fonts and shaders
@@ -313,7 +314,7 @@ int main_loop(const GuiOptions& options, SDL_Window* window, std::string& error)
     if (!interactive && options.measure_frames > 0 && frame >= options.measure_frames + 10) {
       std::vector<double> empty_ms;
       for (int i = 0; i < options.measure_frames; ++i) {
-        empty_ms.push_back(timed_frame(window, false, [](ImGuiIO&) {}));
+        empty_ms.push_back(timed_frame(window, theme.frame_clear(), false, [](ImGuiIO&) {}));
         SDL_GL_SwapWindow(window);
       }
       std::printf("workbench frame: %s\n  of which UI:  %s\nempty frame:     %s\n", frame_stats(frame_ms).c_str(),
@@ -345,6 +346,11 @@ bool display_available() {
 int run_gui(const GuiOptions& options, std::string& error) {
   const bool interactive = options.screenshot_path.empty() && options.measure_frames == 0;
   if (!check_options(options, error)) return 1;
+  const workbench::Loaded<Theme> theme = load_theme_file(options.theme_path);
+  if (!theme.ok()) {
+    error = theme.error;
+    return 2;
+  }
   if (!display_available()) {
     error = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set";
     return 1;
@@ -354,7 +360,7 @@ int run_gui(const GuiOptions& options, std::string& error) {
   if (!interactive && !check_drawable_size(window.window(), options, error)) return 1;
   ImGuiSession imgui;
   if (!imgui.open(window, interactive ? options.imgui_ini_path : std::string(), error)) return 1;
-  return main_loop(options, window.window(), error);
+  return main_loop(options, *theme.value, window.window(), error);
 }
 
 }  // namespace eurosim::render

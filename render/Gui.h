@@ -15,6 +15,10 @@ struct GuiOptions {
                                   ///< shows `board_view_for(map, width_px, height_px)`
   int frames = 3;                 ///< frames to render before the screenshot [Limit: >= 1]
   std::string policy_path;        ///< policy for the match ("" for none: A* goal by goal)
+  std::string theme_path;         ///< the board theme (assets/theme/board.json of the data folder) [required]
+  std::string template_map_path;  ///< File > New field map starts from this map (the shipped real field)
+  std::string maps_dir;           ///< the shipped maps, for the forms' starting values ("": relative paths)
+  std::string default_policy_path;  ///< the comparison form's starting policy ("": policies/default.json)
   std::string script;             ///< commands run before the first frame (WorkbenchModel::run_script)
   std::string script_source = "script";  ///< the script's name in error messages
   /// When > 0: render this many workbench frames headless, then as many empty frames, print the p50/p99
@@ -28,7 +32,7 @@ struct GuiOptions {
 
 /// Opens the window and runs until the user closes it (or, with a screenshot path, until the PNG is
 /// written). Returns a process exit code: 0 success, 1 runtime failure (no display, GL error, cannot
-/// write the PNG), 2 bad input (a script line or the policy file); `error` then says what failed.
+/// write the PNG), 2 bad input (a script line, the policy or the theme file); `error` then says what failed.
 int run_gui(const GuiOptions& options, std::string& error);
 
 /// True when a display is available for a window (X11 or Wayland environment variables are set).

@@ -13,6 +13,8 @@ constexpr Rgba kPlotBackground{30, 32, 38};
 constexpr Rgba kPlotAxis{120, 124, 134};
 constexpr Rgba kNegative{40, 90, 200};
 constexpr Rgba kPositive{200, 50, 40};
+constexpr Rgba kPlotBox{30, 110, 230};        // box plots' boxes
+constexpr Rgba kPlotReference{235, 120, 20};  // the reference line (the optimum)
 constexpr float kLabelWidthPx = 190.0f;
 
 ImU32 col(Rgba c) { return packed_abgr(c); }
@@ -162,13 +164,13 @@ void box_plot(const char* id, const std::vector<Box>& boxes, float height_px, co
   char text[96];
   std::snprintf(text, sizeof text, "%s %.1f .. %.1f", y_label, lo, hi);
   dl.AddText(ImVec2(at.x + 4, at.y + 2), col(kPlotAxis), text);
-  if (show_reference) dl.AddLine(ImVec2(at.x, py(reference)), ImVec2(at.x + w, py(reference)), col(kRoute), 1.5f);
+  if (show_reference) dl.AddLine(ImVec2(at.x, py(reference)), ImVec2(at.x + w, py(reference)), col(kPlotReference), 1.5f);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const Box& b = boxes[i];
     const float cx = at.x + slot * (static_cast<float>(i) + 0.5f);
     const float half = std::min(30.0f, slot * 0.3f);
     dl.AddLine(ImVec2(cx, py(b.min)), ImVec2(cx, py(b.max)), col(kPlotAxis), 1.0f);
-    dl.AddRectFilled(ImVec2(cx - half, py(b.q3)), ImVec2(cx + half, py(b.q1)), col(kPath));
+    dl.AddRectFilled(ImVec2(cx - half, py(b.q3)), ImVec2(cx + half, py(b.q1)), col(kPlotBox));
     dl.AddLine(ImVec2(cx - half, py(b.median)), ImVec2(cx + half, py(b.median)), col(kWhite), 2.0f);
     dl.AddText(ImVec2(cx - half, bottom + 1), col(kPlotAxis), b.name.c_str());
     if (hovered && std::abs(ImGui::GetIO().MousePos.x - cx) < slot / 2) {

@@ -1,10 +1,14 @@
 #pragma once
-/// The board's colours and line widths per (DrawRole, Team). A pure header with no SDL, ImGui or GL includes,
-/// so that tests can compare screenshot pixels against the same constants the renderer uses.
+/// The board's colours and line widths per (DrawRole, Team), read from a theme file (assets/theme/board.json:
+/// format "eurosim-theme", version 1, described in assets/README.md). A pure header with no SDL, ImGui or GL
+/// includes, so that tests can compare screenshot pixels against the same theme the renderer uses.
 ///
-/// Every fill is opaque (alpha 255): pixels inside a shape are exactly its colour, whatever lies beneath.
+/// Every fill of the shipped theme is opaque (alpha 255): pixels inside a shape are exactly its colour.
+#include <array>
 #include <cstdint>
+#include <string>
 
+#include "workbench/TrainingJob.h"  // Loaded<T>
 #include "world/DrawSink.h"
 #include "world/Map.h"
 
@@ -36,130 +40,36 @@ constexpr std::uint32_t packed_abgr(Rgba c) {
 inline constexpr Rgba kWhite{255, 255, 255};
 inline constexpr Rgba kBlack{0, 0, 0};
 
-// Team colours of Eurobot 2015 (RAL 1023 traffic yellow and RAL 6024 traffic green, approximately).
-inline constexpr Rgba kTeamYellow{247, 181, 0};
-inline constexpr Rgba kTeamGreen{0, 150, 70};
-inline constexpr Rgba kNeutral{150, 150, 160};  ///< team-coloured roles drawn for Team::Common
+/// Colours per role and team, line widths per role, and the few colours of the board widget itself.
+struct Theme {
+  struct Role {
+    std::array<Rgba, 3> colour{};  ///< indexed by Team (Yellow, Green, Common)
+    float line_width_px = 1.5f;    ///< outlines and segments [Units: px] [Limit: 0.25..32]
+  };
+  std::string name;
+  std::array<Role, kDrawRoleCount> roles{};
+  Rgba background;                 ///< window area outside the table
+  Rgba hover;                      ///< outline of the element under the cursor
+  float hover_line_px = 2.0f;      ///< [Units: px]
+  double hatch_spacing_px = 10.0;  ///< spacing of the diagonal lines that mark forbidden zones [Units: px]
 
-// Zones: the team colour halfway to white, opaque, so a zone reads as "the team's" and stays distinct
-// from the solid stands and robots drawn on it.
-inline constexpr Rgba kZoneYellow = mix(kTeamYellow, kWhite, 0.5);
-inline constexpr Rgba kZoneGreen = mix(kTeamGreen, kWhite, 0.5);
-inline constexpr Rgba kZoneCommon{214, 84, 72};  ///< the red common building area
-
-inline constexpr Rgba kBackground{54, 58, 66};    ///< window area outside the table
-inline constexpr Rgba kTable{196, 208, 220};      ///< the table surface, light blue-grey
-inline constexpr Rgba kFrameClear = kTable;       ///< what every frame starts as (BoardView leaves the table unfilled)
-inline constexpr Rgba kBorderLine{36, 38, 44};
-inline constexpr Rgba kObstacle{148, 150, 156};
-inline constexpr Rgba kCup{236, 238, 244};
-inline constexpr Rgba kBulb{214, 232, 64};        ///< tennis-ball yellow-green
-inline constexpr Rgba kPopcorn{252, 250, 240};
-inline constexpr Rgba kPopcornMachine{176, 52, 52};
-inline constexpr Rgba kCarpet{160, 28, 40};
-inline constexpr Rgba kHeading{20, 20, 24};
-inline constexpr Rgba kLabel{20, 20, 24};
-inline constexpr Rgba kGridLine{168, 178, 190};
-inline constexpr Rgba kGridBlocked{88, 90, 100};
-inline constexpr Rgba kGridBox{198, 128, 52};
-inline constexpr Rgba kThreatArea{244, 186, 186};
-inline constexpr Rgba kHover{255, 255, 255};      ///< outline of the element under the cursor
-// Match layers.
-inline constexpr Rgba kPath{30, 110, 230};        ///< the path being driven
-inline constexpr Rgba kRoute{235, 120, 20};       ///< the rest of the plan, target to target
-inline constexpr Rgba kTrail{90, 96, 110};        ///< where a robot has been
-inline constexpr Rgba kSensorRay{214, 60, 60};
-inline constexpr Rgba kNavRect{40, 170, 190};     ///< NavMesh rectangles (outlines)
-inline constexpr Rgba kNavPortal{200, 40, 200};   ///< NavMesh portals
-inline constexpr Rgba kTarget{255, 255, 255};
-inline constexpr Rgba kPreview{150, 60, 220};     ///< a candidate's path in the plan stepper
-
-/// The solid colour of a team (Common: neutral grey).
-constexpr Rgba team_colour(Team team) {
-  switch (team) {
-    case Team::Yellow: return kTeamYellow;
-    case Team::Green: return kTeamGreen;
-    case Team::Common: return kNeutral;
+  /// The colour a primitive of `role` owned by `team` is drawn in (fill for filled shapes, else line).
+  Rgba colour_for(DrawRole role, Team team) const {
+    return roles[static_cast<std::size_t>(role)].colour[static_cast<std::size_t>(team)];
   }
-  return kNeutral;
-}
+  /// Line width (screen pixels) of outlines and segments of `role`. [Units: px]
+  float line_width_px(DrawRole role) const { return roles[static_cast<std::size_t>(role)].line_width_px; }
+  /// What every frame starts as: the table's colour (BoardView leaves a field's table unfilled).
+  Rgba frame_clear() const { return colour_for(DrawRole::Table, Team::Common); }
+};
 
-/// The lighter zone colour of a team (Common: the red building area).
-constexpr Rgba zone_colour(Team team) {
-  switch (team) {
-    case Team::Yellow: return kZoneYellow;
-    case Team::Green: return kZoneGreen;
-    case Team::Common: return kZoneCommon;
-  }
-  return kZoneCommon;
-}
+/// The name of `role` in theme files (snake case: "forbidden_zone", "sensor_ray").
+const char* theme_role_name(DrawRole role);
 
-/// A darker tone of the team colour, for robots, outlines of team zones, hatching and waypoints.
-constexpr Rgba dark_team_colour(Team team) { return mix(team_colour(team), kBlack, 0.35); }
-
-/// The colour a primitive of `role` owned by `team` is drawn in (fill for filled shapes, else line).
-constexpr Rgba colour_for(DrawRole role, Team team) {
-  switch (role) {
-    case DrawRole::Table: return kTable;
-    case DrawRole::Border: return team == Team::Common ? kBorderLine : dark_team_colour(team);
-    case DrawRole::Zone: return zone_colour(team);
-    case DrawRole::ForbiddenZone: return team == Team::Common ? kBorderLine : dark_team_colour(team);
-    case DrawRole::Obstacle: return kObstacle;
-    case DrawRole::Stand: return team_colour(team);
-    case DrawRole::Cup: return kCup;
-    case DrawRole::Bulb: return kBulb;
-    case DrawRole::Popcorn: return kPopcorn;
-    case DrawRole::PopcornMachine: return kPopcornMachine;
-    case DrawRole::Clapperboard: return team_colour(team);
-    case DrawRole::Carpet: return kCarpet;
-    case DrawRole::Robot: return dark_team_colour(team);
-    case DrawRole::Opponent: return dark_team_colour(team);
-    case DrawRole::Heading: return kHeading;
-    case DrawRole::Waypoint: return dark_team_colour(team);
-    case DrawRole::GridCell: return kGridLine;
-    case DrawRole::GridBlocked: return kGridBlocked;
-    case DrawRole::GridBox: return kGridBox;
-    case DrawRole::GridStand: return team_colour(team);
-    case DrawRole::GridStart: return dark_team_colour(team);
-    case DrawRole::GridOpponent: return dark_team_colour(team);
-    case DrawRole::ThreatArea: return kThreatArea;
-    case DrawRole::Label: return kLabel;
-    case DrawRole::Path: return kPath;
-    case DrawRole::Route: return kRoute;
-    case DrawRole::Trail: return team == Team::Common ? kTrail : dark_team_colour(team);
-    case DrawRole::SensorRay: return kSensorRay;
-    case DrawRole::SensorHit: return kSensorRay;
-    case DrawRole::NavRect: return kNavRect;
-    case DrawRole::NavPortal: return kNavPortal;
-    case DrawRole::Target: return kTarget;
-    case DrawRole::Arm: return kHeading;
-    case DrawRole::Preview: return kPreview;
-  }
-  return kNeutral;
-}
-
-/// Line width (screen pixels) of outlines and segments of `role`. [Units: px]
-constexpr float line_width_px(DrawRole role) {
-  switch (role) {
-    case DrawRole::Border: return 2.0f;
-    case DrawRole::Heading: return 2.5f;
-    case DrawRole::ForbiddenZone: return 1.5f;
-    case DrawRole::GridCell: return 1.0f;
-    case DrawRole::Waypoint: return 1.5f;
-    case DrawRole::Path: return 3.0f;
-    case DrawRole::Preview: return 3.0f;
-    case DrawRole::Route: return 2.0f;
-    case DrawRole::Trail: return 1.5f;
-    case DrawRole::SensorRay: return 1.0f;
-    case DrawRole::NavRect: return 1.0f;
-    case DrawRole::NavPortal: return 1.0f;
-    case DrawRole::Target: return 2.5f;
-    case DrawRole::Arm: return 4.0f;
-    default: return 1.5f;
-  }
-}
-
-/// Spacing of the diagonal hatch lines that mark forbidden zones. [Units: px]
-inline constexpr double kHatchSpacingPx = 10.0;
+/// Parses a theme file's text; every problem as `SOURCE: WHERE: WHAT` (an unknown or missing role, a colour
+/// that is not "#rrggbb" or "#rrggbbaa", a line width out of range, ...).
+workbench::Loaded<Theme> parse_theme(const std::string& text, const std::string& source);
+/// Reads and parses a theme file (regular files of at most 1 MiB).
+workbench::Loaded<Theme> load_theme_file(const std::string& path);
 
 }  // namespace eurosim::render

@@ -120,8 +120,16 @@ struct WorkbenchWindow::Ui {
   std::string eval_maps = "maps/thesis/medium_1.json maps/thesis/medium_2.json maps/thesis/medium_3.json";
 };
 
-WorkbenchWindow::WorkbenchWindow(workbench::WorkbenchModel& model, std::string settings_path)
-    : model_(model), settings_path_(std::move(settings_path)), ui_(std::make_unique<Ui>()) {
+WorkbenchWindow::WorkbenchWindow(workbench::WorkbenchModel& model, std::string settings_path, const Theme& theme,
+                                 WorkbenchData data)
+    : model_(model), settings_path_(std::move(settings_path)), theme_(theme), data_(std::move(data)), board_(theme),
+      ui_(std::make_unique<Ui>()) {
+  if (!data_.maps_dir.empty()) {
+    const std::string thesis = data_.maps_dir + "/thesis/";
+    ui_->train_maps = thesis + "medium_1.json " + thesis + "medium_2.json";
+    ui_->eval_maps = thesis + "medium_1.json " + thesis + "medium_2.json " + thesis + "medium_3.json";
+  }
+  if (!data_.default_policy.empty()) ui_->eval_policies = data_.default_policy;
   if (!settings_path_.empty()) {
     std::string error;
     if (!workbench::load_settings(settings_path_, settings_, error)) model_.report(true, error);
@@ -503,7 +511,7 @@ void WorkbenchWindow::plan_tab() {
     for (std::size_t i = 0; i < dec.plan.steps.size(); ++i) {
       const goap::PlanStep& step = dec.plan.steps[i];
       ImGui::TableNextRow();
-      if (static_cast<int>(i) == executing) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, packed_abgr(kPath));
+      if (static_cast<int>(i) == executing) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, packed_abgr(theme_.colour_for(DrawRole::Path, Team::Common)));
       ImGui::TableNextColumn();
       ImGui::Text("%zu", i + 1);
       ImGui::TableNextColumn();
@@ -584,7 +592,8 @@ void WorkbenchWindow::plan_tab() {
       ImGui::TableNextColumn();
       ImGui::Text("%.2f x %.2f", term.value, term.weight);
       ImGui::TableNextColumn();
-      value_bar(term.contribution, cs, term.contribution >= 0 ? kTeamGreen : kSensorRay);
+      value_bar(term.contribution, cs, term.contribution >= 0 ? theme_.colour_for(DrawRole::Stand, Team::Green)
+                                                                : theme_.colour_for(DrawRole::SensorRay, Team::Common));
     }
     ImGui::EndTable();
   }
@@ -899,11 +908,15 @@ void WorkbenchWindow::training_tab() {
       ImGui::TextColored(im4(snap.state == workbench::JobState::Failed ? kErrorText : kOkText), "%s", snap.message.c_str());
     }
     std::vector<LineSeries> curves;
-    static const Rgba kRunColours[] = {kTrail, kNavRect, kRoute, kPreview};
+    const Rgba run_colours[] = {theme_.colour_for(DrawRole::Trail, Team::Common),
+                                theme_.colour_for(DrawRole::NavRect, Team::Common),
+                                theme_.colour_for(DrawRole::Route, Team::Common),
+                                theme_.colour_for(DrawRole::Preview, Team::Common)};
     for (const workbench::RunView& r : snap.runs) {
       if (r.curve.empty()) continue;
-      curves.push_back({"run " + std::to_string(r.run), r.curve, mix(kRunColours[r.run % 4], kBackground, 0.4), 1.0f});
-      curves.push_back({"run " + std::to_string(r.run) + " avg", r.curve_average, kRunColours[r.run % 4], 2.0f});
+      const Rgba colour = run_colours[r.run % 4];
+      curves.push_back({"run " + std::to_string(r.run), r.curve, mix(colour, theme_.background, 0.4), 1.0f});
+      curves.push_back({"run " + std::to_string(r.run) + " avg", r.curve_average, colour, 2.0f});
     }
     ImGui::TextUnformatted("learning curve: mean Pf per bucket, moving average bold");
     const double per_point = static_cast<double>(job->spec().config.episodes) / std::max(1, job->spec().config.curve_points);
@@ -1136,7 +1149,7 @@ void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
       std::uint64_t version = s->navmesh_version() * 2 + (model_.layers.navmesh ? 1 : 0);
       for (double v : {a.x, a.y, view.scale_px_per_unit()}) version = version * 1099511628211ull ^ std::hash<double>{}(v);
       ui_->board_cache.draw(*ImGui::GetBackgroundDrawList(), table, version, [&](ImDrawList& list) {
-        DrawListSink inner(list, view, table);
+        DrawListSink inner(list, view, table, theme_);
         inner.set_table_cleared(true);
         draw_board(s->map(), s->board(), inner);
         if (model_.layers.navmesh) s->draw_navmesh(inner);
@@ -1258,7 +1271,7 @@ void WorkbenchWindow::prompts() {
         if (model_.open_map(u.pending_path)) remember_map(u.pending_path);
         break;
       case Ui::Pending::NewField: {
-        const workbench::EditResult r = ed.new_from_template(EUROSIM_DEFAULT_MAP);
+        const workbench::EditResult r = ed.new_from_template(data_.template_map);
         if (!r.ok) model_.report(true, r.message);
         break;
       }

@@ -12,10 +12,21 @@
 
 namespace eurosim::render {
 
+struct Theme;
+
+/// The shipped data the window's menus and forms start from (the program finds it at run time).
+struct WorkbenchData {
+  std::string template_map;    ///< File > New field map starts from a copy of this map
+  std::string maps_dir;        ///< the shipped maps: the training and comparison forms start with its thesis
+                               ///< maps ("": paths relative to the working folder, maps/thesis/...)
+  std::string default_policy;  ///< the comparison form starts with this policy ("": policies/default.json)
+};
+
 class WorkbenchWindow {
  public:
-  /// `settings_path` empty: nothing is remembered (screenshots and tests).
-  WorkbenchWindow(workbench::WorkbenchModel& model, std::string settings_path);
+  /// `settings_path` empty: nothing is remembered (screenshots and tests). `theme` must outlive the window.
+  WorkbenchWindow(workbench::WorkbenchModel& model, std::string settings_path, const Theme& theme,
+                  WorkbenchData data);
   ~WorkbenchWindow();
 
   /// Builds one frame of UI for a window of `width_px` × `height_px`; `dt_s` is the wall time since the
@@ -53,6 +64,8 @@ class WorkbenchWindow {
 
   workbench::WorkbenchModel& model_;
   std::string settings_path_;
+  const Theme& theme_;
+  WorkbenchData data_;
   workbench::WorkbenchSettings settings_;
   BoardView board_;
   std::unique_ptr<Ui> ui_;

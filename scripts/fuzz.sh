@@ -11,9 +11,8 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(map policy recording telemetry command job state)
 
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEUROSIM_FUZZ=ON \
-  -DEUROSIM_SANITIZE=address,undefined -DEUROSIM_GUI=OFF -DEUROSIM_TESTS=OFF -DEUROSIM_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)"
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j"$(nproc)"
 
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT

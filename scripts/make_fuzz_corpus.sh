@@ -19,7 +19,7 @@ for f in tests/data/bad_maps/*.json; do cp "$f" "$out/map/bad_$(basename "$f")";
 cp tests/data/tiny_field.json tests/data/tiny_grid.json "$out/map/"
 
 # Policies: the shipped one and short trainings of each weights mode and feature family.
-cp policies/default.json "$out/policy/default.json"
+cp assets/policies/default.json "$out/policy/default.json"
 train() { "$eurosim" train --episodes 200 --seed 3 "$@" >/dev/null 2>&1; }
 train --map maps/thesis/small_1.json -o "$out/policy/single_actionstates.json"
 train --map maps/thesis/small_1.json --weights per-action --params multi --features NoPosition+Time -o "$out/policy/per_action_time.json"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing (Debian 12 packages only), then configures and builds EuroSim (Release) in build/.
+# Installs what is missing (Debian 12 packages only), then configures and builds EuroSim (Release) in build/
+# with the `release` preset of CMakePresets.json.
 # Safe to re-run: installs nothing when everything is present, and rebuilds only what changed.
 # Usage: scripts/setup.sh [extra CMake arguments...]
 set -euo pipefail
@@ -8,8 +9,9 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
           libzmq3-dev cppzmq-dev
-          libsdl2-dev libimgui-dev libstb-dev fonts-dejavu-core libgl1-mesa-dri xvfb xauth
-          clang libclang-rt-14-dev)
+          libsdl2-dev libimgui-dev libstb-dev fonts-dejavu-core libfontconfig-dev libgl1-mesa-dri xvfb xauth
+          clang libclang-rt-14-dev
+          dpkg-dev desktop-file-utils parallel slurm-wlm munge)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -24,5 +26,5 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 echo "== building (Release) in build/"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build build -j"$(nproc)"
+cmake --preset release "$@" >/dev/null
+cmake --build --preset release -j"$(nproc)"

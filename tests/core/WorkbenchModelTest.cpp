@@ -13,7 +13,7 @@ using namespace eurosim::workbench;
 namespace {
 
 std::string map_path() { return test::maps_dir() + "/eurobot2015.json"; }
-std::string policy_path() { return std::string(EUROSIM_TEST_DATA_DIR) + "/../../policies/default.json"; }
+std::string policy_path() { return std::string(EUROSIM_TEST_DATA_DIR) + "/../../assets/policies/default.json"; }
 
 WorkbenchModel open_field(bool with_policy = true) {
   return WorkbenchModel(test::load_valid(map_path()), map_path(), with_policy ? policy_path() : std::string());

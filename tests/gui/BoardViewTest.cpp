@@ -5,6 +5,7 @@
 
 #include "BoardView.h"
 #include "Layout.h"
+#include "Theme.h"
 
 namespace eurosim::render {
 namespace {
@@ -58,7 +59,8 @@ class BoardViewTest : public testing::Test {
   NullBackend backend_;
   Map map_;
   Viewport board_area_ = layout_for(kWidth, kHeight).board;
-  BoardView board_;
+  Theme theme_;  // input handling only: the colours do not matter here
+  BoardView board_{theme_};
 };
 
 TEST_F(BoardViewTest, StartsWithTheScreenshotView) {

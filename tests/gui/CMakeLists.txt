@@ -13,11 +13,13 @@ add_executable(eurosim_gui_tests
   PickTest.cpp
   BoardViewTest.cpp
   LayoutFileTest.cpp
+  ThemeTest.cpp
 )
 target_link_libraries(eurosim_gui_tests PRIVATE eurosim::render eurosim::core GTest::gtest_main
   PkgConfig::STB PkgConfig::IMGUI)
 target_compile_definitions(eurosim_gui_tests PRIVATE EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
-  EUROSIM_DEFAULT_POLICY="${CMAKE_SOURCE_DIR}/policies/default.json"
+  EUROSIM_DEFAULT_POLICY="${EUROSIM_ASSETS_DIR}/policies/default.json"
+  EUROSIM_THEME="${EUROSIM_ASSETS_DIR}/theme/board.json"
   EUROSIM_BINARY="$<TARGET_FILE:eurosim>")
 add_dependencies(eurosim_gui_tests eurosim)
 eurosim_warnings(eurosim_gui_tests)

@@ -20,6 +20,7 @@ struct Rendered {
     GuiOptions options;
     options.map = map;
     options.map_path = "eurobot2015.json";
+    options.theme_path = EUROSIM_THEME;
     options.screenshot_path = dir.file("board.png");
     options.width_px = kWidth;
     options.height_px = kHeight;
@@ -70,28 +71,28 @@ TEST_F(ScreenshotTest, HasTheRequestedSize) {
 }
 
 TEST_F(ScreenshotTest, StandsAreDrawnInSolidTeamColours) {
-  EXPECT_TRUE(pixel_at({850, 200}, kTeamYellow));
-  EXPECT_TRUE(pixel_at({2150, 200}, kTeamGreen));
+  EXPECT_TRUE(pixel_at({850, 200}, themed(DrawRole::Stand, Team::Yellow)));
+  EXPECT_TRUE(pixel_at({2150, 200}, themed(DrawRole::Stand, Team::Green)));
 }
 
 TEST_F(ScreenshotTest, StartingAreasAreDrawnInZoneColours) {
-  EXPECT_TRUE(pixel_at({300, 800}, kZoneYellow));
-  EXPECT_TRUE(pixel_at({2700, 800}, kZoneGreen));
+  EXPECT_TRUE(pixel_at({300, 800}, themed(DrawRole::Zone, Team::Yellow)));
+  EXPECT_TRUE(pixel_at({2700, 800}, themed(DrawRole::Zone, Team::Green)));
   // Beside the axis y = 1000, where the robots' sensor rays run.
-  EXPECT_TRUE(pixel_at({600, 960}, kZoneYellow)) << "the half-disc of the yellow start";
-  EXPECT_TRUE(pixel_at({2400, 960}, kZoneGreen)) << "the half-disc of the green start";
+  EXPECT_TRUE(pixel_at({600, 960}, themed(DrawRole::Zone, Team::Yellow))) << "the half-disc of the yellow start";
+  EXPECT_TRUE(pixel_at({2400, 960}, themed(DrawRole::Zone, Team::Green))) << "the half-disc of the green start";
 }
 
 TEST_F(ScreenshotTest, TableObstaclesAndCommonZoneHaveTheirThemeColours) {
-  EXPECT_TRUE(pixel_at({1500, 1000}, kTable));
-  EXPECT_TRUE(pixel_at({1100, 300}, kObstacle)) << "the stairs";
-  EXPECT_TRUE(pixel_at({1500, 1850}, kZoneCommon)) << "the common building area";
-  EXPECT_TRUE(pixel_at({-40, 1000}, kBackground)) << "outside the table";
+  EXPECT_TRUE(pixel_at({1500, 1000}, themed(DrawRole::Table)));
+  EXPECT_TRUE(pixel_at({1100, 300}, themed(DrawRole::Obstacle))) << "the stairs";
+  EXPECT_TRUE(pixel_at({1500, 1850}, themed(DrawRole::Zone))) << "the common building area";
+  EXPECT_TRUE(pixel_at({-40, 1000}, shipped_theme().background)) << "outside the table";
 }
 
 TEST_F(ScreenshotTest, RobotsAreDrawnAtTheirStart) {
-  EXPECT_TRUE(pixel_at({250, 1050}, colour_for(DrawRole::Robot, Team::Yellow)));
-  EXPECT_TRUE(pixel_at({2750, 1050}, colour_for(DrawRole::Opponent, Team::Green)));
+  EXPECT_TRUE(pixel_at({250, 1050}, themed(DrawRole::Robot, Team::Yellow)));
+  EXPECT_TRUE(pixel_at({2750, 1050}, themed(DrawRole::Opponent, Team::Green)));
 }
 
 TEST(ScreenshotErrors, UnwritablePathIsAClearError) {
@@ -99,6 +100,7 @@ TEST(ScreenshotErrors, UnwritablePathIsAClearError) {
   TempDir dir;
   GuiOptions options;
   options.map = load_reference_map();
+  options.theme_path = EUROSIM_THEME;
   options.screenshot_path = dir.file("missing-folder/board.png");
   options.frames = 1;
   options.width_px = 640;

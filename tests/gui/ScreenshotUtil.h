@@ -36,6 +36,17 @@ inline bool display_required() {
     }                                                                                                 \
   } while (false)
 
+/// The shipped board theme (assets/theme/board.json), loaded once; a broken file fails the test.
+inline const Theme& shipped_theme() {
+  static const workbench::Loaded<Theme> theme = load_theme_file(EUROSIM_THEME);
+  static const Theme none;
+  if (!theme.ok()) ADD_FAILURE() << theme.error;
+  return theme.ok() ? *theme.value : none;
+}
+
+/// `role`'s colour in the shipped theme.
+inline Rgba themed(DrawRole role, Team team = Team::Common) { return shipped_theme().colour_for(role, team); }
+
 inline Map load_reference_map() {
   const std::string path = EUROSIM_MAPS_DIR "/eurobot2015.json";
   MapLoadResult r = load_map_file(path);

@@ -82,11 +82,13 @@ TEST(Layout, TheScreenshotViewShowsTheWholeFieldInsideTheBoard) {
 }
 
 TEST(Theme, ZonesAreLighterButKeepTheTeamHue) {
-  EXPECT_EQ(colour_for(DrawRole::Stand, Team::Yellow), kTeamYellow);
-  EXPECT_EQ(colour_for(DrawRole::Stand, Team::Green), kTeamGreen);
+  const workbench::Loaded<Theme> loaded = load_theme_file(EUROSIM_THEME);
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  const Theme& theme = *loaded.value;
+  EXPECT_FALSE(theme.colour_for(DrawRole::Stand, Team::Yellow) == theme.colour_for(DrawRole::Stand, Team::Green));
   for (Team t : {Team::Yellow, Team::Green}) {
-    const Rgba solid = team_colour(t);
-    const Rgba zone = colour_for(DrawRole::Zone, t);
+    const Rgba solid = theme.colour_for(DrawRole::Stand, t);
+    const Rgba zone = theme.colour_for(DrawRole::Zone, t);
     EXPECT_EQ(zone.a, 255) << "zones are opaque";
     EXPECT_GT(zone.r + zone.g + zone.b, solid.r + solid.g + solid.b);
     // Same ordering of channels: the hue does not change.

@@ -34,6 +34,7 @@ struct Shot {
     o.map = map;
     o.map_path = EUROSIM_MAPS_DIR "/eurobot2015.json";
     o.policy_path = EUROSIM_DEFAULT_POLICY;
+    o.theme_path = EUROSIM_THEME;
     o.script = script;
     o.screenshot_path = dir.file(name);
     o.width_px = kW;
@@ -90,11 +91,11 @@ TEST(WorkbenchScreenshot, TheRobotIsDrawnWhereTheSimulationHasItAfterTSeconds) {
     const double side = pose.theta_rad + 1.5707963267948966;
     const Vec2 p{pose.position_mm.x + 0.5 * r.ours.radius_mm * std::cos(side),
                  pose.position_mm.y + 0.5 * r.ours.radius_mm * std::sin(side)};
-    EXPECT_TRUE(pixel_is(shot.image, shot.view(), p, colour_for(DrawRole::Robot, Team::Yellow))) << "t = " << t;
+    EXPECT_TRUE(pixel_is(shot.image, shot.view(), p, themed(DrawRole::Robot, Team::Yellow))) << "t = " << t;
     // And not at its start any more.
     const Vec2 start = shot.map.robots[0].start.position_mm;
     if (distance(start, pose.position_mm) > 2.0 * r.ours.radius_mm) {
-      EXPECT_FALSE(pixel_is(shot.image, shot.view(), start, colour_for(DrawRole::Robot, Team::Yellow))) << "t = " << t;
+      EXPECT_FALSE(pixel_is(shot.image, shot.view(), start, themed(DrawRole::Robot, Team::Yellow))) << "t = " << t;
     }
   }
 }
@@ -123,7 +124,7 @@ TEST(WorkbenchScreenshot, ThePathIsDrawnBetweenTheRobotAndItsTarget) {
   for (double d = r.ours.radius_mm + 30.0; d < len - 30.0; d += 25.0) {
     const Vec2 p{a.x + (b.x - a.x) * d / len, a.y + (b.y - a.y) * d / len};
     ++samples;
-    on_path += colour_near(shot.image, shot.view(), p, kPath, 1);
+    on_path += colour_near(shot.image, shot.view(), p, themed(DrawRole::Path), 1);
   }
   ASSERT_GT(samples, 3);
   EXPECT_EQ(on_path, samples) << "path pixels on " << on_path << " of " << samples << " samples at t = " << t;
@@ -132,7 +133,7 @@ TEST(WorkbenchScreenshot, ThePathIsDrawnBetweenTheRobotAndItsTarget) {
   ASSERT_SHOT(off);
   int still = 0;
   for (double d = r.ours.radius_mm + 30.0; d < len - 30.0; d += 25.0) {
-    still += colour_near(off.image, off.view(), {a.x + (b.x - a.x) * d / len, a.y + (b.y - a.y) * d / len}, kPath, 1);
+    still += colour_near(off.image, off.view(), {a.x + (b.x - a.x) * d / len, a.y + (b.y - a.y) * d / len}, themed(DrawRole::Path), 1);
   }
   EXPECT_EQ(still, 0);
 }
@@ -150,8 +151,8 @@ TEST(WorkbenchScreenshot, TheNavMeshOverlayChangesThePixels) {
   for (int y = static_cast<int>(board.y_px); y < static_cast<int>(board.y_px + board.height_px); ++y) {
     for (int x = 0; x < static_cast<int>(board.width_px); ++x) {
       differ += !same(on.image.at(x, y), off.image.at(x, y), 0);
-      overlay += same(on.image.at(x, y), kNavRect, 24);
-      overlay_off += same(off.image.at(x, y), kNavRect, 24);
+      overlay += same(on.image.at(x, y), themed(DrawRole::NavRect), 24);
+      overlay_off += same(off.image.at(x, y), themed(DrawRole::NavRect), 24);
     }
   }
   EXPECT_GT(differ, 5000);
@@ -199,7 +200,7 @@ TEST(WorkbenchScreenshot, MovingTheOpponentInTheEditorMovesItOnTheBoard) {
   REQUIRE_DISPLAY_OR_SKIP();
   const Shot shot("panel editor\nedit opponent 1500 1000 3.14159\n", "editor.png");
   ASSERT_SHOT(shot);
-  const Rgba opponent = colour_for(DrawRole::Opponent, Team::Green);
+  const Rgba opponent = themed(DrawRole::Opponent, Team::Green);
   EXPECT_TRUE(pixel_is(shot.image, shot.view(), {1500, 1060}, opponent));
   EXPECT_FALSE(pixel_is(shot.image, shot.view(), {2750, 1060}, opponent)) << "still at its start";
 }
@@ -222,7 +223,7 @@ TEST(WorkbenchScreenshot, AReplayedMatchRecordDrawsTheRobotWhereTheRecordHasIt) 
   const Pose pose = at.ours.pose;
   const double side = pose.theta_rad + 1.5707963267948966;
   const Vec2 p{pose.position_mm.x + 0.5 * at.ours.radius_mm * std::cos(side), pose.position_mm.y + 0.5 * at.ours.radius_mm * std::sin(side)};
-  EXPECT_TRUE(pixel_is(shot.image, shot.view(), p, colour_for(DrawRole::Robot, Team::Yellow)));
+  EXPECT_TRUE(pixel_is(shot.image, shot.view(), p, themed(DrawRole::Robot, Team::Yellow)));
 }
 
 TEST(WorkbenchScreenshot, ABadScriptLineIsAnErrorWithItsLine) {

@@ -13,7 +13,7 @@ target_link_libraries(eurosim_net_tests PRIVATE eurosim::net GTest::gtest_main)
 target_compile_definitions(eurosim_net_tests PRIVATE
   EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
   EUROSIM_BINARY="$<TARGET_FILE:eurosim>"
-  EUROSIM_DEFAULT_POLICY="${CMAKE_SOURCE_DIR}/policies/default.json")
+  EUROSIM_DEFAULT_POLICY="${EUROSIM_ASSETS_DIR}/policies/default.json")
 add_dependencies(eurosim_net_tests eurosim)
 eurosim_warnings(eurosim_net_tests)
 gtest_discover_tests(eurosim_net_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
