@@ -55,3 +55,24 @@ endif()
 
 add_subdirectory(net)
 add_subdirectory(plot)
+
+# The install, package and cluster tests (shell scripts; exit 77 = skipped, with the reason printed): the
+# program installed into a temporary prefix and as a .deb, run with the clone hidden; the edge-cases
+# experiment through GNU parallel and a single-node Slurm the test starts itself. Release builds only: they
+# test what ships, and the sanitizer phase has no time for them.
+if(NOT EUROSIM_SANITIZE)
+  add_test(NAME Install.PrefixWithoutTheClone
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${EUROSIM_GUI})
+  set(eurosim_system_tests Install.PrefixWithoutTheClone)
+  if(EUROSIM_GUI)  # the package is built from the full (GUI) build
+    add_test(NAME Install.DebianPackage
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+    list(APPEND eurosim_system_tests Install.DebianPackage)
+  endif()
+  add_test(NAME Cluster.GnuParallelTwoWorkers
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/parallel_test.sh $<TARGET_FILE:eurosim>)
+  add_test(NAME Cluster.SingleNodeSlurm
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:eurosim>)
+  list(APPEND eurosim_system_tests Cluster.GnuParallelTwoWorkers Cluster.SingleNodeSlurm)
+  set_tests_properties(${eurosim_system_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS system)
+endif()

@@ -17,14 +17,14 @@ struct CliRun {
   std::string err;
 };
 
-/// Runs `eurosim ARGS` with no display, capturing stdout and stderr.
-inline CliRun run_eurosim(const std::string& args) {
+/// Runs `eurosim ARGS` with no display, capturing stdout and stderr; `env` adds `NAME=VALUE ...` to its environment.
+inline CliRun run_eurosim(const std::string& args, const std::string& env = "") {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const std::string out = (dir / ("eurosim_cli_out_" + tag)).string();
   const std::string err = (dir / ("eurosim_cli_err_" + tag)).string();
-  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(EUROSIM_BINARY) + " " + args + " >" +
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + env + " " + std::string(EUROSIM_BINARY) + " " + args + " >" +
                           out + " 2>" + err + " </dev/null";
   const int status = std::system(cmd.c_str());
   CliRun r;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -249,3 +250,119 @@ TEST(ExperimentCli, ResumeSkipsFinishedJobsAndBadInputIsNamed) {
   EXPECT_NE(list.out.find("edge-cases          5.4.3   4         100    400"), std::string::npos) << list.out;
   fs::remove_all(base);
 }
+
+namespace {
+
+TEST(ExperimentCli, PlannedCommandsCarryNoPathOfThisMachineUnlessGiven) {
+  // The shipped maps are the default: the printed commands leave --maps out, so that the program on the
+  // machine that runs them uses its own data folder.
+  const CliRun plan = run_eurosim("experiment plan edge-cases --fast --out parts");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  EXPECT_EQ(plan.out.find("--maps"), std::string::npos) << plan.out;
+  EXPECT_EQ(plan.out.find(EUROSIM_MAPS_DIR), std::string::npos) << plan.out;
+  EXPECT_NE(plan.out.find("eurosim experiment run edge-cases --runs 3 --episodes 300 --seed 1 --fast --jobs 1 "
+                          "--out parts --job 11\n"),
+            std::string::npos)
+      << plan.out;
+  const CliRun given = run_eurosim("experiment plan edge-cases --fast --maps 'my maps' --out parts");
+  EXPECT_NE(given.out.find("--maps 'my maps' --out parts --job 0\n"), std::string::npos) << given.out;
+}
+
+TEST(ExperimentCli, PlanWritesASlurmArrayJobAndItsDependentMerge) {
+  const std::string base = fresh_dir("slurm");
+  const CliRun plan = run_eurosim("experiment plan edge-cases --fast --seed 4 --scheduler slurm --out " + base);
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  EXPECT_NE(plan.out.find("submit with: bash " + base + "/slurm/submit.sh"), std::string::npos) << plan.out;
+  const std::string array = read_text(base + "/slurm/edge-cases.array.sbatch");
+  EXPECT_NE(array.find("#SBATCH --array=0-11\n"), std::string::npos) << array;
+  EXPECT_NE(array.find("#SBATCH --output=" + base + "/slurm/logs/edge-cases-%A_%a.out\n"), std::string::npos) << array;
+  EXPECT_NE(array.find("exec \"${EUROSIM:-eurosim}\" experiment run edge-cases --runs 3 --episodes 300 --seed 4 --fast "
+                       "--jobs 1 --out " + base + " --resume --job \"$SLURM_ARRAY_TASK_ID\"\n"),
+            std::string::npos)
+      << array;
+  const std::string merge = read_text(base + "/slurm/edge-cases.merge.sbatch");
+  EXPECT_NE(merge.find("exec \"${EUROSIM:-eurosim}\" experiment merge " + base + " --out " + base + "\n"),
+            std::string::npos)
+      << merge;
+  const std::string submit = read_text(base + "/slurm/submit.sh");
+  EXPECT_NE(submit.find("--dependency=afterok:\"$array\" " + base + "/slurm/edge-cases.merge.sbatch"),
+            std::string::npos)
+      << submit;
+  EXPECT_TRUE(fs::is_directory(base + "/slurm/logs"));
+  EXPECT_NE(fs::status(base + "/slurm/submit.sh").permissions() & fs::perms::owner_exec, fs::perms::none);
+
+  // `all`: one array and one merge per experiment, each into its own folder.
+  const CliRun all = run_eurosim("experiment plan all --fast --scheduler slurm --out " + base + "/all");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const std::string all_submit = read_text(base + "/all/slurm/submit.sh");
+  for (const char* name : {"variants", "edge-cases", "stability"}) {
+    EXPECT_NE(all_submit.find(base + "/all/slurm/" + name + ".array.sbatch"), std::string::npos) << name;
+    EXPECT_NE(read_text(base + "/all/slurm/" + name + ".array.sbatch").find("--out " + base + "/all/" + name + " "),
+              std::string::npos)
+        << name;
+  }
+  fs::remove_all(base);
+}
+
+TEST(ExperimentCli, PlanWritesAGnuParallelJobFile) {
+  const std::string base = fresh_dir("parallel");
+  const CliRun plan = run_eurosim("experiment plan edge-cases --fast --scheduler parallel --out " + base);
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  std::stringstream jobs(read_text(base + "/parallel/jobs.txt"));
+  std::string line;
+  int n = 0;
+  while (std::getline(jobs, line)) {
+    EXPECT_EQ(line, "\"${EUROSIM:-eurosim}\" experiment run edge-cases --runs 3 --episodes 300 --seed 1 --fast --jobs 1 "
+                    "--out " + base + " --resume --job " + std::to_string(n));
+    ++n;
+  }
+  EXPECT_EQ(n, 12);
+  const std::string run = read_text(base + "/parallel/run.sh");
+  EXPECT_NE(run.find("parallel --jobs \"${JOBS:-100%}\" --halt soon,fail=1 --joblog " + base + "/parallel/joblog :::: " +
+                     base + "/parallel/jobs.txt\n"),
+            std::string::npos)
+      << run;
+  EXPECT_NE(run.find("\"${EUROSIM:-eurosim}\" experiment merge " + base + " --out " + base + "\n"), std::string::npos) << run;
+  fs::remove_all(base);
+}
+
+TEST(ExperimentCli, SchedulerScriptsNeedAFolderAndAKnownScheduler) {
+  const CliRun no_out = run_eurosim("experiment plan edge-cases --scheduler slurm");
+  EXPECT_EQ(no_out.exit_code, 2);
+  EXPECT_NE(no_out.err.find("--scheduler needs --out"), std::string::npos) << no_out.err;
+  const CliRun unknown = run_eurosim("experiment plan edge-cases --scheduler pbs --out x");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("pbs"), std::string::npos) << unknown.err;
+  const CliRun blocked = run_eurosim("experiment plan edge-cases --scheduler slurm --out /dev/null/x");
+  EXPECT_EQ(blocked.exit_code, 1);
+  EXPECT_NE(blocked.err.find("cannot create the folder /dev/null/x/slurm/logs"), std::string::npos) << blocked.err;
+}
+
+TEST(Doctor, TheBuildTreeFindsItsDataBesideTheProgram) {
+  const CliRun d = run_eurosim("doctor");
+  EXPECT_EQ(d.exit_code, 0) << d.out << d.err;
+  const std::string staged = fs::path(EUROSIM_BINARY).parent_path().parent_path().string() + "/share/eurosim";
+  EXPECT_NE(d.out.find("1. beside the program  " + staged + "\n"), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("found: in use"), std::string::npos) << d.out;
+  for (const char* item : {"default map", "experiment maps", "default policy", "board theme", "icon", "plot font"}) {
+    EXPECT_NE(d.out.find(std::string("  ") + item), std::string::npos) << item;
+  }
+  EXPECT_NE(d.out.find("everything found"), std::string::npos) << d.out;
+  EXPECT_EQ(run_eurosim("--paths").out, d.out);
+  // What it reports is what the commands use.
+  EXPECT_NE(run_eurosim("sim --help").out.find("--map TEXT=" + staged + "/maps/eurobot2015.json"), std::string::npos);
+}
+
+TEST(Doctor, ABrokenDefaultIsAProblemWithExitCode1) {
+  const std::string dir = fresh_dir("doctor");
+  fs::create_directories(dir);
+  const std::string bad = dir + "/bad.json";
+  std::ofstream(bad) << "{\"format\": \"eurosim-map\"}";
+  const CliRun d = run_eurosim("doctor", "EUROSIM_MAP=" + bad);
+  EXPECT_EQ(d.exit_code, 1) << d.out;
+  EXPECT_NE(d.out.find(bad + "\n                   PROBLEM: invalid: "), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("(from $EUROSIM_MAP)"), std::string::npos) << d.out;
+  fs::remove_all(dir);
+}
+
+}  // namespace

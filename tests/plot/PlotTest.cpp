@@ -516,6 +516,30 @@ TEST(Font, MissingFontIsAnErrorNamingThePath) {
   std::remove(not_a_font.c_str());
 }
 
+TEST(Font, FoundThroughTheEnvironmentDebiansPathOrFontconfig) {
+  const std::string debian = kDebianDejaVuSans;
+  ASSERT_TRUE(std::ifstream(debian).good()) << "the test needs fonts-dejavu-core";
+  FontLookup f = find_font("/some/font.ttf", debian, "DejaVu Sans");
+  EXPECT_EQ(f.path, "/some/font.ttf");  // an explicit choice is taken as given (and reported when loaded)
+  EXPECT_EQ(f.how, "$EUROSIM_FONT");
+  f = find_font("", debian, "DejaVu Sans");
+  EXPECT_EQ(f.path, debian);
+  EXPECT_EQ(f.how, "Debian's fonts-dejavu-core");
+  // Not at Debian's path (another distribution): fontconfig's file for the family.
+  f = find_font(nullptr, "/nonexistent/DejaVuSans.ttf", "DejaVu Sans");
+  EXPECT_EQ(f.how, "fontconfig");
+  EXPECT_NE(f.path.find("DejaVuSans"), std::string::npos) << f.path;
+  std::string error;
+  EXPECT_NE(Font::cached(f.path, error), nullptr) << error;
+  // A family fontconfig does not have: its substitute is not taken, and the message says what was tried.
+  f = find_font(nullptr, "/nonexistent/DejaVuSans.ttf", "No Such Family EuroSim");
+  EXPECT_EQ(f.path, "");
+  EXPECT_NE(f.error.find("$EUROSIM_FONT is not set, /nonexistent/DejaVuSans.ttf does not exist and fontconfig knows "
+                         "no \"No Such Family EuroSim\" (install fonts-dejavu-core"),
+            std::string::npos)
+      << f.error;
+}
+
 /// Writes the sample figures to $EUROSIM_PLOT_SAMPLES (a folder) for a person to look at.
 TEST(Samples, WriteWhenAsked) {
   const char* folder = std::getenv("EUROSIM_PLOT_SAMPLES");
