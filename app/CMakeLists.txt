@@ -25,6 +25,18 @@ target_link_libraries(eurosim PRIVATE eurosim::core eurosim::plot eurosim::net C
 target_compile_definitions(eurosim PRIVATE EUROSIM_DATA_RELATIVE="${EUROSIM_DATA_RELATIVE}")
 install(TARGETS eurosim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The manual page, from `eurosim --help` and eurosim.h2m (Debian's help2man).
+find_program(EUROSIM_HELP2MAN help2man)
+if(EUROSIM_HELP2MAN)
+  add_custom_command(OUTPUT eurosim.1.gz
+    COMMAND sh -c "env -u DISPLAY -u WAYLAND_DISPLAY '${EUROSIM_HELP2MAN}' --no-info --include='${CMAKE_CURRENT_SOURCE_DIR}/eurosim.h2m' --name='simulator and strategy workbench for a Eurobot 2015 robot' '$<TARGET_FILE:eurosim>' | gzip -9n > eurosim.1.gz"
+    DEPENDS eurosim eurosim.h2m VERBATIM)
+  add_custom_target(eurosim_man ALL DEPENDS eurosim.1.gz)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/eurosim.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no manual page (apt-get install help2man)")
+endif()
+
 # A build-tree run finds its data the way an installed one does: CMake makes the data folder beside the
 # program (build/share/eurosim) with links to the source tree's folders, at configure time.
 get_filename_component(EUROSIM_STAGED_DATA "${CMAKE_CURRENT_BINARY_DIR}/${EUROSIM_DATA_RELATIVE}" ABSOLUTE)

@@ -4,6 +4,7 @@
 #   share/eurosim/policies/                  the shipped policies (assets/policies)
 #   share/eurosim/assets/{theme,icon}/       the board theme and the icon
 #   share/applications/eurosim.desktop       the desktop entry, with the icon in share/icons/hicolor
+#   share/man/man1/eurosim.1.gz              the manual page (help2man, app/CMakeLists.txt)
 #   share/doc/eurosim/                       README.md and docs/
 # The program finds share/eurosim relative to itself (app/DataPaths.h). Fonts are not installed: the plots
 # use DejaVu Sans from Debian's fonts-dejavu-core (a dependency of the package) or fontconfig.

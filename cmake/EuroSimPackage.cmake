@@ -7,10 +7,12 @@ set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_PACKAGE_VENDOR "EuroSim")
 set(CPACK_PACKAGE_CONTACT "EuroSim developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Simulator and strategy workbench for a Eurobot 2015 robot")
-set(CPACK_PACKAGE_DESCRIPTION
-    "EuroSim hosts a Eurobot 2015 robot's decision making (a GOAP planner whose action values come from a policy\n"
-    "trained with SARSA) and shows the board, the robots and the plans in an SDL2 + Dear ImGui window; every\n"
-    "command also runs headless: matches, training, the thesis's experiments, a live link over ZeroMQ.")
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+    "EuroSim hosts a Eurobot 2015 robot's decision making, a GOAP planner whose\n"
+    "action values come from a policy trained with SARSA, and shows the board, the\n"
+    "robots and the plans in an SDL2 + Dear ImGui window. Every command also runs\n"
+    "headless: matches, training, the thesis's experiments (also as Slurm or GNU\n"
+    "parallel jobs) and a live link to the robot over ZeroMQ.")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME "DEB-DEFAULT")

@@ -116,7 +116,7 @@ struct WorkbenchWindow::Ui {
   learn::SarsaParams params;
   bool params_loaded = false;
   std::string save_policy_path = "policies/trained.json";
-  std::string eval_policies = "policies/default.json";
+  std::string eval_policies = "assets/policies/default.json";
   std::string eval_maps = "maps/thesis/medium_1.json maps/thesis/medium_2.json maps/thesis/medium_3.json";
 };
 

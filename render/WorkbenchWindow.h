@@ -19,7 +19,7 @@ struct WorkbenchData {
   std::string template_map;    ///< File > New field map starts from a copy of this map
   std::string maps_dir;        ///< the shipped maps: the training and comparison forms start with its thesis
                                ///< maps ("": paths relative to the working folder, maps/thesis/...)
-  std::string default_policy;  ///< the comparison form starts with this policy ("": policies/default.json)
+  std::string default_policy;  ///< the comparison form starts with this policy ("": assets/policies/default.json)
 };
 
 class WorkbenchWindow {

@@ -7,6 +7,6 @@ scripts/setup.sh
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec build/app/eurosim gui --map maps/eurobot2015.json
 fi
-echo "== no display: a headless match on maps/eurobot2015.json with policies/default.json"
+echo "== no display: a headless match on maps/eurobot2015.json with assets/policies/default.json"
 build/app/eurosim map check maps/eurobot2015.json
-exec build/app/eurosim sim --map maps/eurobot2015.json --policy policies/default.json
+exec build/app/eurosim sim --map maps/eurobot2015.json --policy assets/policies/default.json

@@ -11,7 +11,7 @@ packages=(build-essential cmake ninja-build pkg-config
           libzmq3-dev cppzmq-dev
           libsdl2-dev libimgui-dev libstb-dev fonts-dejavu-core libfontconfig-dev libgl1-mesa-dri xvfb xauth
           clang libclang-rt-14-dev
-          dpkg-dev desktop-file-utils parallel slurm-wlm munge)
+          dpkg-dev help2man desktop-file-utils parallel slurm-wlm munge)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -33,7 +33,7 @@ for f in ./usr/bin/eurosim ./usr/share/eurosim/maps/eurobot2015.json ./usr/share
          ./usr/share/eurosim/policies/default.json ./usr/share/eurosim/assets/theme/board.json \
          ./usr/share/eurosim/assets/icon/eurosim.svg ./usr/share/applications/eurosim.desktop \
          ./usr/share/icons/hicolor/scalable/apps/eurosim.svg ./usr/share/icons/hicolor/48x48/apps/eurosim.png \
-         ./usr/share/icons/hicolor/256x256/apps/eurosim.png ./usr/share/doc/eurosim/README.md \
+         ./usr/share/icons/hicolor/256x256/apps/eurosim.png ./usr/share/man/man1/eurosim.1.gz ./usr/share/doc/eurosim/README.md \
          ./usr/share/doc/eurosim/docs/experiments/README.md; do
   grep -qxF "$f" "$scratch/contents.txt" || fail "the package lacks $f"
 done

@@ -24,7 +24,8 @@ for f in bin/eurosim share/eurosim/maps/eurobot2015.json share/eurosim/maps/thes
          share/eurosim/assets/theme/board.json share/eurosim/assets/icon/eurosim.svg share/eurosim/assets/README.md \
          share/applications/eurosim.desktop share/icons/hicolor/scalable/apps/eurosim.svg \
          share/icons/hicolor/48x48/apps/eurosim.png share/icons/hicolor/256x256/apps/eurosim.png \
-         share/doc/eurosim/README.md share/doc/eurosim/docs/map-format.md share/doc/eurosim/docs/experiments/README.md; do
+         share/man/man1/eurosim.1.gz share/doc/eurosim/README.md share/doc/eurosim/docs/map-format.md \
+         share/doc/eurosim/docs/experiments/README.md; do
   [ -f "$P/$f" ] || fail "not installed: $f"
 done
 echo "the listed files are installed ($(find "$P" -type f | wc -l) files)"
