@@ -48,7 +48,7 @@ struct FieldTrainRequest {
   std::vector<int> hidden = {32, 32};
   double output_scale = 10.0;
   std::vector<std::string> opponents = {"static"};
-  double duration_s = 90.0;
+  std::vector<double> durations = {90.0};
   int episodes = 3000;
   std::uint64_t seed = 1;
   int runs = 1;

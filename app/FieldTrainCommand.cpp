@@ -73,7 +73,7 @@ int train_field_command(const FieldTrainRequest& r) {
   c.approximator = r.approximator == "neural" ? learn::Approximator::Neural : learn::Approximator::Linear;
   c.hidden = r.hidden;
   c.output_scale = r.output_scale;
-  c.match_s = r.duration_s;
+  c.durations = r.durations;
   c.episodes = r.episodes;
   c.select_every = r.select_every;
   c.opponents.clear();
@@ -103,8 +103,10 @@ int train_field_command(const FieldTrainRequest& r) {
       progress.user = &user;
       run.result = field::train_field(*map, mine, progress);
       double sum = 0.0;
-      for (match::OpponentKind o : mine.opponents) sum += field::mean_field_score(*map, run.result.q, c.features, o, 5, 1, c.match_s);
-      run.greedy = sum / static_cast<double>(mine.opponents.size());
+      for (match::OpponentKind o : mine.opponents) {
+        for (double d : mine.durations) sum += field::mean_field_score(*map, run.result.q, c.features, o, 5, 1, d);
+      }
+      run.greedy = sum / static_cast<double>(mine.opponents.size() * mine.durations.size());
     }
   };
   std::vector<std::thread> threads;
@@ -122,7 +124,7 @@ int train_field_command(const FieldTrainRequest& r) {
     if (run.greedy > runs[best].greedy) best = i;
   }
   std::cout << "trained " << r.runs << " run(s) x " << r.episodes << " matches on " << map->name << " in " << std::fixed << std::setprecision(1)
-            << secs << " s with " << jobs << " job(s); greedy score: mean over 5 matches per opponent (seeds 1-5)\n" << std::defaultfloat;
+            << secs << " s with " << jobs << " job(s); greedy score: mean over 5 matches per opponent and match length (seeds 1-5)\n" << std::defaultfloat;
   const auto policy = [&](const Run& run) {
     learn::Policy p;
     p.features = c.features;
@@ -140,7 +142,7 @@ int train_field_command(const FieldTrainRequest& r) {
     p.selected_episode = run.result.selected_episode;
     p.selected_pf = run.result.selected_score;
     p.opponents = r.opponents;
-    p.match_s = c.match_s;
+    p.match_s = *std::max_element(c.durations.begin(), c.durations.end());
     return p;
   };
   const auto save = [](const std::string& path, const learn::Policy& p) {

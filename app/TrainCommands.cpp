@@ -44,7 +44,7 @@ struct TrainArgs {
   int jobs = 0;
   std::string out;
   std::vector<std::string> opponents = {"static"};  ///< field maps only
-  double duration_s = 90.0;                         ///< field maps only
+  std::vector<double> durations = {90.0};           ///< field maps only
   std::set<std::string> given;                      ///< the options on the command line
 };
 
@@ -75,7 +75,7 @@ FieldTrainRequest field_request(const TrainArgs& a) {
   learn::parse_hidden_layers(a.hidden, r.hidden, error);
   if (given("--output-scale")) r.output_scale = a.output_scale;
   r.opponents = a.opponents;
-  r.duration_s = a.duration_s;
+  r.durations = a.durations;
   if (given("--episodes")) r.episodes = a.episodes;
   r.seed = a.seed;
   r.runs = a.runs;
@@ -271,7 +271,7 @@ void add_train_commands(CLI::App& app, Action& action) {
                                                     "(static, patrol, random, rival; several allowed)")
       ->check(CLI::IsMember({"static", "patrol", "random", "rival"}))
       ->capture_default_str();
-  train_cmd->add_option("--duration", t->duration_s, "Field maps: match length in seconds")
+  train_cmd->add_option("--duration", t->durations, "Field maps: match lengths in seconds, in turn (several allowed)")
       ->check(CLI::Range(1.0, 90.0))
       ->capture_default_str();
   train_cmd->add_option("--features", t->features,

@@ -8,6 +8,8 @@
 #include <deque>
 
 #include "common/Random.h"
+#include "field/FieldModel.h"
+#include "field/FieldTrainer.h"
 #include "goap/FieldDomain.h"
 #include "goap/FieldPolicyRater.h"
 #include "goap/GridDomain.h"
@@ -84,11 +86,12 @@ std::size_t bfs_plan(const goap::Domain& d, const goap::WorldState& start, const
 
 /// Plans once from each of the fixture's states and reports the latency percentiles.
 template <typename Fx, typename F>
-void measure(benchmark::State& state, Fx& f, F&& plan_one) {
+void measure(benchmark::State& state, Fx& f, F&& plan_one, std::size_t count = 1000) {
   std::vector<double> us;
   for (auto _ : state) {
     us.clear();
-    for (const goap::WorldState& s : f.states) {
+    for (std::size_t i = 0; i < std::min(count, f.states.size()); ++i) {
+      const goap::WorldState& s = f.states[i];
       const auto t0 = std::chrono::steady_clock::now();
       plan_one(f, s);
       us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -142,23 +145,24 @@ void BM_BaselineBfsWholeEpisode_large_1(benchmark::State& state) {
 }
 BENCHMARK(BM_BaselineBfsWholeEpisode_large_1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-/// The same measurements on the real field, with a policy trained on grid maps.
+/// The same measurements on the real field, as the match plans: the field model (NavMesh legs, cached once
+/// met) and a policy trained on the field (300 matches against a static opponent).
 struct FieldFixture {
   Map map;
-  goap::FieldDomain domain;
+  field::FieldModel model;
+  const goap::FieldDomain& domain;
   learn::FeatureSet features;
-  learn::TrainResult trained;
+  field::FieldTrainResult trained;
   std::vector<goap::WorldState> states;
 
-  FieldFixture() : map(load()), domain(map) {
+  FieldFixture() : map(load()), model(map), domain(model.domain()) {
     std::string error;
-    features = *learn::parse_feature_set("ActionStates", error);
-    learn::TrainConfig c;
+    features = *learn::parse_feature_set("Field+Opponent", error);
+    field::FieldTrainConfig c;
     c.features = features;
-    c.weights = learn::WeightsMode::PerAction;
-    c.params = *learn::find_params_preset("tuned");
-    c.episodes = 2000;
-    trained = learn::train_sarsa({{"medium_1", "", Fixture::load("medium_1")}}, c);
+    c.params = field::field_params();
+    c.episodes = 300;
+    trained = field::train_field(map, c);
     Rng rng(2);
     std::vector<goap::PlanAction> cand;
     while (states.size() < 1000) {
@@ -170,6 +174,12 @@ struct FieldFixture {
       }
       if (!domain.terminal(s)) states.push_back(s);
     }
+    // The legs the plans need are cached in the match as well: plan once from every state before timing.
+    const goap::FieldPolicyRater rater(domain, trained.q, features);
+    goap::PlanRequest req;
+    req.heuristic = goap::HeuristicKind::Policy;
+    req.rater = &rater;
+    for (const goap::WorldState& s : states) goap::plan(domain, s, req);
   }
   static Map load() {
     MapLoadResult r = load_map_file(std::string(EUROSIM_MAPS_DIR) + "/eurobot2015.json");
@@ -184,8 +194,8 @@ FieldFixture& eurobot() {
 }
 
 template <typename F>
-void field_latency(benchmark::State& state, F&& plan_one) {
-  measure(state, eurobot(), plan_one);
+void field_latency(benchmark::State& state, F&& plan_one, std::size_t count = 1000) {
+  measure(state, eurobot(), plan_one, count);
 }
 
 void BM_ReplanPolicyWholeMatch_eurobot2015(benchmark::State& state) {
@@ -220,9 +230,9 @@ BENCHMARK(BM_BaselineBfsNextTower_eurobot2015)->Iterations(1)->Unit(benchmark::k
 
 void BM_BaselineBfsWholeMatch_eurobot2015(benchmark::State& state) {
   field_latency(state, [](FieldFixture& f, const goap::WorldState& s) {
-    goap::Goal goal;  // EndOfMatch, 500-node budget
+    goap::Goal goal;  // EndOfMatch, 500-node budget; the first 100 states only (a whole second per plan)
     benchmark::DoNotOptimize(bfs_plan(f.domain, s, goal, 500));
-  });
+  }, 100);
 }
 BENCHMARK(BM_BaselineBfsWholeMatch_eurobot2015)->Iterations(1)->Unit(benchmark::kMillisecond);
 

@@ -91,6 +91,7 @@ struct WorkbenchWindow::Ui {
   // Match form.
   int seed = 1;
   int opponent = 0;
+  char plan_path[512] = "plan.json";  ///< the plan file the Match tab plays (eurosim solve -o)
   // Editor.
   enum class Tool : std::uint8_t { Select, AddElement, AddWaypoint, Paint, AddObstacle, AddZone } tool = Tool::Select;
   int zone_role = 0;
@@ -420,6 +421,21 @@ void WorkbenchWindow::match_tab() {
   ImGui::SameLine();
   if (ImGui::Button("Restart")) {
     model_.restart(static_cast<std::uint64_t>(std::max(0, ui_->seed)), s->config().opponent);
+  }
+  s = model_.session();
+  // How our robot plans: the policy's planner, A* goal by goal, A* to the end, or a solver's plan file.
+  static const char* kStrategies[] = {"auto", "policy", "astar", "admissible", "plan"};
+  int strategy = static_cast<int>(model_.strategy());
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::Combo("strategy", &strategy, kStrategies, 5) && strategy != static_cast<int>(match::Strategy::Plan)) {
+    model_.set_strategy(static_cast<match::Strategy>(strategy));
+  }
+  if (strategy == static_cast<int>(match::Strategy::Plan)) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(150);
+    ImGui::InputText("##plan", ui_->plan_path, sizeof(ui_->plan_path));
+    ImGui::SameLine();
+    if (ImGui::Button("Play plan")) model_.set_strategy(match::Strategy::Plan, ui_->plan_path);
   }
   s = model_.session();
   ImGui::TextDisabled("policy: %s", model_.policy_path().empty() ? "none (A* goal by goal)" : model_.policy_path().c_str());

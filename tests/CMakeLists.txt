@@ -19,6 +19,8 @@ add_executable(eurosim_tests
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp
   core/FieldActionsTest.cpp
+  core/FieldSolverTest.cpp
+  core/FieldPolicyTest.cpp
   core/NavMeshTest.cpp
   core/MotionTest.cpp
   core/MatchTest.cpp
@@ -30,6 +32,7 @@ add_executable(eurosim_tests
   core/TelemetryTest.cpp
   core/ExperimentTest.cpp
   cli/CliTest.cpp
+  cli/FieldCliTest.cpp
   cli/ExperimentCliTest.cpp
   fuzz/FuzzCorpusTest.cpp
 )

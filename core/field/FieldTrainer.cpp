@@ -146,9 +146,9 @@ FieldTrainResult train_field(const Map& map, const FieldTrainConfig& config, lea
   const auto consider_snapshot = [&](int episodes_done) {
     double sum = 0.0;
     for (match::OpponentKind o : config.opponents) {
-      sum += mean_score(map, result.q, config.features, o, config.select_matches, config.seed, config.match_s, navigators);
+      for (double d : config.durations) sum += mean_score(map, result.q, config.features, o, config.select_matches, config.seed, d, navigators);
     }
-    const double score = sum / static_cast<double>(config.opponents.size());
+    const double score = sum / static_cast<double>(config.opponents.size() * config.durations.size());
     if (score >= best_score) {
       best_score = score;
       best = result.q.parameters();
@@ -170,9 +170,10 @@ FieldTrainResult train_field(const Map& map, const FieldTrainConfig& config, lea
     mc.strategy = match::Strategy::External;
     mc.decider = &learner;
     mc.policy = {&rival_policy, config.features};
-    mc.opponent = config.opponents[static_cast<std::size_t>(e) % config.opponents.size()];
+    const std::size_t n = config.opponents.size();
+    mc.opponent = config.opponents[static_cast<std::size_t>(e) % n];
     mc.seed = rng.next();
-    mc.duration_s = config.match_s;
+    mc.duration_s = config.durations[(static_cast<std::size_t>(e) / n) % config.durations.size()];
     match::Match m(map, mc, std::ref(navigators));
     // Step 2. Play it; the learner updates at every decision and once more at the end.
     learner.begin(p.rho_decay > 0.0 ? p.rho / (1.0 + p.rho_decay * e) : p.rho, p.alpha / (1.0 + p.alpha_decay * e),

@@ -31,7 +31,9 @@ struct FieldTrainConfig {
   std::vector<int> hidden = {32, 32};             ///< hidden layers (neural only)
   double output_scale = 10.0;                     ///< Q = output_scale · network output (neural only) [Limit: > 0]
   std::vector<match::OpponentKind> opponents = {match::OpponentKind::Static};  ///< episode e plays opponents[e % n]
-  double match_s = 90.0;                          ///< match length [Units: s] [Limit: (0, 90]]
+  /// Match lengths, in turn after every round of opponents: episode e lasts durations[(e / n) % m] [Units: s]
+  /// [Limit: (0, 90]]. Several teach the policy short matches too.
+  std::vector<double> durations = {90.0};
   int episodes = 2000;                            ///< [Limit: >= 1]
   std::uint64_t seed = 1;                         ///< exploration and the matches' seeds
   int curve_points = 100;                         ///< learning-curve resolution

@@ -127,6 +127,13 @@ FieldDomain::FieldDomain(const Map& map, const RobotSpec& robot, FieldPlanningCo
     }
   }
   for (ElementId id : cups) popcorn_total_ += map.element(id).popcorn;
+  // Step 3. Time that always suffices to set two loads down, one after the other: twice the way from corner
+  // to corner and back at top speed plus rests, half turns and the handling. With more left, can_set_down
+  // needs no look.
+  const double way = 2.0 * (map.field.width_mm + map.field.height_mm);
+  const double one = profile_time(way, robot_.max_speed_mm_s, robot_.max_accel_mm_s2) + 8.0 * (kPi / robot_.max_turn_rad_s + 1.0) +
+                     std::max(config_.build_s, std::max(config_.deliver_cup_s, config_.empty_popcorn_s));
+  setdown_slack_s_ = 2.0 * one;
   for (ElementId id : machines) popcorn_total_ += map.element(id).popcorn;
 }
 
@@ -441,27 +448,35 @@ bool FieldDomain::preconditions(const WorldState& s, PlanAction a) const {
 }
 
 bool FieldDomain::can_set_down(const WorldState& after) const {
-  // The quickest way to set the load down must still finish in time (straight travel when there is no
-  // travel model; the match's paths otherwise).
-  const double left = config_.match_s - after.time;
-  const auto reaches = [&](ActionKind k, std::size_t i) {
-    const PlanAction d{k, static_cast<int>(i)};
-    return travel_time(after.robot, after.heading_rad, target_point(after, d)) + config_.handling_s(k) <= left + 1e-9;
-  };
-  if (after.carried > 0 || after.carried_bulb > 0) {
-    bool ok = false;
-    for (std::size_t b = 0; !ok && b < targets(ActionKind::BuildSpotlight).size(); ++b) {
-      ok = after.carried > 0 ? reaches(ActionKind::BuildSpotlight, b) : true;
+  // Everything the robot holds must still be set down in time, one load after the other when it holds a
+  // stack and a cup (the model's own times: straight lines without a travel model, the match's paths with).
+  const bool stack = after.carried > 0;
+  const bool cup = after.carried_cups > 0 && after.carried_popcorn > 0;
+  if (!stack && !cup) return true;
+  if (config_.match_s - after.time >= setdown_slack_s_) return true;  // plenty of time: no need to look
+  std::vector<PlanAction> drops, outlets;
+  for (int b = 0; stack && b < target_count(ActionKind::BuildSpotlight); ++b) drops.push_back({ActionKind::BuildSpotlight, b});
+  for (std::size_t c = 0; cup && c < after.depot_open.size(); ++c) {
+    if (after.depot_open[c]) outlets.push_back({ActionKind::DeliverCup, static_cast<int>(c)});
+  }
+  for (int b = 0; cup && b < target_count(ActionKind::EmptyPopcorn); ++b) outlets.push_back({ActionKind::EmptyPopcorn, b});
+  const auto fits = [&](std::initializer_list<PlanAction> order) {
+    WorldState s = after;
+    for (const PlanAction a : order) {
+      const double d = duration(s, a);
+      if (s.time + d > config_.match_s + 1e-9) return false;
+      advance(s, a, d);
     }
-    if (!ok) return false;
+    return true;
+  };
+  if (!cup) return std::any_of(drops.begin(), drops.end(), [&](PlanAction b) { return fits({b}); });
+  if (!stack) return std::any_of(outlets.begin(), outlets.end(), [&](PlanAction c) { return fits({c}); });
+  for (const PlanAction b : drops) {
+    for (const PlanAction c : outlets) {
+      if (fits({b, c}) || fits({c, b})) return true;
+    }
   }
-  if (after.carried_cups > 0) {
-    bool ok = false;
-    for (std::size_t c = 0; !ok && c < after.depot_open.size(); ++c) ok = after.depot_open[c] && reaches(ActionKind::DeliverCup, c);
-    for (std::size_t b = 0; !ok && b < targets(ActionKind::EmptyPopcorn).size(); ++b) ok = reaches(ActionKind::EmptyPopcorn, b);
-    if (!ok) return false;
-  }
-  return true;
+  return false;
 }
 
 bool FieldDomain::applicable(const WorldState& s, PlanAction a) const {
@@ -469,9 +484,12 @@ bool FieldDomain::applicable(const WorldState& s, PlanAction a) const {
   const double d = duration(s, a);
   // Nothing may still be moving when the match ends.
   if (s.time + d > config_.match_s + 1e-9) return false;
+  // What the robot holds after the action must still be set down in time: a pick that could not be, and
+  // anything else that would use up the time it needs, does not apply.
+  const bool holds = s.carried > 0 || s.carried_bulb > 0 || s.carried_cups > 0;
   const bool pick = a.kind == ActionKind::PickStand || a.kind == ActionKind::PickBulb || a.kind == ActionKind::PickCup ||
                     a.kind == ActionKind::CollectPopcorn;
-  if (!pick) return true;
+  if (!pick && !holds) return true;
   WorldState after = s;
   advance(after, a, d);
   return can_set_down(after);

@@ -17,7 +17,8 @@
 /// | Climb           | one of the team's walkways     | `climb` capability                       | 15; nothing after   |
 ///
 /// Time awareness: an action applies only if it finishes by the end of the match (nothing may move after
-/// it), and a pick only if what it leaves the robot holding can still be set down in time.
+/// it), and only if what it leaves the robot holding can still be set down in time (so a pick that could
+/// not be delivered does not apply, nor does anything that would use up the time a held load needs).
 ///
 /// Every action has two points: the approach point, where the path from anywhere ends (free of every
 /// obstacle, the target included), and the finish point, reached from there by one straight final drive:
@@ -161,6 +162,7 @@ class FieldDomain final : public Domain {
   std::array<std::vector<FieldTarget>, kFieldKindCount> targets_;
   std::vector<int> stairways_;  // Map::zones indices of every stairway zone, in map order (BoardState's walkway)
   int popcorn_total_ = 0;       // popcorn of the cups and the team's machines
+  double setdown_slack_s_ = 0.0;  // time left above which every load can surely be set down [Units: s]
 };
 
 }  // namespace eurosim::goap

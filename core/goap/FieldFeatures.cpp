@@ -11,6 +11,8 @@ constexpr double kPointScale = 30.0;      // a 4-stand spotlight scores 20, a fu
 constexpr double kDurationScale_s = 20.0;
 constexpr double kRateScale = 5.0;        // points per second
 constexpr double kNearRangeMm = 500.0;
+constexpr double kRulesMatchS = 90.0;     // time left is measured against the rules' match: a 30 s match
+                                          // starts where a full one has 30 s left
 
 double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
@@ -53,7 +55,7 @@ void FieldFeatureExtractor::extract(const WorldState& s, PlanAction a, std::opti
       case Feature::FieldPoints: v = clamp01(o.reward / kPointScale); break;
       case Feature::FieldDuration: v = clamp01(o.duration / kDurationScale_s); break;
       case Feature::FieldPointRate: v = o.duration > 0 ? clamp01(o.reward / o.duration / kRateScale) : 0.0; break;
-      case Feature::FieldTimeLeft: v = clamp01((match_s - after.time) / match_s); break;
+      case Feature::FieldTimeLeft: v = clamp01((match_s - after.time) / kRulesMatchS); break;
       case Feature::FieldHeldStands: v = clamp01(static_cast<double>(after.carried) / caps.stand_capacity); break;
       case Feature::FieldHeldBulb: v = after.carried_bulb > 0 ? 1.0 : 0.0; break;
       case Feature::FieldHeldPopcorn:
@@ -69,6 +71,18 @@ void FieldFeatureExtractor::extract(const WorldState& s, PlanAction a, std::opti
         break;
       case Feature::FieldTargetX: v = clamp01((green ? field.width_mm - target.x : target.x) / field.width_mm); break;
       case Feature::FieldTargetY: v = clamp01(target.y / field.height_mm); break;
+      case Feature::FieldCupPotential: {
+        if (after.carried_cups == 0) break;
+        int popcorn = after.carried_popcorn;
+        for (int m : after.machine_popcorn) popcorn += m;
+        v = clamp01(std::min(popcorn, caps.cup_capacity_popcorn) / kPointScale);
+        break;
+      }
+      case Feature::FieldStackPotential: {
+        const bool bulb = after.carried_bulb > 0 || std::count(after.bulb_available.begin(), after.bulb_available.end(), 1) > 0;
+        v = clamp01((bulb ? 5.0 : 2.0) * after.carried / kPointScale);
+        break;
+      }
       case Feature::FieldOpponentToTarget: v = dist(to_opponent); break;
       case Feature::FieldOpponentNear: v = std::isfinite(to_opponent) ? clamp01(to_opponent / kNearRangeMm) : 1.0; break;
       default: break;  // grid features are never in a field set

@@ -38,7 +38,7 @@ const std::vector<FeatureInfo>& table() {
       {Feature::FieldPoints, "FieldPoints", "min(1, Eurobot points the action scores / 30)"},
       {Feature::FieldDuration, "FieldDuration", "min(1, the action's duration / 20 s)"},
       {Feature::FieldPointRate, "FieldPointRate", "min(1, points / duration / 5 per s)"},
-      {Feature::FieldTimeLeft, "FieldTimeLeft", "match time left after the action / match length"},
+      {Feature::FieldTimeLeft, "FieldTimeLeft", "match time left after the action / 90 s (a shorter match starts lower)"},
       {Feature::FieldHeldStands, "FieldHeldStands", "stands held after the action / stand capacity"},
       {Feature::FieldHeldBulb, "FieldHeldBulb", "1 when the bulb is held after the action, else 0"},
       {Feature::FieldHeldPopcorn, "FieldHeldPopcorn", "popcorn in the held cup after the action / cup capacity"},
@@ -51,6 +51,10 @@ const std::vector<FeatureInfo>& table() {
        "min(1, finish point -> nearest open cinema or basket / (W + H)), 1 when none"},
       {Feature::FieldTargetX, "FieldTargetX", "target x in the team's frame (0 at its own side border) / W"},
       {Feature::FieldTargetY, "FieldTargetY", "target y / H"},
+      {Feature::FieldCupPotential, "FieldCupPotential",
+       "with a cup held after the action: min(cup capacity, its popcorn + the team's machines' popcorn) / 30, else 0"},
+      {Feature::FieldStackPotential, "FieldStackPotential",
+       "min(1, (2 + 3 when the bulb is held or still on its platform) x stands held after the action / 30)"},
       {Feature::FieldOpponentToTarget, "FieldOpponentToTarget",
        "min(1, opponent -> target / (W + H)), 1 without an opponent"},
       {Feature::FieldOpponentNear, "FieldOpponentNear", "min(opponent -> target, 500 mm) / 500 mm, 1 without one"},
@@ -89,7 +93,8 @@ namespace {
 std::optional<FeatureSet> parse_field_set(const std::string& spec, const std::vector<std::string>& parts,
                                           std::string& error) {
   FeatureSet set{spec, {}};
-  for (int f = static_cast<int>(Feature::FieldPoints); f <= static_cast<int>(Feature::FieldTargetY); ++f) {
+  for (int f = static_cast<int>(Feature::FieldPoints); f <= static_cast<int>(Feature::FieldStackPotential); ++f) {
+    if (f == static_cast<int>(Feature::FieldOpponentToTarget) || f == static_cast<int>(Feature::FieldOpponentNear)) continue;
     set.features.push_back(static_cast<Feature>(f));
   }
   for (std::size_t i = 1; i < parts.size(); ++i) {

@@ -40,7 +40,7 @@ enum class Feature : std::uint8_t {
   FieldPoints,         ///< Eurobot points the action scores / 30
   FieldDuration,       ///< the action's duration / 20 s, clipped to 1
   FieldPointRate,      ///< points per second of the action / 5, clipped to 1
-  FieldTimeLeft,       ///< match time left after the action / match length
+  FieldTimeLeft,       ///< match time left after the action / 90 s (the rules' match length)
   FieldHeldStands,     ///< stands held after the action / stand capacity
   FieldHeldBulb,       ///< 1 when the bulb is held after the action
   FieldHeldPopcorn,    ///< popcorn in the cup held after the action / cup capacity
@@ -51,10 +51,12 @@ enum class Feature : std::uint8_t {
   FieldNearestOutlet,  ///< finish point to the nearest open cinema or basket / (W + H); 1 when none
   FieldTargetX,        ///< the target's x in the team's frame (0 at its own border) / W
   FieldTargetY,        ///< the target's y / H
+  FieldCupPotential,   ///< with a cup held after the action: what it could hold with the team's machines / 30
+  FieldStackPotential, ///< stands held after the action, scored with the bulb when it can still top them / 30
   FieldOpponentToTarget,  ///< opponent to the action's target / (W + H); 1 without an opponent
   FieldOpponentNear,   ///< min(opponent to the target, 500 mm) / 500 mm; 1 without an opponent
 };
-inline constexpr int kFeatureCount = 35;
+inline constexpr int kFeatureCount = 37;
 inline constexpr int kMaxFeatures = kFeatureCount;
 
 const char* to_string(Feature f);

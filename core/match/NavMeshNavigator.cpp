@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "nav/NavMesh.h"
 #include "nav/PathQuery.h"
@@ -11,6 +12,22 @@ namespace eurosim::match {
 namespace {
 
 constexpr double kSnapRadiusMm = 250.0;  // a start or goal inside the margin moves this far to a free cell
+// The robot stops at every waypoint (rotate, then drive): a stop costs about what driving this much further
+// does (accelerating and braking, v^2/a at 500 mm/s and 800 mm/s^2, and a small turn), so two waypoints are
+// merged into one where the detour is shorter.
+constexpr double kStopCostMm = 300.0;
+
+/// Where the lines a->b and d->c (extended beyond b and c) meet, when they meet ahead of both.
+std::optional<Vec2> meet_ahead(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const Vec2 u{b.x - a.x, b.y - a.y};
+  const Vec2 w{c.x - d.x, c.y - d.y};
+  const double den = u.x * w.y - u.y * w.x;
+  if (std::abs(den) < 1e-9) return std::nullopt;
+  const double t = ((d.x - a.x) * w.y - (d.y - a.y) * w.x) / den;  // a + t·u
+  const double k = ((d.x - a.x) * u.y - (d.y - a.y) * u.x) / den;  // d + k·w
+  if (t < 1.0 || k < 1.0) return std::nullopt;
+  return Vec2{a.x + t * u.x, a.y + t * u.y};
+}
 
 class NavMeshNavigator final : public Navigator {
  public:
@@ -40,10 +57,30 @@ class NavMeshNavigator final : public Navigator {
     query_.find_path(from, to, result_);
     NavPath p;
     if (result_.status != nav::PathStatus::Found) return p;
+    std::vector<Vec2>& w = result_.waypoints;
+    merge_stops(w);
     p.found = true;
-    p.waypoints.assign(result_.waypoints.begin() + 1, result_.waypoints.end());
-    p.length_mm = result_.length_mm;
+    p.waypoints.assign(w.begin() + 1, w.end());
+    for (std::size_t i = 1; i < w.size(); ++i) p.length_mm += distance(w[i - 1], w[i]);
     return p;
+  }
+
+  /// Fewer stops: two waypoints b, c of a-b-c-d become the point where a-b and d-c meet, when both new
+  /// segments are free and the detour is shorter than a stop (kStopCostMm). Repeated until nothing changes.
+  void merge_stops(std::vector<Vec2>& w) const {
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t i = 1; i + 2 < w.size(); ++i) {
+        const std::optional<Vec2> m = meet_ahead(w[i - 1], w[i], w[i + 1], w[i + 2]);
+        if (!m) continue;
+        const double before = distance(w[i - 1], w[i]) + distance(w[i], w[i + 1]) + distance(w[i + 1], w[i + 2]);
+        const double after = distance(w[i - 1], *m) + distance(*m, w[i + 2]);
+        if (after - before >= kStopCostMm || !nav::segment_free(mesh_, w[i - 1], *m) || !nav::segment_free(mesh_, *m, w[i + 2])) continue;
+        w[i] = *m;
+        w.erase(w.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+        changed = true;
+      }
+    }
   }
 
   Vec2 nearest_free(Vec2 p) override {

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "field/FieldModel.h"
+#include "field/PlanFile.h"
 #include "goap/FieldPolicyRater.h"
 #include "world/MapFile.h"
 
@@ -137,6 +139,8 @@ match::MatchConfig WorkbenchModel::base_config() const {
   // A policy rates the actions of its own world only: a field policy the match's, a grid policy the grid's.
   const bool field_policy = policy_ && goap::field_policy_problem(policy_->features, policy_->q).empty();
   c.policy = field_policy ? match::PolicyRef{&policy_->q, policy_->features} : match::PolicyRef{};
+  c.strategy = strategy_;
+  c.plan = plan_;
   if (!session_ && match_map_.opponent && match_map_.opponent->behaviour == OpponentBehaviour::Patrol) {
     c.opponent = match::OpponentKind::Patrol;
   }
@@ -205,6 +209,38 @@ bool WorkbenchModel::load_policy(const std::string& path) {
     }
   }
   if (session_ || match_map_.kind == MapKind::Grid) start_session(base_config());
+  return true;
+}
+
+bool WorkbenchModel::set_strategy(match::Strategy strategy, const std::string& plan_path) {
+  if (match_map_.kind != MapKind::Field) {
+    report(true, "strategy: matches are played on field maps");
+    return false;
+  }
+  if (strategy == match::Strategy::Policy && !(policy_ && learn::is_field_set(policy_->features))) {
+    report(true, "strategy policy: load a field policy first (policy FILE)");
+    return false;
+  }
+  std::vector<goap::PlanAction> plan;
+  if (strategy == match::Strategy::Plan) {
+    const field::PlanLoadResult r = field::load_plan_file(plan_path);
+    Diagnostics problems = r.problems;
+    if (r.ok()) {
+      const field::FieldModel model(match_map_, 0, r.plan->duration_s);
+      if (auto actions = field::resolve_plan(*r.plan, model.domain(), problems)) plan = *actions;
+    }
+    if (!problems.empty()) {
+      std::string all;
+      for (const std::string& line : problems.format(plan_path)) all += (all.empty() ? "" : "\n") + line;
+      report(true, all);
+      return false;
+    }
+  }
+  strategy_ = strategy;
+  plan_path_ = strategy == match::Strategy::Plan ? plan_path : std::string();
+  plan_ = std::move(plan);
+  const match::MatchConfig current = base_config();
+  restart(current.seed, current.opponent);
   return true;
 }
 
@@ -382,6 +418,14 @@ std::string WorkbenchModel::command(const std::string& line) {
   } else if (cmd == "policy") {
     const std::string path = a.word("policy file (or none)");
     if (a.ok() && !load_policy(path)) a.fail(messages_.back().text);
+  } else if (cmd == "strategy") {
+    const std::string name = a.word("strategy (policy, astar, admissible, plan FILE)");
+    const auto parsed = match::parse_strategy(name);
+    if (a.ok() && (!parsed || *parsed == match::Strategy::External)) {
+      a.fail("strategy: expected auto, policy, astar, admissible or plan, got \"" + name + "\"");
+    }
+    const std::string file = a.ok() && parsed == match::Strategy::Plan ? a.word("plan file") : std::string();
+    if (a.ok() && !set_strategy(*parsed, file)) a.fail(messages_.back().text);
   } else if (cmd == "seed" || cmd == "opponent" || cmd == "restart") {
     std::uint64_t seed = session_ ? session_->config().seed : 1;
     match::OpponentKind kind = session_ ? session_->config().opponent : match::OpponentKind::Static;

@@ -52,6 +52,11 @@ class WorkbenchModel {
   const MatchSession* session() const { return session_.get(); }
   /// Starts the match again with `config`'s seed and opponent (the policy stays).
   void restart(std::uint64_t seed, match::OpponentKind opponent);
+  /// How our robot plans (match::Strategy): policy needs a field policy, plan a plan file (eurosim solve -o);
+  /// false with a message otherwise. The match restarts.
+  bool set_strategy(match::Strategy strategy, const std::string& plan_path = "");
+  match::Strategy strategy() const { return strategy_; }
+  const std::string& plan_path() const { return plan_path_; }
   /// Call once per frame (and after edits): restarts the match when the edited map changed and is valid.
   void sync();
   /// On grid maps with a policy: its greedy episode, shown at decision `grid_step` (0: the start).
@@ -131,6 +136,9 @@ class WorkbenchModel {
   MapEditor editor_;
   std::string policy_path_;
   std::optional<learn::Policy> policy_;
+  match::Strategy strategy_ = match::Strategy::Auto;
+  std::string plan_path_;
+  std::vector<goap::PlanAction> plan_;
   Map match_map_;                     ///< the map the session plays (a copy: editing does not disturb it)
   std::string match_text_;            ///< its canonical text
   std::unique_ptr<MatchSession> session_;

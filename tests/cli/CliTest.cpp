@@ -142,9 +142,6 @@ TEST(Cli, SolveReportsTheOptimumAndItsSequence) {
   EXPECT_EQ(j["score"], 90.0);  // case B: delivering the three carried boxes now; any pick runs out of time
   ASSERT_GE(j["actions"].size(), 1u);
   EXPECT_EQ(j["actions"][0]["kind"], "deliver");
-  const CliRun field = run_eurosim("solve --map " + kMap);
-  EXPECT_EQ(field.exit_code, 2);
-  EXPECT_NE(field.err.find("needs a grid map"), std::string::npos) << field.err;
   EXPECT_EQ(run_eurosim("solve --map " + kThesis + "small_1.json --objective speed").exit_code, 2);
 }
 
@@ -187,7 +184,7 @@ TEST(Cli, BadPolicyFilesAndTrainingValuesExitWithTwo) {
   const CliRun f = run_eurosim("train " + m + " --features Telepathy");
   EXPECT_EQ(f.exit_code, 2);
   EXPECT_NE(f.err.find("--features"), std::string::npos) << f.err;
-  EXPECT_EQ(run_eurosim("train --map " + kMap + " -o " + temp_path("never.json")).exit_code, 2);
+  EXPECT_EQ(run_eurosim("train --map " + kMap + " --features PosBoard -o " + temp_path("never.json")).exit_code, 2);
 }
 
 TEST(Cli, PlanPrintsTheOptimalPlanAndExplainsPolicyDecisions) {

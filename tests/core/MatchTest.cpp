@@ -234,7 +234,7 @@ TEST(Match, GoldenHashOfAReferenceMatch) {
   Match m(field(), c, make_navmesh_navigator);
   m.run();
   const std::string hash = record_hash(record_to_jsonl(m, {"eurobot2015", 7, "rival", "golden"}));
-  EXPECT_EQ(hash, "eeaa51a1de6acd43") << hash;  // pinned: any change of the engine, planner or NavMesh shows here
+  EXPECT_EQ(hash, "7c7bdf7063030f34") << hash;  // pinned: any change of the engine, planner or NavMesh shows here
 }
 
 TEST(Match, ThePlannersTimeEstimatesAgreeWithExecutionWithinOnePercent) {

@@ -148,7 +148,9 @@ TEST(WorkbenchModel, SelectionHighlightsWhatTheEditorWorksOn) {
   EXPECT_EQ(disc->center, (Vec2{90, 200}));
   ASSERT_EQ(w.command("select opponent"), "");
   EXPECT_EQ(w.selection->kind, PickKind::Opponent);
-  EXPECT_EQ(w.command("select waypoint 0"), "select: no waypoint 0");
+  ASSERT_EQ(w.command("select waypoint 0"), "");  // the shipped map's patrol route has four
+  EXPECT_EQ(w.selection->kind, PickKind::Waypoint);
+  EXPECT_EQ(w.command("select waypoint 4"), "select: no waypoint 4");
   EXPECT_EQ(w.command("select unicorn"), "select: nothing called \"unicorn\" on the map");
   ASSERT_EQ(w.command("select stairs"), "");
   EXPECT_EQ(w.selection->kind, PickKind::Obstacle);
@@ -220,7 +222,11 @@ TEST(WorkbenchModel, GridMapsShowThePolicysGreedyEpisode) {
   WorkbenchModel w = open_field();
   const std::string grid = test::maps_dir() + "/thesis/medium_1.json";
   EXPECT_EQ(w.command("grid-step 1"), "grid-step needs a grid map and a policy");
+  // The shipped policy plays the field; a grid policy is trained and opened for the grid map.
+  const std::string trained = ::testing::TempDir() + "/workbench_grid_steps.json";
+  ASSERT_EQ(w.run_script("train " + grid + " episodes=300 seed=1\nwait-training\nsave-policy " + trained + "\n", "s"), "");
   ASSERT_EQ(w.command("map " + grid), "");
+  ASSERT_EQ(w.command("policy " + trained), "");
   EXPECT_EQ(w.session(), nullptr);
   const GridEpisode* e = w.grid_episode();
   ASSERT_NE(e, nullptr);

@@ -33,16 +33,18 @@ TEST(RemoteMotors, TheMatchDrivesTheEmulatedRobotInRealTime) {
     std::this_thread::sleep_until(start + std::chrono::duration<double>(k * c.tick_s));
     m.step();
   }
-  int picks = 0;
+  int actions = 0;
   for (const match::MatchEvent& e : m.events()) {
     EXPECT_NE(e.kind, "motors") << e.detail;  // never lost contact, never refused
-    picks += e.kind == "pick";
+    actions += e.kind == "pick" || e.kind == "carpet" || e.kind == "flip";  // an action done on the board
   }
-  EXPECT_GE(picks, 1);
+  EXPECT_GE(actions, 1);
   // The match's last pose is what the robot reported: where the emulated robot really is (it was stopped).
   const Pose truth = robot.pose();
   EXPECT_LT(distance(m.record().back().ours.pose.position_mm, truth.position_mm), 5.0);
-  EXPECT_GT(distance(truth.position_mm, field_map().robots[0].start.position_mm), 300.0);  // it drove
+  double farthest = 0.0;  // it drove: the poses the robot reported went well away from the start
+  for (const match::TickRecord& r : m.record()) farthest = std::max(farthest, distance(r.ours.pose.position_mm, field_map().robots[0].start.position_mm));
+  EXPECT_GT(farthest, 300.0);
 }
 
 TEST(RemoteMotors, AnUnreachableRobotIsReportedNotFatal) {

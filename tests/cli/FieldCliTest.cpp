@@ -1,0 +1,96 @@
+// The field game from the command line: solve, play a plan, every strategy, training on the field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "CliRun.h"
+
+namespace {
+
+using eurosim::test::CliRun;
+using eurosim::test::run_eurosim;
+
+const std::string kMap = std::string(EUROSIM_MAPS_DIR) + "/eurobot2015.json";
+const std::string kPolicy = std::string(EUROSIM_TEST_DATA_DIR) + "/../../assets/policies/default.json";
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("eurosim_fieldcli_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+nlohmann::json json_of(const CliRun& r) {
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+}
+
+}  // namespace
+
+TEST(FieldCli, SolveProvesAShortMatchAndSimPlaysItsPlanToTheSameScore) {
+  const std::string plan = temp_path("plan30.json");
+  const nlohmann::json s = json_of(run_eurosim("solve --map " + kMap + " --duration 30 --json -o " + plan));
+  EXPECT_EQ(s["status"], "optimal");
+  EXPECT_EQ(s["bound"], s["points"]);
+  EXPECT_GE(s["points"].get<double>(), 30.0);
+  EXPECT_EQ(s["match"]["score"].get<double>(), s["points"].get<double>() + 5.0);  // confirmed in the match engine
+  const nlohmann::json m = json_of(run_eurosim("sim --map " + kMap + " --plan " + plan + " --duration 30 --json"));
+  EXPECT_EQ(m["score"]["total"], s["match"]["score"]);
+  std::filesystem::remove(plan);
+}
+
+TEST(FieldCli, AFullMatchPlanIsReproducedBySimWithinAPoint) {
+  const std::string plan = temp_path("plan90.json");
+  const nlohmann::json s = json_of(run_eurosim("solve --map " + kMap + " --time-limit 3 --json -o " + plan));
+  EXPECT_GE(s["bound"].get<double>(), s["points"].get<double>());
+  EXPECT_FALSE(s["relaxation"].get<std::string>().empty());
+  const nlohmann::json m = json_of(run_eurosim("sim --map " + kMap + " --plan " + plan + " --json"));
+  EXPECT_LE(std::abs(m["score"]["total"].get<double>() - (s["points"].get<double>() + 5.0)), 1.0);
+  std::filesystem::remove(plan);
+}
+
+TEST(FieldCli, EveryStrategyPlaysAndWrongCombinationsExitWithTwo) {
+  for (const char* strategy : {"astar", "admissible"}) {
+    const nlohmann::json m = json_of(run_eurosim("sim --map " + kMap + " --strategy " + strategy + " --json"));
+    EXPECT_GT(m["score"]["total"].get<int>(), 5) << strategy;
+  }
+  const nlohmann::json p = json_of(run_eurosim("sim --map " + kMap + " --strategy policy --policy " + kPolicy + " --json"));
+  EXPECT_GE(p["score"]["total"].get<int>(), 60);
+  const CliRun no_policy = run_eurosim("sim --map " + kMap + " --strategy policy");
+  EXPECT_EQ(no_policy.exit_code, 2);
+  EXPECT_NE(no_policy.err.find("needs --policy"), std::string::npos) << no_policy.err;
+  const CliRun no_plan = run_eurosim("sim --map " + kMap + " --strategy plan");
+  EXPECT_EQ(no_plan.exit_code, 2);
+  EXPECT_NE(no_plan.err.find("needs --plan"), std::string::npos) << no_plan.err;
+  const std::string bad = temp_path("bad_plan.json");
+  std::ofstream(bad) << R"({"format": "eurosim-plan", "version": 1, "map": "eurobot2015", "robot": "main", "team": "yellow",
+    "duration_s": 90, "steps": [{"action": "pick_stand", "target": "stand.green.1"}]})";
+  const CliRun wrong = run_eurosim("sim --map " + kMap + " --plan " + bad);
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_NE(wrong.err.find("bad_plan.json: steps[0].target: robot \"main\" has no pick_stand target called \"stand.green.1\""),
+            std::string::npos)
+      << wrong.err;
+  std::filesystem::remove(bad);
+  EXPECT_EQ(run_eurosim("sim --map " + kMap + " --strategy wizard").exit_code, 2);
+}
+
+TEST(FieldCli, TrainsOnTheFieldAndRejectsGridPoliciesThere) {
+  const std::string out = temp_path("field_policy.json");
+  const CliRun t = run_eurosim("train --map " + kMap + " --episodes 40 --opponent static --opponent rival --duration 60 -o " + out);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const nlohmann::json p = nlohmann::json::parse(eurosim::test::read_text(out));
+  EXPECT_EQ(p["features"], "Field+Opponent");
+  EXPECT_EQ(p["training"]["opponents"], (nlohmann::json{"static", "rival"}));
+  EXPECT_TRUE(p["weights"].contains("lay_carpet"));
+  EXPECT_EQ(json_of(run_eurosim("sim --map " + kMap + " --policy " + out + " --json"))["opponent"], "static");
+  const std::string grid = temp_path("grid_policy.json");
+  ASSERT_EQ(run_eurosim("train --map " + std::string(EUROSIM_MAPS_DIR) + "/thesis/small_1.json --episodes 10 -o " + grid).exit_code, 0);
+  const CliRun r = run_eurosim("sim --map " + kMap + " --policy " + grid);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("features: features \"ActionStates\" are grid features"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pick_bulb"), std::string::npos) << r.err;
+  EXPECT_EQ(run_eurosim("train --map " + kMap + " --features ActionStates -o " + out).exit_code, 2);
+  std::filesystem::remove(out);
+  std::filesystem::remove(grid);
+}

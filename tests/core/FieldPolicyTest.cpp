@@ -1,0 +1,131 @@
+// Learning on the real field: determinism and a golden hash of a field-trained policy, and what the shipped
+// default policy plays (assets/policies/default.json, scripts/make_default_policy.sh).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "TestUtil.h"
+#include "field/FieldModel.h"
+#include "field/FieldSolver.h"
+#include "field/FieldTrainer.h"
+#include "learn/PolicyFile.h"
+#include "match/Match.h"
+#include "match/NavMeshNavigator.h"
+
+using namespace eurosim;
+
+namespace {
+
+const Map& shipped() { return test::eurobot2015(); }
+
+field::FieldTrainConfig short_training(std::uint64_t seed, learn::Approximator approximator = learn::Approximator::Linear) {
+  std::string error;
+  field::FieldTrainConfig c;
+  c.features = *learn::parse_feature_set("Field+Opponent", error);
+  c.params = field::field_params();
+  c.approximator = approximator;
+  c.hidden = {8};
+  if (approximator == learn::Approximator::Neural) c.params.alpha = 0.01;
+  c.episodes = 60;
+  c.seed = seed;
+  c.opponents = {match::OpponentKind::Static, match::OpponentKind::Rival};
+  c.durations = {90.0, 30.0};
+  return c;
+}
+
+std::string policy_text(const field::FieldTrainConfig& c, const field::FieldTrainResult& r) {
+  learn::Policy p;
+  p.features = c.features;
+  p.q = r.q;
+  p.params_name = c.params_name;
+  p.params = c.params;
+  p.seed = c.seed;
+  p.episodes = r.episodes_run;
+  p.curve = r.curve;
+  p.program_version = "test";
+  return learn::serialize_policy(p);
+}
+
+const learn::Policy& default_policy() {
+  static const learn::Policy p = [] {
+    const std::string path = test::data_dir() + "/../../assets/policies/default.json";
+    learn::PolicyLoadResult r = learn::load_policy_file(path);
+    EXPECT_TRUE(r.ok()) << path;
+    return r.ok() ? *r.policy : learn::Policy{};
+  }();
+  return p;
+}
+
+std::unique_ptr<match::Match> play(match::OpponentKind opponent, std::uint64_t seed, double duration_s,
+                                   match::NavMeshNavigatorFactory& navigators) {
+  match::MatchConfig c;
+  c.policy = {&default_policy().q, default_policy().features};
+  c.opponent = opponent;
+  c.seed = seed;
+  c.duration_s = duration_s;
+  auto m = std::make_unique<match::Match>(shipped(), c, std::ref(navigators));
+  m->run();
+  return m;
+}
+
+}  // namespace
+
+TEST(FieldTraining, TheSameSeedGivesTheSamePolicyBitForBitAndAGoldenHash) {
+  const field::FieldTrainConfig c = short_training(7);
+  const field::FieldTrainResult a = field::train_field(shipped(), c);
+  const field::FieldTrainResult b = field::train_field(shipped(), c);
+  ASSERT_FALSE(a.diverged) << a.message;
+  EXPECT_EQ(policy_text(c, a), policy_text(c, b));
+  EXPECT_GT(a.decisions, 300u);
+  EXPECT_TRUE(a.q.finite());
+  const std::string hash = learn::content_hash(policy_text(c, a));
+  EXPECT_EQ(hash, "6dae8635f821e979") << hash;  // pinned: any change of the field learner, features or match shows here
+  const field::FieldTrainConfig other = short_training(8);
+  EXPECT_NE(policy_text(other, field::train_field(shipped(), other)), policy_text(c, a));
+}
+
+TEST(FieldTraining, ANetworkLearnsOnTheFieldToo) {
+  const field::FieldTrainConfig c = short_training(3, learn::Approximator::Neural);
+  const field::FieldTrainResult r = field::train_field(shipped(), c);
+  ASSERT_FALSE(r.diverged) << r.message;
+  EXPECT_TRUE(r.q.finite());
+  EXPECT_EQ(r.q.approximator(), learn::Approximator::Neural);
+  EXPECT_EQ(r.q.heads(), learn::kFieldActionTypes);
+  EXPECT_GE(field::mean_field_score(shipped(), r.q, c.features, match::OpponentKind::Static, 1, 1), 5.0);
+}
+
+TEST(DefaultPolicy, IsAFieldPolicyThatUsesEveryScoringRuleButClimbing) {
+  ASSERT_TRUE(learn::is_field_set(default_policy().features));
+  match::NavMeshNavigatorFactory navigators;
+  ScoreBreakdown used;
+  for (match::OpponentKind o : {match::OpponentKind::Static, match::OpponentKind::Rival, match::OpponentKind::Patrol}) {
+    const auto m = play(o, 1, 90.0, navigators);
+    const ScoreBreakdown s = m->score(Team::Yellow);
+    used.stands += s.stands;
+    used.spotlights += s.spotlights;
+    used.clapperboards += s.clapperboards;
+    used.popcorn += s.popcorn;
+    used.carpets += s.carpets;
+    if (o == match::OpponentKind::Static) EXPECT_GE(s.total, 60) << "static";
+    if (o == match::OpponentKind::Rival) EXPECT_GE(s.total, 45) << "rival";
+  }
+  EXPECT_GT(used.stands, 0);
+  EXPECT_GT(used.spotlights, 0);
+  EXPECT_GT(used.clapperboards, 0);
+  EXPECT_GT(used.popcorn, 0);
+  EXPECT_GT(used.carpets, 0);
+}
+
+TEST(DefaultPolicy, AThirtySecondMatchScoresNinetyPercentOfTheBestPlanAndHoldsNothingAtTheEnd) {
+  const field::FieldModel model(shipped(), 0, 30.0);
+  const field::FieldSolution best = field::solve_field(model.domain(), model.domain().initial_state());
+  ASSERT_TRUE(best.optimal);
+  match::NavMeshNavigatorFactory navigators;
+  const auto m = play(match::OpponentKind::Static, 1, 30.0, navigators);
+  EXPECT_GE(m->score(Team::Yellow).total, 0.9 * (best.points + 5.0));
+  for (std::size_t i = 0; i < shipped().elements.size(); ++i) {
+    const Element& e = shipped().elements[i];
+    if (e.type == ElementType::Carpet) continue;  // preloaded: they ride on the robot until laid
+    EXPECT_TRUE(m->board().elements[i].on_table()) << e.name << " is still held at the end";
+  }
+}
