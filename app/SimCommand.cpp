@@ -100,15 +100,13 @@ int run_sim(const SimArgs& a) {
     std::cerr << a.map << ": opponent.waypoints_mm: a patrolling opponent needs waypoints in the map\n";
     return kExitBadInput;
   }
-  std::optional<learn::Policy> policy;
-  if (!load_policy_reporting(a.policy, policy)) return kExitBadInput;
-  if (policy && !policy_fits_map(a.policy, *policy, *map)) return kExitBadInput;
   match::MatchConfig config;
   config.strategy = *match::parse_strategy(a.plan.empty() || a.strategy != "auto" ? a.strategy : "plan");
-  if (config.strategy == match::Strategy::Policy && !policy) {
-    std::cerr << "eurosim sim: --strategy policy needs --policy (e.g. policies/default.json)\n";
-    return kExitBadInput;
-  }
+  // --strategy policy without --policy plays the shipped policy.
+  const std::string policy_path = config.strategy == match::Strategy::Policy && a.policy.empty() ? default_policy_path() : a.policy;
+  std::optional<learn::Policy> policy;
+  if (!load_policy_reporting(policy_path, policy)) return kExitBadInput;
+  if (policy && !policy_fits_map(policy_path, *policy, *map)) return kExitBadInput;
   if (config.strategy == match::Strategy::Plan) {
     if (a.plan.empty()) {
       std::cerr << "eurosim sim: --strategy plan needs --plan FILE (eurosim solve --map ... -o FILE writes one)\n";
@@ -121,6 +119,7 @@ int run_sim(const SimArgs& a) {
   if (policy) config.policy = {&policy->q, policy->features};
   const Team ours = map->robots[0].team;
   std::vector<int> scores;
+  std::vector<std::pair<std::string, std::vector<int>>> rules;  // points per score row, match by match
   int stops = 0;
   int collisions = 0;
   config.duration_s = a.duration_s;
@@ -159,6 +158,11 @@ int run_sim(const SimArgs& a) {
       m.run();
     }
     scores.push_back(m.score(ours).total);
+    const auto rows = m.score(ours).rows();
+    if (rules.empty()) {
+      for (const auto& [name, pts] : rows) rules.push_back({name, {}});
+    }
+    for (std::size_t i = 0; i < rows.size() && i < rules.size(); ++i) rules[i].second.push_back(rows[i].second);
     stops += m.emergency_stops();
     collisions += m.collisions();
     if (a.runs == 1) {
@@ -176,6 +180,11 @@ int run_sim(const SimArgs& a) {
         for (const auto& [name, pts] : m.score(ours).rows()) j["score"][name] = pts;
         for (const auto& [name, pts] : m.score(opposite(ours)).rows()) j["opponent_score"][name] = pts;
         for (const match::MatchEvent& e : m.events()) j["events"].push_back({{"t", e.t}, {"robot", e.robot}, {"kind", e.kind}, {"detail", e.detail}});
+        // What our robot still holds when the match ends (unlaid preloaded carpets included).
+        j["held_at_end"] = nlohmann::ordered_json::array();
+        for (std::size_t i = 0; i < map->elements.size(); ++i) {
+          if (m.board().elements[i].held_by == map->robots.front().name) j["held_at_end"].push_back(map->elements[i].name);
+        }
         std::cout << j.dump(2) << "\n";
       } else {
         print_timeline(m);
@@ -191,15 +200,42 @@ int run_sim(const SimArgs& a) {
     for (int s : scores) mean += s;
     mean /= static_cast<double>(scores.size());
     const auto [mn, mx] = std::minmax_element(scores.begin(), scores.end());
+    // Per rule: mean, min, max and in how many matches it scored.
+    struct RuleStats {
+      double mean = 0;
+      int min = 0, max = 0, scored_in = 0;
+    };
+    std::vector<std::pair<std::string, RuleStats>> per_rule;
+    for (const auto& [name, pts] : rules) {
+      RuleStats st;
+      for (int v : pts) st.mean += v;
+      st.mean /= static_cast<double>(pts.size());
+      st.min = *std::min_element(pts.begin(), pts.end());
+      st.max = *std::max_element(pts.begin(), pts.end());
+      st.scored_in = static_cast<int>(std::count_if(pts.begin(), pts.end(), [](int v) { return v != 0; }));
+      per_rule.push_back({name, st});
+    }
     if (a.json) {
-      std::cout << nlohmann::ordered_json{{"runs", a.runs}, {"opponent", a.opponent}, {"mean_score", mean}, {"min_score", *mn},
-                                          {"max_score", *mx}, {"emergency_stops", stops}, {"collisions", collisions},
-                                          {"seconds", secs}}.dump(2) << "\n";
+      nlohmann::ordered_json j{{"runs", a.runs}, {"opponent", a.opponent}, {"duration_s", a.duration_s}, {"first_seed", a.seed},
+                               {"mean_score", mean}, {"min_score", *mn}, {"max_score", *mx}, {"emergency_stops", stops},
+                               {"collisions", collisions}};
+      for (const auto& [name, st] : per_rule) {
+        j["breakdown"][name] = {{"mean", st.mean}, {"min", st.min}, {"max", st.max}, {"scored_in", st.scored_in}};
+      }
+      j["seconds"] = secs;
+      std::cout << j.dump(2) << "\n";
     } else {
       std::cout << a.runs << " matches against a " << a.opponent << " opponent (seeds " << a.seed << ".."
                 << a.seed + static_cast<std::uint64_t>(a.runs) - 1 << "): score mean " << std::fixed << std::setprecision(1)
                 << mean << ", min " << *mn << ", max " << *mx << "; emergency stops " << stops << ", collisions "
-                << collisions << "; " << std::setprecision(2) << secs * 1000.0 / a.runs << " ms per match\n" << std::defaultfloat;
+                << collisions << "; " << std::setprecision(2) << secs * 1000.0 / a.runs << " ms per match\n\n";
+      std::cout << "  " << std::left << std::setw(14) << "rule" << std::right << std::setw(8) << "mean" << std::setw(6) << "min"
+                << std::setw(6) << "max" << "  scored in\n";
+      for (const auto& [name, st] : per_rule) {
+        std::cout << "  " << std::left << std::setw(14) << name << std::right << std::setprecision(1) << std::setw(8) << st.mean
+                  << std::setw(6) << st.min << std::setw(6) << st.max << "  " << st.scored_in << " of " << a.runs << "\n";
+      }
+      std::cout << std::defaultfloat;
     }
   }
   return kExitOk;
@@ -212,7 +248,7 @@ void add_sim_command(CLI::App& app, Action& action) {
   a->map = default_map_path();
   CLI::App* cmd = app.add_subcommand("sim", "Run full 90 s matches headless: event timeline and score breakdown");
   cmd->add_option("--map", a->map, "Field map")->capture_default_str();
-  cmd->add_option("--policy", a->policy, "Field policy for the planner (policies/default.json is the shipped one)");
+  cmd->add_option("--policy", a->policy, "Field policy for the planner (--strategy policy without it: the shipped policies/default.json of the data folder)");
   cmd->add_option("--strategy", a->strategy,
                   "How our robot plans: policy (the planner ranks actions by the policy's Q), astar (A* goal by goal: "
                   "a stack, a cup, the clapperboards, the carpets), admissible (A* for the most points to the end, "
