@@ -9,7 +9,7 @@ add_executable(eurosim_bench
   TelemetryBench.cpp
 )
 target_link_libraries(eurosim_bench PRIVATE eurosim::core benchmark::benchmark_main)
-target_compile_definitions(eurosim_bench PRIVATE EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}")
+target_compile_definitions(eurosim_bench PRIVATE EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}" EUROSIM_ASSETS_DIR="${EUROSIM_ASSETS_DIR}")
 eurosim_warnings(eurosim_bench)
 
 # The ZeroMQ transport's latency against bare ZeroMQ (a separate program: eurosim_bench links no libzmq).

@@ -1,10 +1,12 @@
-// A full 90 s match headless on maps/eurobot2015.json, per opponent behaviour. Baseline in the same run: the
+// A full 90 s match headless on maps/eurobot2015.json, per opponent behaviour, planned by A* goal by goal
+// (no policy) and by the shipped field policy. Baseline in the same run: the
 // same number of controller ticks with the planner and navigation taken out (poses, sensors, collision
 // check and record only), so the ratio is what deciding costs.
 #include <benchmark/benchmark.h>
 
 #include <functional>
 
+#include "learn/PolicyFile.h"
 #include "match/Match.h"
 #include "match/NavMeshNavigator.h"
 #include "world/MapFile.h"
@@ -31,6 +33,29 @@ void BM_FullMatch(benchmark::State& state, match::OpponentKind kind) {
   }
   state.counters["x_real_time"] = benchmark::Counter(90.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+void BM_FullMatchPolicy(benchmark::State& state, match::OpponentKind kind) {
+  static const learn::PolicyLoadResult policy = learn::load_policy_file(std::string(EUROSIM_ASSETS_DIR) + "/policies/default.json");
+  if (!policy.ok()) {
+    state.SkipWithError("assets/policies/default.json does not load");
+    return;
+  }
+  match::NavMeshNavigatorFactory navigators;
+  match::MatchConfig c;
+  c.opponent = kind;
+  c.strategy = match::Strategy::Policy;
+  c.policy = {&policy.policy->q, policy.policy->features};
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    c.seed = ++seed;
+    match::Match m(field(), c, std::ref(navigators));
+    m.run();
+    benchmark::DoNotOptimize(m.score(Team::Yellow).total);
+  }
+  state.counters["x_real_time"] = benchmark::Counter(90.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_FullMatchPolicy, static_opponent, match::OpponentKind::Static)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FullMatchPolicy, rival, match::OpponentKind::Rival)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(BM_FullMatch, static_opponent, match::OpponentKind::Static)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullMatch, random_walk, match::OpponentKind::RandomWalk)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullMatch, rival, match::OpponentKind::Rival)->Unit(benchmark::kMillisecond);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <deque>
 
 #include "common/Random.h"
@@ -84,7 +85,15 @@ std::size_t bfs_plan(const goap::Domain& d, const goap::WorldState& start, const
   return 0;
 }
 
-/// Plans once from each of the fixture's states and reports the latency percentiles.
+/// CPU time of the calling thread: a plan's own cost, without the time the thread waited for a core (on a
+/// shared machine the wall clock's tail is the scheduler's, not the planner's). [Units: us]
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) / 1e3;
+}
+
+/// Plans once from each of the fixture's states and reports the latency percentiles (thread CPU time).
 template <typename Fx, typename F>
 void measure(benchmark::State& state, Fx& f, F&& plan_one, std::size_t count = 1000) {
   std::vector<double> us;
@@ -92,9 +101,9 @@ void measure(benchmark::State& state, Fx& f, F&& plan_one, std::size_t count = 1
     us.clear();
     for (std::size_t i = 0; i < std::min(count, f.states.size()); ++i) {
       const goap::WorldState& s = f.states[i];
-      const auto t0 = std::chrono::steady_clock::now();
+      const double t0 = thread_cpu_us();
       plan_one(f, s);
-      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+      us.push_back(thread_cpu_us() - t0);
     }
   }
   std::sort(us.begin(), us.end());

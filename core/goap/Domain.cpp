@@ -17,13 +17,25 @@ bool operator==(const WorldState& a, const WorldState& b) {
 }
 
 std::uint64_t configuration_hash(const WorldState& s) {
+  // Word by word: a multiply and a shift per value (the planner and the solver hash every state they make).
   std::uint64_t h = 14695981039346656037ULL;
   const auto mix = [&h](std::uint64_t v) {
-    for (int i = 0; i < 8; ++i, v >>= 8) h = (h ^ (v & 0xFF)) * 1099511628211ULL;
+    h = (h ^ v) * 0x9E3779B97F4A7C15ULL;
+    h ^= h >> 29;
   };
   const auto flags = [&](const std::vector<std::uint8_t>& v) {
-    for (std::uint8_t f : v) h = (h ^ f) * 1099511628211ULL;
-    h = (h ^ 0x7C) * 1099511628211ULL;
+    std::uint64_t word = 0;
+    std::size_t n = 0;
+    for (std::uint8_t f : v) {
+      word = (word << 8) | f;
+      if (++n % 8 == 0) mix(word), word = 0;
+    }
+    mix(word);
+    mix(0x7C00 | v.size());
+  };
+  const auto ints = [&](const std::vector<int>& v) {
+    for (int x : v) mix(static_cast<std::uint32_t>(x));
+    mix(0x7D00 | v.size());
   };
   flags(s.box_available);
   flags(s.depot_open);
@@ -31,9 +43,9 @@ std::uint64_t configuration_hash(const WorldState& s) {
   flags(s.clapper_open);
   flags(s.bulb_available);
   flags(s.walkway_open);
-  for (int v : s.machine_popcorn) mix(static_cast<std::uint64_t>(v));
-  for (int v : s.drops) mix(static_cast<std::uint64_t>(v));
-  for (int v : s.spotlight_points) mix(static_cast<std::uint64_t>(v));
+  ints(s.machine_popcorn);
+  ints(s.drops);
+  ints(s.spotlight_points);
   for (long long w : {static_cast<long long>(s.location), static_cast<long long>(s.carried),
                       static_cast<long long>(s.carried_cups), static_cast<long long>(s.carried_popcorn),
                       static_cast<long long>(s.carried_bulb), static_cast<long long>(s.carpets_left),

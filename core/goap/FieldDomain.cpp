@@ -508,9 +508,14 @@ void FieldDomain::candidates(const WorldState& s, std::vector<PlanAction>& out) 
 }
 
 bool FieldDomain::terminal(const WorldState& s) const {
-  std::vector<PlanAction> c;
-  candidates(s, c);
-  return c.empty();
+  // Over as soon as nothing applies: stop at the first action that does.
+  for (int k = 0; k < kFieldKindCount; ++k) {
+    const ActionKind kind = field_kind(k);
+    for (int i = 0, n = target_count(kind); i < n; ++i) {
+      if (applicable(s, {kind, i})) return false;
+    }
+  }
+  return true;
 }
 
 void FieldDomain::advance(WorldState& s, PlanAction a, double duration) const {

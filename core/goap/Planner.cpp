@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <unordered_map>
 
@@ -38,6 +39,7 @@ class Search {
   Search(const Domain& d, const WorldState& start, const PlanRequest& r) : d_(d), start_(start), r_(r) {}
 
   PlanResult run() {
+    if (r_.heuristic == HeuristicKind::Policy) return run_policy();
     nodes_.push_back({start_, 0.0, -1, {}, 0});
     push(0, 0.0);
     best_g_[configuration_hash(start_)] = 0.0;
@@ -78,10 +80,70 @@ class Search {
     nodes_.push_back(std::move(child));
     const int id = static_cast<int>(nodes_.size()) - 1;
     const Node& n = nodes_.back();
-    if (r_.goal.satisfied(d_, start_, n.state) && (best_complete_ < 0 || n.g < nodes_[static_cast<std::size_t>(best_complete_)].g)) {
+    // The policy search goes deepest first, so a child is goal-tested when it is expanded, which comes
+    // next; testing every child here as well would cost a goal test per candidate (on the field, whether
+    // any action still applies).
+    if (r_.heuristic != HeuristicKind::Policy && r_.goal.satisfied(d_, start_, n.state) &&
+        (best_complete_ < 0 || n.g < nodes_[static_cast<std::size_t>(best_complete_)].g)) {
       best_complete_ = id;
     }
     push(id, q);
+  }
+
+  /// The policy search: depth first along the highest Q, backtracking on dead ends. The same order as the
+  /// best-first loop with the key (−depth, −Q, generation order), but a child is only made (its state
+  /// copied, the action applied) when it is its turn: along a plan to the end, one child per decision.
+  PlanResult run_policy() {
+    struct Pending {
+      double depth_key;  // −depth: deepest first
+      double q_key;      // −Q: the highest Q first; NaN (cannot rate) last
+      std::uint64_t seq; // generation order
+      int parent;
+      PlanAction action;
+      bool operator>(const Pending& o) const {
+        if (depth_key != o.depth_key) return depth_key > o.depth_key;
+        if (q_key != o.q_key) return q_key > o.q_key;
+        return seq > o.seq;
+      }
+    };
+    std::priority_queue<Pending, std::vector<Pending>, std::greater<>> pending;
+    std::uint64_t seq = 0;
+    nodes_.push_back({start_, 0.0, -1, {}, 0});
+    best_g_[configuration_hash(start_)] = 0.0;
+    std::vector<PlanAction> actions;
+    int current = 0;
+    while (current >= 0) {
+      if (stats_.expanded >= r_.budget.max_expanded || out_of_time()) return finish_out_of_budget();
+      const Node& node = nodes_[static_cast<std::size_t>(current)];
+      if (r_.goal.satisfied(d_, start_, node.state)) return finish(current, PlanStatus::Found);
+      ++stats_.expanded;
+      if (most_promising_ < 0 || node.depth > nodes_[static_cast<std::size_t>(most_promising_)].depth) most_promising_ = current;
+      d_.candidates(node.state, actions);
+      for (PlanAction a : actions) {
+        const double q = r_.rater->q(node.state, a);
+        pending.push({-static_cast<double>(node.depth + 1), std::isnan(q) ? std::numeric_limits<double>::infinity() : -q, seq++, current, a});
+        ++stats_.generated;
+      }
+      // Step 2. Make the next child whose configuration was not reached as cheaply before.
+      current = -1;
+      while (!pending.empty() && current < 0) {
+        const Pending next = pending.top();
+        pending.pop();
+        Node child = nodes_[static_cast<std::size_t>(next.parent)];
+        child.parent = next.parent;
+        child.action = next.action;
+        child.depth += 1;
+        const ActionOutcome o = d_.apply(child.state, next.action);
+        child.g += step_cost(r_.goal, o);
+        const std::uint64_t key = configuration_hash(child.state);
+        const auto it = best_g_.find(key);
+        if (it != best_g_.end() && it->second <= child.g) continue;
+        best_g_[key] = child.g;
+        nodes_.push_back(std::move(child));
+        current = static_cast<int>(nodes_.size()) - 1;
+      }
+    }
+    return finish(-1, PlanStatus::NoPlan);
   }
 
   void push(int id, double q) {

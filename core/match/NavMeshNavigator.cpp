@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
+#include <unordered_map>
 
 #include "nav/NavMesh.h"
 #include "nav/PathQuery.h"
@@ -29,12 +31,55 @@ std::optional<Vec2> meet_ahead(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   return Vec2{a.x + t * u.x, a.y + t * u.y};
 }
 
+std::uint64_t mix(std::uint64_t h, double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  h ^= bits + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  h ^= h >> 31;
+  return h * 0xbf58476d1ce4e5b9ULL;
+}
+
+}  // namespace
+
+/// Paths already found, shared by the navigators of one factory: a path is a pure function of the mesh and
+/// the query, and the mesh of a navigator is a pure function of its history (the factory's mesh, then the
+/// obstacles removed and the opponent added or moved, in order), so a path found under the same history is
+/// the same path. Matches that go the same way (a static opponent: every seed) find each leg once.
+struct PathMemo {
+  static constexpr std::size_t kMaxPaths = 200'000;  // then the memo starts afresh (about 50 MB at most)
+  struct Key {
+    std::uint64_t history, from_x, from_y, to_x, to_y;
+    bool operator==(const Key& o) const {
+      return history == o.history && from_x == o.from_x && from_y == o.from_y && to_x == o.to_x && to_y == o.to_y;
+    }
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = k.history;
+      for (std::uint64_t v : {k.from_x, k.from_y, k.to_x, k.to_y}) h = (h ^ v) * 0x100000001b3ULL + (h >> 29);
+      return static_cast<std::size_t>(h);
+    }
+  };
+  std::unordered_map<Key, NavPath, Hash> paths;
+};
+
+namespace {
+
+PathMemo::Key memo_key(std::uint64_t history, Vec2 from, Vec2 to) {
+  PathMemo::Key k{history, 0, 0, 0, 0};
+  std::memcpy(&k.from_x, &from.x, 8);
+  std::memcpy(&k.from_y, &from.y, 8);
+  std::memcpy(&k.to_x, &to.x, 8);
+  std::memcpy(&k.to_y, &to.y, 8);
+  return k;
+}
+
 class NavMeshNavigator final : public Navigator {
  public:
   NavMeshNavigator(const Map& map, double radius_mm, Team team)
       : NavMeshNavigator(map, build(map, radius_mm, team)) {}
-  NavMeshNavigator(const Map& map, const nav::NavMesh& built)
-      : map_(map), elements_(obstacle_elements(map)), mesh_(built), query_(mesh_, query_config()) {}
+  NavMeshNavigator(const Map& map, const nav::NavMesh& built, std::shared_ptr<PathMemo> memo = nullptr)
+      : map_(map), elements_(obstacle_elements(map)), mesh_(built), query_(mesh_, query_config()), memo_(std::move(memo)) {}
 
   static nav::NavMesh build(const Map& map, double radius_mm, Team team) {
     return nav::NavMesh(nav::nav_input_from_map(map, team, obstacle_elements(map)), make_config(radius_mm));
@@ -54,6 +99,15 @@ class NavMeshNavigator final : public Navigator {
   }
 
   NavPath path(Vec2 from, Vec2 to) override {
+    if (!memo_) return find(from, to);
+    const PathMemo::Key key = memo_key(history_, from, to);
+    const auto it = memo_->paths.find(key);
+    if (it != memo_->paths.end()) return it->second;
+    if (memo_->paths.size() >= PathMemo::kMaxPaths) memo_->paths.clear();
+    return memo_->paths.emplace(key, find(from, to)).first->second;
+  }
+
+  NavPath find(Vec2 from, Vec2 to) {
     query_.find_path(from, to, result_);
     NavPath p;
     if (result_.status != nav::PathStatus::Found) return p;
@@ -110,6 +164,7 @@ class NavMeshNavigator final : public Navigator {
       const ElementState& now = board.elements.at(e);
       const bool in_place = now.on_table() && now.stack < 0 && !now.placed && now.position_mm == map_.elements[e].position_mm;
       if (in_place || !mesh_.remove_obstacle(which)) continue;
+      history_ = mix(mix(history_, 1.0), static_cast<double>(which));
       // A disc round the footprint's bounds, grown by the inflation and a cell diagonal (cells are blocked
       // by their centres).
       const Rect b = bounds(footprint(map_.elements[e]));
@@ -121,6 +176,8 @@ class NavMeshNavigator final : public Navigator {
   }
 
   void set_opponent(std::optional<Disc> opponent) override {
+    history_ = mix(history_, 2.0);
+    if (opponent) history_ = mix(mix(mix(history_, opponent->center.x), opponent->center.y), opponent->radius);
     if (opponent_id_ >= 0 && opponent) {
       mesh_.move_dynamic_obstacle(opponent_id_, *opponent);
     } else if (opponent) {
@@ -138,6 +195,8 @@ class NavMeshNavigator final : public Navigator {
   nav::PathQuery query_;
   nav::PathResult result_;
   int opponent_id_ = -1;
+  std::shared_ptr<PathMemo> memo_;  // shared with the factory's other navigators (none: no memo)
+  std::uint64_t history_ = 0;       // what happened to the mesh since the factory built it (see PathMemo)
 };
 
 }  // namespace
@@ -162,6 +221,7 @@ struct NavMeshNavigatorFactory::Cache {
     double radius_mm;
     Team team;
     nav::NavMesh mesh;
+    std::shared_ptr<PathMemo> memo = std::make_shared<PathMemo>();
   };
   std::vector<Entry> entries;
 };
@@ -173,10 +233,10 @@ NavMeshNavigatorFactory& NavMeshNavigatorFactory::operator=(NavMeshNavigatorFact
 
 std::unique_ptr<Navigator> NavMeshNavigatorFactory::operator()(const Map& map, double radius_mm, Team team) {
   for (const Cache::Entry& e : cache_->entries) {
-    if (e.map == &map && e.radius_mm == radius_mm && e.team == team) return std::make_unique<NavMeshNavigator>(map, e.mesh);
+    if (e.map == &map && e.radius_mm == radius_mm && e.team == team) return std::make_unique<NavMeshNavigator>(map, e.mesh, e.memo);
   }
   cache_->entries.push_back({&map, radius_mm, team, NavMeshNavigator::build(map, radius_mm, team)});
-  return std::make_unique<NavMeshNavigator>(map, cache_->entries.back().mesh);
+  return std::make_unique<NavMeshNavigator>(map, cache_->entries.back().mesh, cache_->entries.back().memo);
 }
 
 }  // namespace eurosim::match

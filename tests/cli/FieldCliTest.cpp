@@ -57,9 +57,10 @@ TEST(FieldCli, EveryStrategyPlaysAndWrongCombinationsExitWithTwo) {
   }
   const nlohmann::json p = json_of(run_eurosim("sim --map " + kMap + " --strategy policy --policy " + kPolicy + " --json"));
   EXPECT_GE(p["score"]["total"].get<int>(), 60);
-  const CliRun no_policy = run_eurosim("sim --map " + kMap + " --strategy policy");
-  EXPECT_EQ(no_policy.exit_code, 2);
-  EXPECT_NE(no_policy.err.find("needs --policy"), std::string::npos) << no_policy.err;
+  // Without --policy the policy strategy plays the shipped policy (found in the data folder).
+  const nlohmann::json shipped = json_of(run_eurosim("sim --map " + kMap + " --strategy policy --json"));
+  EXPECT_EQ(shipped["score"], p["score"]);
+  EXPECT_EQ(shipped["events"], p["events"]);
   const CliRun no_plan = run_eurosim("sim --map " + kMap + " --strategy plan");
   EXPECT_EQ(no_plan.exit_code, 2);
   EXPECT_NE(no_plan.err.find("needs --plan"), std::string::npos) << no_plan.err;

@@ -237,6 +237,26 @@ TEST(Match, GoldenHashOfAReferenceMatch) {
   EXPECT_EQ(hash, "7c7bdf7063030f34") << hash;  // pinned: any change of the engine, planner or NavMesh shows here
 }
 
+TEST(Match, MatchesSharingAFactoryAreTheMatchesOfFreshOnes) {
+  // The factory shares paths between its navigators (PathMemo): a match must not depend on the matches
+  // played before it with the same factory, in any order.
+  for (OpponentKind kind : {OpponentKind::Static, OpponentKind::RandomWalk, OpponentKind::Rival}) {
+    MatchConfig c;
+    c.opponent = kind;
+    NavMeshNavigatorFactory shared;
+    for (std::uint64_t seed : {3u, 1u, 2u, 3u}) {
+      c.seed = seed;
+      Match a(field(), c, std::ref(shared));
+      a.run();
+      NavMeshNavigatorFactory fresh;
+      Match b(field(), c, std::ref(fresh));
+      b.run();
+      const RecordHeader h{"eurobot2015", seed, "any", "test"};
+      EXPECT_EQ(record_hash(record_to_jsonl(a, h)), record_hash(record_to_jsonl(b, h))) << seed;
+    }
+  }
+}
+
 TEST(Match, ThePlannersTimeEstimatesAgreeWithExecutionWithinOnePercent) {
   NavMeshNavigatorFactory navigators;
   int checked = 0;
