@@ -56,6 +56,7 @@ struct SimArgs {
   std::string map;
   std::string policy;
   std::string strategy = "auto";
+  int lookahead = match::MatchConfig{}.policy_lookahead;
   std::string plan;               ///< plan file (eurosim solve --out): Strategy::Plan
   std::string opponent = "static";
   std::uint64_t seed = 1;
@@ -101,6 +102,7 @@ int run_sim(const SimArgs& a) {
     return kExitBadInput;
   }
   match::MatchConfig config;
+  config.policy_lookahead = a.lookahead;
   config.strategy = *match::parse_strategy(a.plan.empty() || a.strategy != "auto" ? a.strategy : "plan");
   // --strategy policy without --policy plays the shipped policy.
   const std::string policy_path = config.strategy == match::Strategy::Policy && a.policy.empty() ? default_policy_path() : a.policy;
@@ -255,6 +257,11 @@ void add_sim_command(CLI::App& app, Action& action) {
                   "within the node budget), plan (play --plan FILE); auto: policy with --policy, plan with --plan, "
                   "else astar")
       ->check(CLI::IsMember({"auto", "policy", "astar", "admissible", "plan"}))
+      ->capture_default_str();
+  cmd->add_option("--lookahead", a->lookahead,
+                  "Policy strategy: the best-rated first actions followed to the end of the match before choosing "
+                  "(0 or 1: the policy's plan alone)")
+      ->check(CLI::Range(0, 32))
       ->capture_default_str();
   cmd->add_option("--plan", a->plan, "Plan file to play (eurosim solve --map MAP -o FILE): its steps in order, those that "
                                      "no longer apply skipped");

@@ -5,6 +5,7 @@ add_executable(eurosim_bench
   LearnBench.cpp
   PlanBench.cpp
   MatchBench.cpp
+  FieldBench.cpp
   NavBench.cpp
   TelemetryBench.cpp
 )

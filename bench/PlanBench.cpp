@@ -17,6 +17,7 @@
 #include "goap/GridPolicyRater.h"
 #include "goap/Planner.h"
 #include "learn/SarsaTrainer.h"
+#include "match/Match.h"
 #include "world/MapFile.h"
 
 namespace {
@@ -217,6 +218,18 @@ void BM_ReplanPolicyWholeMatch_eurobot2015(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_ReplanPolicyWholeMatch_eurobot2015)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_ReplanPolicyLookahead2_eurobot2015(benchmark::State& state) {  // what the match plans with
+  field_latency(state, [](FieldFixture& f, const goap::WorldState& s) {
+    const goap::FieldPolicyRater rater(f.domain, f.trained.q, f.features);
+    goap::PlanRequest req;
+    req.heuristic = goap::HeuristicKind::Policy;
+    req.rater = &rater;
+    req.lookahead = match::MatchConfig{}.policy_lookahead;
+    benchmark::DoNotOptimize(goap::plan(f.domain, s, req).steps.size());
+  });
+}
+BENCHMARK(BM_ReplanPolicyLookahead2_eurobot2015)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_ReplanAStarNextTower_eurobot2015(benchmark::State& state) {
   field_latency(state, [](FieldFixture& f, const goap::WorldState& s) {

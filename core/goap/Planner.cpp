@@ -225,12 +225,63 @@ const char* to_string(PlanStatus s) {
   return "?";
 }
 
+namespace {
+
+/// The policy's plan with a look-ahead at the first decision (PlanRequest::lookahead).
+PlanResult plan_with_lookahead(const Domain& domain, const WorldState& start, const PlanRequest& request) {
+  PlanRequest rest = request;
+  rest.lookahead = 0;
+  if (request.goal.satisfied(domain, start, start)) return Search(domain, start, rest).run();
+  std::vector<PlanAction> actions;
+  domain.candidates(start, actions);
+  std::vector<std::pair<double, PlanAction>> ranked;  // (Q, action), highest first; unrated last
+  for (PlanAction a : actions) {
+    const double q = request.rater->q(start, a);
+    ranked.push_back({std::isnan(q) ? -std::numeric_limits<double>::infinity() : q, a});
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  if (ranked.size() > static_cast<std::size_t>(request.lookahead)) ranked.resize(static_cast<std::size_t>(request.lookahead));
+  PlanResult best;
+  best.status = PlanStatus::NoPlan;
+  double best_reward = -std::numeric_limits<double>::infinity();
+  SearchStats stats;
+  for (const auto& [q, a] : ranked) {
+    WorldState after = start;
+    const ActionOutcome o = domain.apply(after, a);
+    PlanResult tail = Search(domain, after, rest).run();
+    stats.expanded += tail.stats.expanded + 1;
+    stats.generated += tail.stats.generated + actions.size();
+    if (tail.status != PlanStatus::Found && !(tail.status == PlanStatus::NoPlan && rest.goal.satisfied(domain, start, after))) continue;
+    const double reward = o.reward + tail.reward;
+    if (reward <= best_reward) continue;
+    best_reward = reward;
+    PlanStep first;
+    first.action = a;
+    first.target = domain.target_name(a);
+    first.start_time = start.time;
+    first.q = request.rater->q(start, a);
+    first.duration = o.duration;
+    first.reward = o.reward;
+    best = std::move(tail);
+    best.status = PlanStatus::Found;
+    best.steps.insert(best.steps.begin(), first);
+    best.cost += step_cost(request.goal, o);
+    best.reward += o.reward;
+  }
+  if (best.steps.empty()) return Search(domain, start, rest).run();
+  best.stats = stats;
+  return best;
+}
+
+}  // namespace
+
 PlanResult plan(const Domain& domain, const WorldState& start, const PlanRequest& request) {
   if (request.heuristic == HeuristicKind::Policy && request.rater == nullptr) {
     PlanResult r;
     r.status = PlanStatus::NoPlan;
     return r;
   }
+  if (request.heuristic == HeuristicKind::Policy && request.lookahead > 1) return plan_with_lookahead(domain, start, request);
   return Search(domain, start, request).run();
 }
 

@@ -77,6 +77,10 @@ struct PlanRequest {
   HeuristicKind heuristic = HeuristicKind::Admissible;
   const ActionRater* rater = nullptr;  ///< required for the policy heuristic; fills PlanStep::q when given
   PlanBudget budget;
+  /// Policy heuristic only: with k > 1, the first decision looks ahead — the k candidates of highest Q are
+  /// each followed by the policy's plan to the goal, and the one whose plan earns the most reward is taken
+  /// (ties: the higher Q). The rest of the plan is the policy's. 0 or 1: the policy's plan alone.
+  int lookahead = 0;
 };
 
 /// Plans from `start` (any mid-game state). Never throws; every step's preconditions hold where applied.

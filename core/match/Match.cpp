@@ -247,6 +247,7 @@ class Match::Robot {
     req.rater = rater_.get();  // Q-values in every plan when there is a policy
     if (strategy_ == Strategy::Policy) {
       req.heuristic = goap::HeuristicKind::Policy;
+      req.lookahead = m_.config_.policy_lookahead;
       return goap::plan(*domain_, ws_, req);
     }
     if (strategy_ == Strategy::Admissible) return goap::plan(*domain_, ws_, req);

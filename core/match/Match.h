@@ -80,6 +80,10 @@ struct MatchConfig {
   std::vector<goap::PlanAction> plan;   ///< the fixed plan of Strategy::Plan
   Decider* decider = nullptr;           ///< Strategy::External; must outlive the match
   std::uint64_t plan_budget = 20000;    ///< nodes per planning call
+  /// Policy strategy: how many of the best-rated first actions the planner follows to the end before
+  /// choosing (goap::PlanRequest::lookahead; 0 or 1: the policy's plan alone). 2 costs about twice the
+  /// planning time and gains points on boards the policy was not trained on (docs/planner.md).
+  int policy_lookahead = 2;
   bool record_decisions = false;        ///< keep every plan and its explanation (the workbench's plan stepper)
   /// Our robot's drives; null: simulated with the motion model. With real motors, call step() every tick_s of
   /// wall time: travel ends when the robot reports it stopped, not by the motion model's clock.

@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include "TestUtil.h"
+#include "common/Random.h"
+#include "goap/FieldPolicyRater.h"
+#include "goap/Planner.h"
 #include "field/FieldModel.h"
 #include "field/FieldSolver.h"
 #include "field/FieldTrainer.h"
@@ -128,4 +131,49 @@ TEST(DefaultPolicy, AThirtySecondMatchScoresNinetyPercentOfTheBestPlanAndHoldsNo
     if (e.type == ElementType::Carpet) continue;  // preloaded: they ride on the robot until laid
     EXPECT_TRUE(m->board().elements[i].on_table()) << e.name << " is still held at the end";
   }
+}
+
+TEST(DefaultPolicy, LookingAheadNeverEarnsLessThanThePolicysPlanAlone) {
+  // The look-ahead follows the best-rated first actions to the end and keeps the best: the policy's own
+  // first choice is among them, so its plan can only earn as much or more; with every candidate it is the
+  // best first action under the policy's continuation (checked by hand here).
+  field::FieldModel model(shipped());
+  const goap::FieldDomain& d = model.domain();
+  const goap::FieldPolicyRater rater(d, default_policy().q, default_policy().features);
+  Rng rng(11);
+  std::vector<goap::PlanAction> cand;
+  int better = 0;
+  for (int k = 0; k < 40; ++k) {
+    goap::WorldState s = d.initial_state();
+    for (int i = static_cast<int>(rng.below(8)); i > 0 && !d.terminal(s); --i) {
+      d.candidates(s, cand);
+      d.apply(s, cand[rng.below(cand.size())]);
+    }
+    if (d.terminal(s)) continue;
+    goap::PlanRequest r;
+    r.heuristic = goap::HeuristicKind::Policy;
+    r.rater = &rater;
+    const goap::PlanResult alone = goap::plan(d, s, r);
+    r.lookahead = 2;
+    const goap::PlanResult two = goap::plan(d, s, r);
+    r.lookahead = 1000;  // every candidate
+    const goap::PlanResult all = goap::plan(d, s, r);
+    ASSERT_EQ(alone.status, goap::PlanStatus::Found);
+    ASSERT_EQ(two.status, goap::PlanStatus::Found);
+    EXPECT_GE(two.reward, alone.reward - 1e-9);
+    EXPECT_GE(all.reward, two.reward - 1e-9);
+    better += two.reward > alone.reward + 1e-9;
+    d.candidates(s, cand);
+    double best = -1e9;
+    for (goap::PlanAction a : cand) {
+      goap::WorldState after = s;
+      const goap::ActionOutcome o = d.apply(after, a);
+      r.lookahead = 0;
+      best = std::max(best, o.reward + goap::plan(d, after, r).reward);
+    }
+    EXPECT_DOUBLE_EQ(all.reward, best);
+    // Every step of the plan still applies where it is taken.
+    EXPECT_EQ(goap::first_invalid_step(d, s, two.steps), -1);
+  }
+  EXPECT_GT(better, 0);  // the look-ahead does find better first actions somewhere
 }
