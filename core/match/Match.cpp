@@ -290,6 +290,9 @@ class Match::Robot {
     const std::vector<goap::PlanAction>& all = m_.config_.plan;
     for (std::size_t i = fixed_next_; i < all.size(); ++i) {
       if (!domain_->applicable(s, all[i])) {
+        // While the opponent is an obstacle it may be all that is in the way: no plan now makes the robot
+        // wait and try again without it (calculate_plan); only a step that fails then is dropped.
+        if (r.steps.empty() && avoid_) break;
         if (r.steps.empty()) {  // not even the first remaining step applies: it is dropped
           m_.events_.push_back({t, spec_.name, "skip", domain_->target_name(all[i]) + " (" + goap::to_string(all[i].kind) + ") no longer applies"});
           fixed_next_ = i + 1;

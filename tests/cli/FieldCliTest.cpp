@@ -47,6 +47,20 @@ TEST(FieldCli, AFullMatchPlanIsReproducedBySimWithinAPoint) {
   EXPECT_FALSE(s["relaxation"].get<std::string>().empty());
   const nlohmann::json m = json_of(run_eurosim("sim --map " + kMap + " --plan " + plan + " --json"));
   EXPECT_LE(std::abs(m["score"]["total"].get<double>() - (s["points"].get<double>() + 5.0)), 1.0);
+  // Against an opponent in the way, a step is never dropped because of the opponent: after an emergency
+  // stop the robot first waits and tries without it (a step is skipped only when it fails then).
+  int stops = 0;
+  for (int seed = 1; seed <= 4; ++seed) {
+    const nlohmann::json r = json_of(run_eurosim("sim --map " + kMap + " --plan " + plan + " --opponent random --json --seed " + std::to_string(seed)));
+    std::string last_stop;  // detail of the last EmergencyStop transition
+    for (const nlohmann::json& e : r["events"]) {
+      const std::string kind = e["kind"], detail = e["detail"];
+      if (kind == "state" && detail.rfind("EmergencyStop", 0) == 0) last_stop = detail, ++stops;
+      if (kind == "state" && detail.rfind("PerformPlan", 0) == 0) last_stop.clear();
+      if (kind == "skip") EXPECT_EQ(last_stop.find("threat in the direction of travel"), std::string::npos) << seed << " " << detail;
+    }
+  }
+  EXPECT_GT(stops, 0);  // the opponent did get in the way
   std::filesystem::remove(plan);
 }
 
