@@ -20,10 +20,9 @@ const Map& field() {
   return m;
 }
 
-void BM_FullMatch(benchmark::State& state, match::OpponentKind kind) {
+/// Plays one match per iteration (seeds 1, 2, ...) with `c`, on one navigator factory.
+void play_matches(benchmark::State& state, match::MatchConfig c) {
   match::NavMeshNavigatorFactory navigators;
-  match::MatchConfig c;
-  c.opponent = kind;
   std::uint64_t seed = 0;
   for (auto _ : state) {
     c.seed = ++seed;
@@ -33,25 +32,24 @@ void BM_FullMatch(benchmark::State& state, match::OpponentKind kind) {
   }
   state.counters["x_real_time"] = benchmark::Counter(90.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+
+void BM_FullMatch(benchmark::State& state, match::OpponentKind kind) {
+  match::MatchConfig c;
+  c.opponent = kind;
+  play_matches(state, c);
+}
+
 void BM_FullMatchPolicy(benchmark::State& state, match::OpponentKind kind) {
   static const learn::PolicyLoadResult policy = learn::load_policy_file(std::string(EUROSIM_ASSETS_DIR) + "/policies/default.json");
   if (!policy.ok()) {
     state.SkipWithError("assets/policies/default.json does not load");
     return;
   }
-  match::NavMeshNavigatorFactory navigators;
   match::MatchConfig c;
   c.opponent = kind;
   c.strategy = match::Strategy::Policy;
   c.policy = {&policy.policy->q, policy.policy->features};
-  std::uint64_t seed = 0;
-  for (auto _ : state) {
-    c.seed = ++seed;
-    match::Match m(field(), c, std::ref(navigators));
-    m.run();
-    benchmark::DoNotOptimize(m.score(Team::Yellow).total);
-  }
-  state.counters["x_real_time"] = benchmark::Counter(90.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  play_matches(state, c);
 }
 BENCHMARK_CAPTURE(BM_FullMatchPolicy, static_opponent, match::OpponentKind::Static)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FullMatchPolicy, rival, match::OpponentKind::Rival)->Unit(benchmark::kMillisecond);
