@@ -1,4 +1,5 @@
 // `eurosim gui`: the workbench window, and its headless screenshot mode for tests and CI.
+#include <algorithm>
 #include <iostream>
 #include <regex>
 
@@ -7,6 +8,7 @@
 #include "common/AtomicFile.h"
 #include "workbench/Settings.h"
 #include "common/JsonReader.h"
+#include "common/Text.h"
 #include "telemetry/LiveState.h"
 #include "telemetry/Recording.h"
 #include "world/MapFile.h"
@@ -63,7 +65,7 @@ int run(const GuiArgs& args) {
   if (!args.script_path.empty()) {
     std::string error;
     std::string text;
-    if (!read_whole_file(args.script_path, text, error)) {
+    if (!read_whole_file(args.script_path, text, error, kMaxScriptFileBytes)) {
       std::cerr << "eurosim gui: --script: cannot read " << args.script_path << ": " << error << "\n";
       return kExitBadInput;
     }
@@ -105,13 +107,19 @@ int replay_summary(const std::string& path, const std::string& map_path, bool js
   if (!map) return kExitBadInput;
   telemetry::LiveState state;
   std::map<std::string, std::uint64_t> per_topic;
+  double first_s = rec.frames.empty() ? 0.0 : rec.frames.front().rx_s;
+  double last_s = first_s;
   for (const telemetry::RecordedFrame& f : rec.frames) {
-    ++per_topic[f.frame.topic];
+    // A recorded topic may be any bytes (topic_b64): counted under its printable form.
+    ++per_topic[printable(f.frame.topic, 64)];
     state.apply(f.rx_s, telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, map->field));
+    // Receive times are in range (Recording.h) but need not be in order (a clock stepped back).
+    first_s = std::min(first_s, f.rx_s);
+    last_s = std::max(last_s, f.rx_s);
   }
-  const double duration = rec.frames.empty() ? 0.0 : rec.frames.back().rx_s - rec.frames.front().rx_s;
+  const double duration = last_s - first_s;
   const telemetry::LinkCounters& c = state.counters();
-  nlohmann::ordered_json j{{"file", path}, {"format", rec.format}, {"source", rec.source}, {"frames", rec.frames.size()},
+  nlohmann::ordered_json j{{"file", printable(path)}, {"format", rec.format}, {"source", rec.source}, {"frames", rec.frames.size()},
                            {"duration_s", duration}, {"valid", c.valid}, {"invalid", c.invalid},
                            {"truncated", rec.truncated}, {"topics", per_topic}, {"robots", nlohmann::ordered_json::array()}};
   for (int p = 1; p < telemetry::kProblemCount; ++p) {
@@ -121,7 +129,7 @@ int replay_summary(const std::string& path, const std::string& map_path, bool js
   }
   for (const telemetry::RobotView& r : state.robots()) j["robots"].push_back(r.name);
   if (json) {
-    std::cout << j.dump(2) << "\n";
+    std::cout << dump_json(j, 2) << "\n";
   } else {
     std::cout << path << ": " << rec.format << " from " << (rec.source.empty() ? "?" : rec.source) << ", "
               << rec.frames.size() << " frames over " << format_number(duration) << " s\n";
@@ -136,7 +144,10 @@ int replay_summary(const std::string& path, const std::string& map_path, bool js
     std::cout << "\n";
     if (!rec.truncated.empty()) std::cout << "  " << rec.truncated << " (ignored)\n";
   }
-  return c.invalid == 0 ? kExitOk : kExitBadInput;
+  if (c.invalid == 0) return kExitOk;
+  std::cerr << printable(path) << ": " << c.invalid << " of " << rec.frames.size()
+            << " messages are invalid; the last: " << state.last_error() << "\n";
+  return kExitBadInput;
 }
 
 }  // namespace

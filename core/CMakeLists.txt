@@ -3,6 +3,7 @@ add_library(eurosim_core
   Version.cpp
   common/AtomicFile.cpp
   common/JsonReader.cpp
+  common/Text.cpp
   world/BoardState.cpp
   world/Geometry.cpp
   world/Map.cpp

@@ -7,6 +7,7 @@
 #include <zmq.h>
 
 #include "common/AtomicFile.h"
+#include "common/InputLimits.h"
 
 namespace eurosim::net {
 namespace {
@@ -44,7 +45,7 @@ std::string write_key_files(const std::string& dir, const KeyPair& server, const
 
 std::optional<std::string> read_key_file(const std::string& path, std::string& error) {
   std::string text;
-  if (!read_whole_file(path, text, error)) {
+  if (!read_whole_file(path, text, error, kMaxKeyFileBytes)) {
     error = path + ": " + error;
     return std::nullopt;
   }

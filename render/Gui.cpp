@@ -19,6 +19,7 @@
 #include "LiveSource.h"
 #include "TelemetrySubscriber.h"
 #include "common/AtomicFile.h"
+#include "common/InputLimits.h"
 
 namespace eurosim::render {
 namespace {
@@ -111,7 +112,7 @@ class ImGuiSession {
     ini_path_ = ini_path;
     io.IniFilename = nullptr;
     std::string text, why;
-    if (!ini_path_.empty() && read_whole_file(ini_path_, text, why)) ImGui::LoadIniSettingsFromMemory(text.data(), text.size());
+    if (!ini_path_.empty() && read_whole_file(ini_path_, text, why, kMaxSettingsFileBytes)) ImGui::LoadIniSettingsFromMemory(text.data(), text.size());
     ImGui::StyleColorsDark();
     // Opaque windows: the frame is cleared to the table's colour, which must not show through the panels.
     ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;

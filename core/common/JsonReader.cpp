@@ -3,71 +3,14 @@
 #include "common/AtomicFile.h"
 
 #include <cmath>
-#include <set>
+#include <deque>
 #include <sstream>
+#include <unordered_set>
+
+#include "common/Text.h"
 
 namespace eurosim {
 namespace {
-
-/// Tracks the path of the parser's position so that duplicate keys can be reported by path.
-class DuplicateKeyTracker {
- public:
-  explicit DuplicateKeyTracker(Diagnostics& diag) : diag_(diag) {}
-
-  void on_event(nlohmann::json::parse_event_t event, const Json& parsed) {
-    using E = nlohmann::json::parse_event_t;
-    switch (event) {
-      case E::object_start:
-        enter_value();
-        frames_.push_back({false, 0, {}, path_here()});
-        break;
-      case E::array_start:
-        enter_value();
-        frames_.push_back({true, 0, {}, path_here()});
-        break;
-      case E::object_end:
-      case E::array_end:
-        leave_container();
-        break;
-      case E::key: on_key(parsed.get<std::string>()); break;
-      case E::value: enter_value(); break;
-    }
-  }
-
- private:
-  struct Frame {
-    bool is_array;
-    std::size_t next_index;
-    std::set<std::string> keys;
-    std::string path;
-  };
-
-  std::string path_here() const { return current_; }
-
-  void enter_value() {
-    if (frames_.empty()) {
-      current_.clear();
-      return;
-    }
-    Frame& f = frames_.back();
-    if (f.is_array) current_ = index_path(f.path, f.next_index++);
-  }
-
-  void leave_container() {
-    frames_.pop_back();
-    current_ = frames_.empty() ? std::string() : frames_.back().path;
-  }
-
-  void on_key(const std::string& key) {
-    Frame& f = frames_.back();
-    current_ = join_path(f.path, key);
-    if (!f.keys.insert(key).second) diag_.add(current_, "duplicate key (each key may appear once per object)");
-  }
-
-  Diagnostics& diag_;
-  std::vector<Frame> frames_;
-  std::string current_;
-};
 
 /// nlohmann's messages start with "[json.exception.parse_error.101] "; users do not need that part.
 std::string strip_id(const std::string& what) {
@@ -75,39 +18,235 @@ std::string strip_id(const std::string& what) {
   return end == std::string::npos ? what : what.substr(end + 2);
 }
 
+/// Keys longer than this are cut in the paths of messages.
+constexpr std::size_t kPathKeyBytes = 64;
+/// Repeated keys listed one by one; the rest are summed up in one problem.
+constexpr std::size_t kMaxListedDuplicates = Diagnostics::kMaxKept;
+
+/// Builds the document from nlohmann's SAX events (its parser is iterative), with the checks its DOM parser
+/// lacks: nesting depth, and repeated keys reported by path. Containers are filled in place, so parsing is
+/// linear in the text: no path is built unless a key repeats.
+template <class J>
+class DomBuilder {
+ public:
+  using number_integer_t = typename J::number_integer_t;
+  using number_unsigned_t = typename J::number_unsigned_t;
+  using number_float_t = typename J::number_float_t;
+  using string_t = typename J::string_t;
+  using binary_t = typename J::binary_t;
+  using object_t = typename J::object_t;
+  using array_t = typename J::array_t;
+
+  DomBuilder(J& root, std::vector<JsonProblem>& problems) : root_(root), problems_(problems) {}
+
+  bool too_deep() const { return too_deep_; }
+  /// Repeated keys beyond the first kMaxListedDuplicates (counted, not listed).
+  std::size_t unlisted_duplicates() const { return duplicates_ > kMaxListedDuplicates ? duplicates_ - kMaxListedDuplicates : 0; }
+
+  bool null() { return value(J(nullptr)); }
+  bool boolean(bool v) { return value(J(v)); }
+  bool number_integer(number_integer_t v) { return value(J(v)); }
+  bool number_unsigned(number_unsigned_t v) { return value(J(v)); }
+  bool number_float(number_float_t v, const string_t&) { return value(J(v)); }
+  bool string(string_t& v) { return value(J(std::move(v))); }
+  bool binary(binary_t&) { return value(J(nullptr)); }  // never produced by the JSON parser
+
+  bool start_object(std::size_t) { return open(J(nlohmann::detail::value_t::object), false); }
+  bool start_array(std::size_t) { return open(J(nlohmann::detail::value_t::array), true); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool key(string_t& k) {
+    Frame& f = frames_.back();
+    object_t& obj = *f.container->template get_ptr<object_t*>();
+    const bool fresh = f.keys.insert(k).second;
+    if (!fresh) {
+      if (++duplicates_ <= kMaxListedDuplicates) {
+        JsonProblem p;
+        p.kind = JsonProblem::Kind::DuplicateKey;
+        p.path = path_to(k);
+        p.what = "duplicate key (each key may appear once per object)";
+        problems_.push_back(std::move(p));
+      }
+      // The repeated key's value is parsed into a scratch slot: the first value stays.
+      discarded_.emplace_back();
+      slot_ = &discarded_.back();
+    } else {
+      // Appended at the end: for ordered_json that is the document's order, without ordered_map's linear
+      // search for an existing key (the key set above answers that).
+      slot_ = insert(obj, k);
+    }
+    f.label = k;
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) {
+    JsonProblem p;
+    p.kind = e.id == 406 ? JsonProblem::Kind::NumberOverflow : JsonProblem::Kind::Syntax;
+    // nlohmann counts the bytes it read from 1: a syntax error is reported at the last byte read, an
+    // overflowing number at its first byte.
+    p.offset = p.kind == JsonProblem::Kind::NumberOverflow && position >= token.size() ? position - token.size()
+                                                                                        : (position > 0 ? position - 1 : 0);
+    const std::string what = strip_id(e.what());
+    p.what = printable(p.kind == JsonProblem::Kind::Syntax ? "invalid JSON: " + what : what);
+    problems_.push_back(std::move(p));
+    return false;
+  }
+
+ private:
+  struct Frame {
+    J* container;
+    bool is_array;
+    std::size_t count = 0;     // arrays: items started so far
+    std::string label;         // objects: the current key
+    std::unordered_set<std::string> keys;
+  };
+
+  static J* insert(typename nlohmann::json::object_t& obj, const std::string& k) { return &obj[k]; }
+  static J* insert(typename nlohmann::ordered_json::object_t& obj, const std::string& k) {
+    using Base = typename nlohmann::ordered_json::object_t::Container;
+    Base& items = obj;
+    items.emplace_back(k, J());
+    return &items.back().second;
+  }
+
+  /// Where the next value goes: the root, the end of the open array, or the slot of the last key.
+  J* place(J&& v) {
+    if (frames_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Frame& f = frames_.back();
+    if (f.is_array) {
+      ++f.count;
+      array_t& a = *f.container->template get_ptr<array_t*>();
+      a.push_back(std::move(v));
+      return &a.back();
+    }
+    *slot_ = std::move(v);
+    return slot_;
+  }
+
+  bool value(J&& v) {
+    place(std::move(v));
+    return true;
+  }
+
+  bool open(J&& container, bool is_array) {
+    if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+      too_deep_ = true;
+      return false;
+    }
+    J* at = place(std::move(container));
+    frames_.push_back({at, is_array, 0, {}, {}});
+    return true;
+  }
+
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+
+  /// The path of key `k` in the innermost object (only built when a key repeats).
+  std::string path_to(const std::string& k) const {
+    std::string path;
+    for (std::size_t i = 0; i + 1 < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      path = f.is_array ? index_path(path, f.count - 1) : join_path(path, printable(f.label, kPathKeyBytes));
+    }
+    return join_path(path, printable(k, kPathKeyBytes));
+  }
+
+  J& root_;
+  std::vector<JsonProblem>& problems_;
+  std::vector<Frame> frames_;
+  J* slot_ = nullptr;
+  std::deque<J> discarded_;  // stable addresses: a discarded value may hold open containers
+  std::size_t duplicates_ = 0;
+  bool too_deep_ = false;
+};
+
+/// The offset of the byte that opens container number kMaxJsonDepth + 1 on the current path (the text up to
+/// there is known to be valid JSON: the parser got that far).
+std::size_t depth_offset(std::string_view text) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return text.size();
+}
+
 }  // namespace
 
-std::optional<Json> parse_json_strict(const std::string& text, Diagnostics& diag) {
-  DuplicateKeyTracker tracker(diag);
-  const std::size_t before = diag.size();
+template <class BasicJson>
+bool parse_json_document(std::string_view text, BasicJson& out, std::vector<JsonProblem>& problems) {
+  const std::size_t before = problems.size();
+  out = BasicJson();
+  // nlohmann's lexer would skip a byte order mark; the formats say UTF-8 without one.
+  if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+    problems.push_back({JsonProblem::Kind::ByteOrderMark, 0, {},
+                        "starts with a UTF-8 byte order mark (BOM); expected UTF-8 without one"});
+    return false;
+  }
+  // nlohmann's lexer takes a NUL byte for the end of the input: "{...}\0anything" would pass as one object.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    problems.push_back({JsonProblem::Kind::NulByte, nul, {}, "a NUL byte (JSON text holds none)"});
+    return false;
+  }
+  DomBuilder<BasicJson> builder(out, problems);
+  bool ok = false;
   try {
-    Json j = Json::parse(text, [&](int, nlohmann::json::parse_event_t event, Json& parsed) {
-      tracker.on_event(event, parsed);
-      return true;
-    });
-    if (diag.size() != before) return std::nullopt;
-    return j;
-  } catch (const nlohmann::json::parse_error& e) {
-    // nlohmann counts the last byte it read from 1; report the 0-based offset of that byte.
-    const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
-    diag.add("byte " + std::to_string(offset), "invalid JSON: " + strip_id(e.what()));
-  } catch (const nlohmann::json::exception& e) {
-    // Number overflow (1e400) is reported without a position; the message quotes the token, so find it.
-    const std::string what = strip_id(e.what());
-    const auto open = what.find('\'');
-    const auto close = what.rfind('\'');
-    const std::size_t at = open != std::string::npos && close > open
-                               ? text.find(what.substr(open + 1, close - open - 1))
-                               : std::string::npos;
-    diag.add(at == std::string::npos ? std::string() : "byte " + std::to_string(at), "invalid JSON: " + what);
+    ok = BasicJson::sax_parse(text.begin(), text.end(), &builder);
+  } catch (const std::exception& e) {
+    // Only allocation failures can get here (the SAX interface reports everything else).
+    problems.push_back({JsonProblem::Kind::Syntax, 0, {}, printable(std::string("cannot parse: ") + e.what())});
+  }
+  if (const std::size_t more = builder.unlisted_duplicates(); more > 0) {
+    problems.push_back({JsonProblem::Kind::DuplicateKey, 0, {}, std::to_string(more) + " more duplicate keys"});
+  }
+  if (builder.too_deep()) {
+    problems.push_back({JsonProblem::Kind::TooDeep, depth_offset(text), {},
+                        "nested deeper than " + std::to_string(kMaxJsonDepth) +
+                            " levels of arrays and objects (the limit of every EuroSim reader)"});
+  }
+  if (!ok && problems.size() == before) problems.push_back({JsonProblem::Kind::Syntax, 0, {}, "invalid JSON"});
+  if (problems.size() != before) {
+    out = BasicJson();
+    return false;
+  }
+  return true;
+}
+
+template bool parse_json_document<nlohmann::json>(std::string_view, nlohmann::json&, std::vector<JsonProblem>&);
+template bool parse_json_document<nlohmann::ordered_json>(std::string_view, nlohmann::ordered_json&,
+                                                          std::vector<JsonProblem>&);
+
+std::optional<Json> parse_json_strict(const std::string& text, Diagnostics& diag) {
+  Json j;
+  std::vector<JsonProblem> problems;
+  if (parse_json_document(text, j, problems)) return j;
+  for (const JsonProblem& p : problems) {
+    if (p.kind == JsonProblem::Kind::DuplicateKey) diag.add(p.path, p.what);
+    else diag.add("byte " + std::to_string(p.offset), p.kind == JsonProblem::Kind::Syntax ? p.what : "invalid JSON: " + p.what);
   }
   return std::nullopt;
 }
 
-std::optional<std::string> read_input_file(const std::string& path, Diagnostics& diag) {
+std::optional<std::string> read_input_file(const std::string& path, Diagnostics& diag, std::size_t max_bytes) {
   std::string text;
   std::string error;
-  if (!read_whole_file(path, text, error)) {
+  if (!read_whole_file(path, text, error, max_bytes)) {
     diag.add("", error);
     return std::nullopt;
   }
@@ -138,9 +277,7 @@ std::string describe_json(const Json& j) {
     case Json::value_t::array: return "an array of " + std::to_string(j.size()) + (j.size() == 1 ? " item" : " items");
     case Json::value_t::boolean: return j.get<bool>() ? "true" : "false";
     case Json::value_t::string: {
-      std::string s = j.get<std::string>();
-      if (s.size() > 40) s = s.substr(0, 37) + "...";
-      return "\"" + s + "\"";
+      return "\"" + printable(j.get_ref<const std::string&>(), 40) + "\"";
     }
     case Json::value_t::number_integer:
     case Json::value_t::number_unsigned:
@@ -154,14 +291,19 @@ bool JsonReader::object(const Json& j, const std::string& path, std::initializer
     error(path, "expected an object, got " + describe_json(j));
     return false;
   }
+  std::string list;  // built once, for the first unknown key
   for (const auto& item : j.items()) {
     bool known = false;
     for (const char* a : allowed) known = known || item.key() == a;
-    if (!known) {
-      std::string list;
-      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      error(join_path(path, item.key()), "unknown key (expected one of: " + list + ")");
+    if (known) continue;
+    if (diag_.full()) {  // counted, but no message is built for it: an object may have a million keys
+      diag_.add({}, {});
+      continue;
     }
+    if (list.empty()) {
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    }
+    error(join_path(path, item.key()), "unknown key (expected one of: " + list + ")");
   }
   return true;
 }

@@ -4,23 +4,55 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "common/Diagnostics.h"
+#include "common/InputLimits.h"
 
 namespace eurosim {
 
 using Json = nlohmann::json;
 
-/// Parses `text` as JSON. Syntax errors and duplicate keys in one object are reported with their byte
-/// offset or path; returns nullopt when the text is not usable JSON.
+/// Arrays and objects inside each other: every JSON reader (files and wire messages) rejects deeper
+/// documents, so no input can make parsing, copying or reporting cost more than linear time and memory.
+inline constexpr int kMaxJsonDepth = 64;
+
+/// Why a text is not a usable JSON document.
+struct JsonProblem {
+  enum class Kind { Syntax, NumberOverflow, TooDeep, DuplicateKey, ByteOrderMark, NulByte };
+  Kind kind = Kind::Syntax;
+  std::size_t offset = 0;  ///< byte offset (0-based) of the problem; for DuplicateKey, of the document
+  std::string path;        ///< DuplicateKey: the JSON path of the repeated key (`elements[2].x_mm`)
+  std::string what;        ///< printable (Text.h), without the offset or path
+};
+
+/// Parses `text` as one JSON document in linear time and memory: rejects a leading UTF-8 byte order mark, a
+/// NUL byte anywhere (nlohmann would end the document there), nesting deeper than kMaxJsonDepth, numbers that overflow a double, and a key repeated within one object
+/// (the first Diagnostics::kMaxKept such keys are reported by path, the rest counted in one more problem;
+/// every other problem stops the parse). Objects of nlohmann::ordered_json keep
+/// the document's key order. False with `problems` filled when the text is not usable. Instantiated for
+/// nlohmann::json and nlohmann::ordered_json.
+template <class BasicJson>
+bool parse_json_document(std::string_view text, BasicJson& out, std::vector<JsonProblem>& problems);
+
+/// parse_json_document for files: every problem as a Diagnostic (`byte N` or the key's path); nullopt when
+/// the text is not usable JSON.
 std::optional<Json> parse_json_strict(const std::string& text, Diagnostics& diag);
 
-/// The contents of an input file, or nullopt with the operating system's reason added to `diag`.
-std::optional<std::string> read_input_file(const std::string& path, Diagnostics& diag);
+/// The contents of an input file of at most `max_bytes` (InputLimits.h), or nullopt with the reason added to
+/// `diag`: only regular files are read (a directory, FIFO or device is refused before reading).
+std::optional<std::string> read_input_file(const std::string& path, Diagnostics& diag, std::size_t max_bytes);
+
+/// `j` as JSON text for output (nlohmann's dump with `indent`), never throwing: bytes that are not valid
+/// UTF-8 become U+FFFD. Every JSON that EuroSim prints or sends goes through this.
+template <class BasicJson>
+std::string dump_json(const BasicJson& j, int indent = -1) {
+  return j.dump(indent, ' ', false, nlohmann::detail::error_handler_t::replace);
+}
 
 /// `path.key` or `key` at the root.
 std::string join_path(const std::string& path, const std::string& key);

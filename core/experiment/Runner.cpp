@@ -405,7 +405,7 @@ workbench::Loaded<std::vector<JobResult>> load_job_dirs(const std::vector<std::s
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) {
       std::string text, why;
-      if (!read_whole_file(f.string(), text, why)) {
+      if (!read_whole_file(f.string(), text, why, kMaxJobFileBytes)) {
         errors.push_back(f.string() + ": " + why);
         continue;
       }

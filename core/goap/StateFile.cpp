@@ -64,7 +64,7 @@ StateLoadResult parse_grid_state(const std::string& text, const GridSpec& grid, 
 
 StateLoadResult load_grid_state(const std::string& path, const GridSpec& grid, const WorldState& base) {
   StateLoadResult failed;
-  const std::optional<std::string> text = read_input_file(path, failed.problems);
+  const std::optional<std::string> text = read_input_file(path, failed.problems, kMaxStateFileBytes);
   return text ? parse_grid_state(*text, grid, base) : failed;
 }
 

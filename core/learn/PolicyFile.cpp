@@ -215,7 +215,7 @@ PolicyLoadResult parse_policy(const std::string& text) {
 
 PolicyLoadResult load_policy_file(const std::string& path) {
   PolicyLoadResult failed;
-  const std::optional<std::string> text = read_input_file(path, failed.problems);
+  const std::optional<std::string> text = read_input_file(path, failed.problems, kMaxPolicyFileBytes);
   return text ? parse_policy(*text) : failed;
 }
 

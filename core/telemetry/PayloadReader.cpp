@@ -4,16 +4,10 @@
 #include <limits>
 
 #include "common/JsonReader.h"
+#include "common/Text.h"
 
 namespace eurosim::telemetry::detail {
 namespace {
-
-/// nlohmann's messages start with "[json.exception.parse_error.101] "; readers do not need that part.
-std::string without_exception_id(const char* what) {
-  const std::string_view s(what);
-  const auto end = s.find("] ");
-  return std::string(end == std::string_view::npos ? s : s.substr(end + 2));
-}
 
 std::string range_text(double lo, double hi) { return format_number(lo) + ".." + format_number(hi); }
 
@@ -30,20 +24,17 @@ std::string describe(const OJson& j) {
 OJson parse_object(std::string_view text, const char* context, Problem& problem, std::string& error) {
   const std::string prefix = std::string(context) + ": ";
   OJson j;
-  try {
-    j = OJson::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    problem = Problem::BadJson;
-    error = prefix + "invalid JSON: " + without_exception_id(e.what());
-    return OJson();
-  } catch (const nlohmann::json::out_of_range& e) {
-    // 1e400 overflows to infinity while parsing: a range problem, not a syntax one.
-    problem = Problem::OutOfRange;
-    error = prefix + without_exception_id(e.what());
-    return OJson();
-  } catch (const std::exception& e) {
-    problem = Problem::BadJson;
-    error = prefix + "invalid JSON: " + without_exception_id(e.what());
+  std::vector<JsonProblem> problems;
+  if (!parse_json_document(text, j, problems)) {
+    // The first problem names the message; a number that overflows a double (1e400) is a range problem.
+    const JsonProblem& p = problems.front();
+    problem = p.kind == JsonProblem::Kind::NumberOverflow ? Problem::OutOfRange : Problem::BadJson;
+    switch (p.kind) {
+      case JsonProblem::Kind::Syntax:
+      case JsonProblem::Kind::NumberOverflow: error = prefix + p.what; break;
+      case JsonProblem::Kind::DuplicateKey: error = prefix + p.path + ": " + p.what; break;
+      default: error = prefix + "invalid JSON: byte " + std::to_string(p.offset) + ": " + p.what; break;
+    }
     return OJson();
   }
   if (!j.is_object()) {
@@ -57,7 +48,8 @@ OJson parse_object(std::string_view text, const char* context, Problem& problem,
 void PayloadReader::fail(Problem p, const std::string& field, const std::string& what) {
   if (!ok()) return;
   problem_ = p;
-  error_ = std::string(context_) + ": " + (field.empty() ? what : field + ": " + what);
+  // Printable whatever the field or the message quotes: the error goes into replies, logs and JSON output.
+  error_ = printable(std::string(context_) + ": " + (field.empty() ? what : field + ": " + what));
 }
 
 const OJson* PayloadReader::member(const char* key, bool required) {
@@ -146,6 +138,9 @@ std::string PayloadReader::string_value(const OJson& j, const std::string& path,
   }
   const std::string& s = j.get_ref<const std::string&>();
   if (s.empty() && !allow_empty) fail(Problem::BadField, path, "must not be empty");
+  if (max_bytes <= kMaxNameBytes && has_control_character(s)) {
+    fail(Problem::BadField, path, "a name must not hold control characters, got " + quote_for_message(s));
+  }
   if (s.size() > max_bytes) {
     fail(Problem::OutOfRange, path,
          "too long (" + std::to_string(s.size()) + " bytes, at most " + std::to_string(max_bytes) + ")");

@@ -23,8 +23,9 @@ inline constexpr std::size_t kMaxTextBytes = 1024;
 /// Most items of one list (plan steps, path points, actuator angles).
 inline constexpr std::size_t kMaxListItems = 1000;
 
-/// Parses `text` as a JSON object. On failure sets `problem`/`error` (prefixed with `context`) and returns
-/// a null value. Never throws; numbers that overflow a double (1e400) are OutOfRange.
+/// Parses `text` as a JSON object (parse_json_document: no BOM, at most kMaxJsonDepth levels, no repeated
+/// key). On failure sets `problem`/`error` (prefixed with `context`, printable) and returns a null value.
+/// Never throws; numbers that overflow a double (1e400) are OutOfRange, everything else BadJson.
 OJson parse_object(std::string_view text, const char* context, Problem& problem, std::string& error);
 
 class PayloadReader {
@@ -55,7 +56,8 @@ class PayloadReader {
   std::int64_t integer(const char* key, std::int64_t lo, std::int64_t hi, bool required = true,
                        std::int64_t fallback = 0);
   bool boolean(const char* key, bool required = true, bool fallback = false);
-  /// A string of at most `max_bytes` bytes (non-empty unless `allow_empty`).
+  /// A string of at most `max_bytes` bytes (non-empty unless `allow_empty`). Names (`max_bytes` at most
+  /// kMaxNameBytes) must not hold control characters.
   std::string string(const char* key, bool required = true, bool allow_empty = false,
                      std::size_t max_bytes = kMaxNameBytes);
   /// Checks one string value found at `path` (list items, object keys).

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "common/AtomicFile.h"
+#include "common/JsonReader.h"
 #include "telemetry/PayloadReader.h"
 
 namespace eurosim::telemetry {
@@ -39,9 +40,6 @@ std::string get_bytes(PayloadReader& r, const std::string& key) {
   return r.string(key.c_str(), true, true, kMaxRecordingLineBytes);
 }
 
-double finite_number(PayloadReader& r, const char* key) {
-  return r.number(key, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
-}
 
 /// One line after the header: a frame, or an error message (without the `FILE:LINE: ` prefix).
 bool parse_frame_line(const std::string& line, bool match_record, RecordedFrame& out, std::string& error) {
@@ -51,18 +49,18 @@ bool parse_frame_line(const std::string& line, bool match_record, RecordedFrame&
   if (problem != Problem::None) return false;
   PayloadReader r(context, j, FieldSpec{});
   if (match_record) {
-    out.rx_s = finite_number(r, "t");
+    out.rx_s = r.number("t", 0.0, kMaxMatchTimeS);
     out.frame.topic = r.string("topic");
     const OJson* payload = r.member("payload", true);
     if (payload && !payload->is_object()) {
       r.fail(Problem::BadField, "payload", "expected an object, got " + detail::describe(*payload));
     }
     if (r.ok()) {
-      out.frame.payload = payload->dump();
+      out.frame.payload = dump_json(*payload);
       out.frame.timestamp = format_timestamp(out.rx_s);
     }
   } else {
-    out.rx_s = finite_number(r, "rx");
+    out.rx_s = r.number("rx", 0.0, kMaxClockS);
     out.frame.topic = get_bytes(r, "topic");
     out.frame.payload = get_bytes(r, "payload");
     out.frame.timestamp = get_bytes(r, "ts");
@@ -101,7 +99,7 @@ std::string recording_header_line(const std::string& source, const std::string& 
   OJson j = {{"format", kRecordingFormat}, {"version", kRecordingVersion}};
   put_bytes(j, "source", source);
   put_bytes(j, "started", started);
-  return j.dump() + "\n";
+  return dump_json(j) + "\n";
 }
 
 std::string recording_frame_line(double rx_s, const Frame& f) {
@@ -109,7 +107,7 @@ std::string recording_frame_line(double rx_s, const Frame& f) {
   put_bytes(j, "topic", f.topic);
   put_bytes(j, "payload", f.payload);
   put_bytes(j, "ts", f.timestamp);
-  return j.dump() + "\n";
+  return dump_json(j) + "\n";
 }
 
 RecordingWriter::RecordingWriter(const std::string& path, const std::string& source, const std::string& started)
@@ -186,7 +184,7 @@ RecordingContents parse_recording(const std::string& text, const std::string& fi
 RecordingContents read_recording(const std::string& path) {
   std::string text;
   std::string error;
-  if (!read_whole_file(path, text, error)) {
+  if (!read_whole_file(path, text, error, kMaxRecordingFileBytes)) {
     RecordingContents c;
     c.error = path + ": " + error;
     return c;
@@ -225,25 +223,6 @@ std::optional<std::string> base64_decode(std::string_view text) {
     for (int k = 0; k < 3 - pad; ++k) out += static_cast<char>((v >> (16 - 8 * k)) & 0xffu);
   }
   return out;
-}
-
-bool is_valid_utf8(std::string_view s) {
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
-    if (n == 0 || i + n > s.size()) return false;
-    std::uint32_t cp = n == 1 ? c : c & (0x7fu >> n);
-    for (std::size_t k = 1; k < n; ++k) {
-      const auto cc = static_cast<unsigned char>(s[i + k]);
-      if ((cc & 0xc0) != 0x80) return false;
-      cp = (cp << 6) | (cc & 0x3fu);
-    }
-    static constexpr std::array<std::uint32_t, 5> kMin = {0, 0, 0x80, 0x800, 0x10000};
-    if (cp < kMin[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
-    i += n;
-  }
-  return true;
 }
 
 }  // namespace eurosim::telemetry

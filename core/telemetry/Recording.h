@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/Text.h"
 #include "telemetry/Telemetry.h"
 
 namespace eurosim::telemetry {
@@ -78,7 +79,7 @@ RecordingContents read_recording(const std::string& path);
 /// Standard base64 with padding, and its inverse (nullopt on any character or padding error).
 std::string base64_encode(std::string_view bytes);
 std::optional<std::string> base64_decode(std::string_view text);
-/// True when `bytes` is well-formed UTF-8 (no overlong forms, no surrogates).
-bool is_valid_utf8(std::string_view bytes);
+/// True when `bytes` is well-formed UTF-8 (common/Text.h).
+using ::eurosim::is_valid_utf8;
 
 }  // namespace eurosim::telemetry

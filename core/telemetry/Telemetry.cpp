@@ -18,7 +18,6 @@ constexpr std::array<const char*, kTopicCount> kTopicNames = {"pose",  "sensors"
                                                               "plan",  "match",    "opponent",  "event"};
 /// Sensor readings above this are not distances but garbage. [Units: mm]
 constexpr double kMaxSensorMm = 100'000.0;
-constexpr double kMaxMatchTimeS = 1'000'000.0;
 constexpr std::int64_t kMaxScore = 1'000'000;
 constexpr std::int64_t kMaxQueueLength = 1'000'000;
 
@@ -191,7 +190,7 @@ std::optional<double> parse_timestamp(std::string_view text) {
   double v = 0.0;
   const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
   if (res.ec != std::errc() || res.ptr != text.data() + text.size()) return std::nullopt;
-  if (!std::isfinite(v) || v < 0.0) return std::nullopt;
+  if (!std::isfinite(v) || v < 0.0 || v > kMaxClockS) return std::nullopt;
   return v;
 }
 
@@ -215,7 +214,7 @@ std::string quote_for_message(std::string_view text) {
 Frame encode(const Message& m, double timestamp_s) {
   OJson payload = std::visit([](const auto& msg) { return to_json(msg); }, m);
   payload["v"] = kProtocolVersion;
-  return {to_string(topic_of(m)), payload.dump(), format_timestamp(timestamp_s)};
+  return {to_string(topic_of(m)), dump_json(payload), format_timestamp(timestamp_s)};
 }
 
 Decoded decode(std::string_view topic, std::string_view payload, std::string_view timestamp, const FieldSpec& field) {
@@ -232,7 +231,7 @@ Decoded decode(std::string_view topic, std::string_view payload, std::string_vie
   }
   const std::optional<double> ts = parse_timestamp(timestamp);
   if (!ts) {
-    return rejected(Problem::BadTimestamp, name + ": timestamp: expected non-negative seconds as a decimal number, got " +
+    return rejected(Problem::BadTimestamp, name + ": timestamp: expected seconds in 0..1e11 as a decimal number, got " +
                                                quote_for_message(timestamp));
   }
   // 2. The JSON object, its version, then the topic's fields.

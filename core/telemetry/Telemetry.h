@@ -117,10 +117,14 @@ inline constexpr int kProblemCount = 8;  ///< Problem values, None included
 inline constexpr double kFieldMarginMm = 500.0;
 /// Longest accepted timestamp part. [Units: bytes]
 inline constexpr std::size_t kMaxTimestampBytes = 32;
+/// Largest timestamp and receive time: a Unix clock in seconds until the year 5138. [Units: s]
+inline constexpr double kMaxClockS = 1e11;
+/// Largest match time (`match` time_s, a match record's "t"). [Units: s]
+inline constexpr double kMaxMatchTimeS = 1'000'000.0;
 
 /// The timestamp part for `seconds`: the shortest decimal text that reads back as the same double ("12.345").
 std::string format_timestamp(double seconds);
-/// Reads a timestamp part: a finite, non-negative decimal number of seconds with nothing around it.
+/// Reads a timestamp part: a decimal number of seconds in [0, kMaxClockS] with nothing around it.
 std::optional<double> parse_timestamp(std::string_view text);
 /// `text` quoted for messages, cut after 40 bytes, with control and non-ASCII bytes as \xNN.
 std::string quote_for_message(std::string_view text);

@@ -45,7 +45,7 @@ bool load_settings(const std::string& path, WorkbenchSettings& out, std::string&
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return true;
   Diagnostics diag;
-  const std::optional<std::string> text = read_input_file(path, diag);
+  const std::optional<std::string> text = read_input_file(path, diag, kMaxSettingsFileBytes);
   std::optional<Json> root = text ? parse_json_strict(*text, diag) : std::nullopt;
   WorkbenchSettings s;
   if (root) {
