@@ -9,15 +9,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return distance(p, {a.x + t * dx, a.y + t * dy});
-}
-
 bool polygon_contains(const Polygon& poly, Vec2 p) {
   // Even-odd ray casting towards +x; points on an edge count as inside.
   bool inside = false;
@@ -54,6 +45,15 @@ bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 }
 
 }  // namespace
+
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return distance(p, {a.x + t * dx, a.y + t * dy});
+}
 
 double distance(Vec2 a, Vec2 b) {
   // Field coordinates are small: no need for std::hypot's care about overflow, which costs several times more.

@@ -37,6 +37,9 @@ inline bool operator==(const Polygon& a, const Polygon& b) { return a.points == 
 
 double distance(Vec2 a, Vec2 b);
 
+/// Distance from `p` to the segment ab (to `a` when a == b).
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
+
 /// True when `p` lies inside the shape or on its boundary.
 bool contains(const Shape& shape, Vec2 p);
 

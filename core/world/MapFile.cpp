@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "common/JsonReader.h"
+#include "common/Text.h"
+#include "world/MapLimits.h"
 #include "world/MapValidation.h"
 
 namespace eurosim {
@@ -19,7 +21,6 @@ const std::vector<std::string> kRoleNames = {"starting_area", "cinema", "buildin
                                              "basket",        "stairway", "forbidden"};
 const std::vector<std::string> kBehaviourNames = {"static", "patrol"};
 
-constexpr double kMaxFieldMm = 100000.0;  // 100 m: far beyond any table, small enough to rasterise
 constexpr double kMaxSpeed = 1e6;
 
 /// Reads the parts of a map file into a Map; structural problems go to the reader's diagnostics.
@@ -35,7 +36,7 @@ class MapParser {
     }
     if (!r_.header(root, kMapFormat, kMapVersion, "map")) return std::nullopt;
     Map map;
-    if (auto name = r_.required_string(root, "", "name")) map.name = *name;
+    if (const Json* name = r_.required(root, "", "name")) map.name = name_string(*name, "name").value_or("");
     if (const Json* d = JsonReader::optional(root, "description")) {
       if (auto s = r_.string(*d, "description", true)) map.description = *s;
     }
@@ -83,23 +84,41 @@ class MapParser {
     }
     width_ = map.field.width_mm;
     height_ = map.field.height_mm;
-    each(root, "obstacles", [&](const Json& j, const std::string& p) { map.obstacles.push_back(obstacle(j, p)); });
-    each(root, "zones", [&](const Json& j, const std::string& p) { map.zones.push_back(zone(j, p)); });
-    each(root, "elements", [&](const Json& j, const std::string& p) { map.elements.push_back(element(j, p)); });
-    each(root, "robots", [&](const Json& j, const std::string& p) { map.robots.push_back(robot(j, p)); });
+    each(root, "obstacles", kMaxMapObstacles, [&](const Json& j, const std::string& p) { map.obstacles.push_back(obstacle(j, p)); });
+    each(root, "zones", kMaxMapZones, [&](const Json& j, const std::string& p) { map.zones.push_back(zone(j, p)); });
+    each(root, "elements", kMaxMapElements, [&](const Json& j, const std::string& p) { map.elements.push_back(element(j, p)); });
+    each(root, "robots", kMaxMapRobots, [&](const Json& j, const std::string& p) { map.robots.push_back(robot(j, p)); });
     if (const Json* o = JsonReader::optional(root, "opponent")) map.opponent = opponent(*o, "opponent");
   }
 
   template <typename F>
-  void each(const Json& root, const char* key, F&& f) {
+  void each(const Json& root, const char* key, std::size_t limit, F&& f) {
     const Json* list = r_.required(root, "", key);
-    if (list == nullptr || !r_.array(*list, key)) return;
+    if (list == nullptr || !r_.array(*list, key) || !within(*list, key, limit, "items")) return;
     for (std::size_t i = 0; i < list->size(); ++i) f((*list)[i], index_path(key, i));
   }
 
+  /// True when `list` has at most `limit` items (MapLimits.h); otherwise reports it, and it is not read.
+  bool within(const Json& list, const std::string& path, std::size_t limit, const char* what) {
+    if (list.size() <= limit) return true;
+    r_.error(path, std::to_string(list.size()) + " " + what + " is over the limit of " + std::to_string(limit));
+    return false;
+  }
+
+  /// A name that ends up in messages, tables and file names: 1 to kMaxIdBytes bytes, no control characters.
+  std::optional<std::string> name_string(const Json& j, const std::string& path) {
+    std::optional<std::string> s = r_.string(j, path);
+    if (s && (s->size() > kMaxIdBytes || has_control_character(*s))) {
+      r_.error(path, "expected at most " + std::to_string(kMaxIdBytes) + " bytes without control characters, got " +
+                         describe_json(j));
+      return std::nullopt;
+    }
+    return s;
+  }
+
   std::string id(const Json& j, const std::string& path) {
-    auto s = r_.required_string(j, path, "id");
-    return s ? *s : std::string();
+    const Json* v = r_.required(j, path, "id");
+    return v ? name_string(*v, join_path(path, "id")).value_or("") : std::string();
   }
 
   Team team(const Json& j, const std::string& path, const std::vector<std::string>& names) {
@@ -153,7 +172,8 @@ class MapParser {
     Polygon poly;
     const Json* pts = r_.required(j, path, "points_mm");
     const std::string pts_path = join_path(path, "points_mm");
-    if (pts != nullptr && r_.array(*pts, pts_path, 3)) {
+    if (pts != nullptr && r_.array(*pts, pts_path, 3) && within(*pts, pts_path, kMaxPolygonPoints, "points") &&
+        total_points(pts->size(), pts_path)) {
       for (std::size_t i = 0; i < pts->size(); ++i) {
         if (auto p = point((*pts)[i], index_path(pts_path, i))) poly.points.push_back(*p);
       }
@@ -163,6 +183,14 @@ class MapParser {
     }
     if (poly.points.size() < 3) poly.points = {{0, 0}, {1, 0}, {0, 1}};
     return poly;
+  }
+
+  /// Counts a polygon's points towards kMaxMapPolygonPoints; false (reported) when the map goes over it.
+  bool total_points(std::size_t n, const std::string& path) {
+    polygon_points_ += n;
+    if (polygon_points_ <= kMaxMapPolygonPoints) return true;
+    r_.error(path, "the map's polygons have more than " + std::to_string(kMaxMapPolygonPoints) + " points in all");
+    return false;
   }
 
   Obstacle obstacle(const Json& j, const std::string& path) {
@@ -196,7 +224,7 @@ class MapParser {
     }
     const Json* shapes = r_.required(j, path, "shapes");
     const std::string shapes_path = join_path(path, "shapes");
-    if (shapes != nullptr && r_.array(*shapes, shapes_path, 1)) {
+    if (shapes != nullptr && r_.array(*shapes, shapes_path, 1) && within(*shapes, shapes_path, kMaxZoneShapes, "shapes")) {
       for (std::size_t i = 0; i < shapes->size(); ++i) z.shapes.push_back(shape((*shapes)[i], index_path(shapes_path, i)));
     }
     return z;
@@ -215,7 +243,7 @@ class MapParser {
       e.popcorn = r_.integer(*p, join_path(path, "popcorn"), 0, 40).value_or(0);
     }
     if (const Json* h = JsonReader::optional(j, "held_by")) {
-      e.held_by = r_.string(*h, join_path(path, "held_by")).value_or("");
+      e.held_by = name_string(*h, join_path(path, "held_by")).value_or("");
     }
     return e;
   }
@@ -267,7 +295,7 @@ class MapParser {
     }
     if (const Json* w = JsonReader::optional(j, "waypoints_mm")) {
       const std::string wp = join_path(path, "waypoints_mm");
-      if (r_.array(*w, wp)) {
+      if (r_.array(*w, wp) && within(*w, wp, kMaxWaypoints, "waypoints")) {
         for (std::size_t i = 0; i < w->size(); ++i) {
           if (auto p = point((*w)[i], index_path(wp, i))) o.waypoints_mm.push_back(*p);
         }
@@ -341,6 +369,7 @@ class MapParser {
   JsonReader& r_;
   double width_ = kMaxFieldMm;
   double height_ = kMaxFieldMm;
+  std::size_t polygon_points_ = 0;
 };
 
 // ---- Serialisation -------------------------------------------------------------------------------------------
@@ -535,7 +564,7 @@ MapLoadResult parse_map(const std::string& text) {
 
 MapLoadResult load_map_file(const std::string& path) {
   MapLoadResult failed;
-  const std::optional<std::string> text = read_input_file(path, failed.problems);
+  const std::optional<std::string> text = read_input_file(path, failed.problems, kMaxMapFileBytes);
   return text ? parse_map(*text) : failed;
 }
 

@@ -4,8 +4,11 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
+#include <unordered_map>
 
 #include "common/JsonReader.h"
+#include "world/MapLimits.h"
 
 namespace eurosim {
 namespace {
@@ -36,12 +39,17 @@ class IdRegistry {
   std::map<std::string, std::string> first_;
 };
 
-/// Free space for a disc robot of one radius, rasterised at kRasterCellMm, with a flood fill from a start.
+/// Free space for a disc robot of one radius, rasterised at kRasterCellMm (coarser on fields so large that
+/// this would take more than kMaxReachabilityCells cells), with a flood fill from a start. Building it costs
+/// O(cells + rows x polygon points + cells covered by shapes): polygons are filled row by row, never by
+/// testing each cell against each edge.
 class ReachabilityRaster {
  public:
   ReachabilityRaster(const Map& map, double radius_mm, Team team) : radius_(radius_mm) {
-    nx_ = std::max(1, static_cast<int>(std::ceil(map.field.width_mm / kRasterCellMm)));
-    ny_ = std::max(1, static_cast<int>(std::ceil(map.field.height_mm / kRasterCellMm)));
+    const double area = map.field.width_mm * map.field.height_mm;
+    cell_ = std::max(kRasterCellMm, std::sqrt(area / static_cast<double>(kMaxReachabilityCells)));
+    nx_ = std::max(1, static_cast<int>(std::ceil(map.field.width_mm / cell_)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(map.field.height_mm / cell_)));
     free_.assign(static_cast<std::size_t>(nx_) * ny_, 1);
     // Step 1. The border: the robot's centre stays one radius away from every edge.
     for (int y = 0; y < ny_; ++y) {
@@ -53,15 +61,17 @@ class ReachabilityRaster {
         }
       }
     }
-    // Step 2. Obstacles and popcorn machines, inflated by the radius; only cells near each one are tested.
-    for (const Obstacle& o : map.obstacles) block_inflated(o.shape);
+    // Step 2. Obstacles and popcorn machines, inflated by the radius: cells whose centre is closer than the
+    // radius to the shape (or inside it).
+    for (const Obstacle& o : map.obstacles) block(o.shape, radius_);
     for (const Element& e : map.elements) {
-      if (e.type == ElementType::PopcornMachine) block_inflated(footprint(e));
+      if (e.type == ElementType::PopcornMachine) block(footprint(e), radius_);
     }
-    // Step 3. Zones the team may not enter (the robot's centre must stay out).
+    // Step 3. Zones the team may not enter (the robot's centre must stay out): cells whose centre lies in one
+    // of the zone's shapes.
     for (const Zone& z : map.zones) {
       if (z.forbidden_to != team) continue;
-      for (const Shape& s : z.shapes) block_cells(s, 0.0, [&](Vec2 c) { return z.contains(c); });
+      for (const Shape& s : z.shapes) block(s, 0.0);
     }
   }
 
@@ -69,8 +79,8 @@ class ReachabilityRaster {
   /// cell centre lies within `reach` of p.
   void flood(Vec2 start) {
     reached_.assign(free_.size(), 0);
-    const int sx = std::clamp(static_cast<int>(start.x / kRasterCellMm), 0, nx_ - 1);
-    const int sy = std::clamp(static_cast<int>(start.y / kRasterCellMm), 0, ny_ - 1);
+    const int sx = std::clamp(static_cast<int>(start.x / cell_), 0, nx_ - 1);
+    const int sy = std::clamp(static_cast<int>(start.y / cell_), 0, ny_ - 1);
     std::deque<std::pair<int, int>> queue{{sx, sy}};
     reached_[index(sx, sy)] = 1;
     while (!queue.empty()) {
@@ -92,10 +102,10 @@ class ReachabilityRaster {
   }
 
   bool reached(Vec2 p, double reach) const {
-    const int x0 = std::max(0, static_cast<int>((p.x - reach) / kRasterCellMm));
-    const int x1 = std::min(nx_ - 1, static_cast<int>((p.x + reach) / kRasterCellMm));
-    const int y0 = std::max(0, static_cast<int>((p.y - reach) / kRasterCellMm));
-    const int y1 = std::min(ny_ - 1, static_cast<int>((p.y + reach) / kRasterCellMm));
+    const int x0 = std::max(0, static_cast<int>((p.x - reach) / cell_));
+    const int x1 = std::min(nx_ - 1, static_cast<int>((p.x + reach) / cell_));
+    const int y0 = std::max(0, static_cast<int>((p.y - reach) / cell_));
+    const int y1 = std::min(ny_ - 1, static_cast<int>((p.y + reach) / cell_));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         if (reached_[index(x, y)] && distance(centre(x, y), p) <= reach) return true;
@@ -106,20 +116,29 @@ class ReachabilityRaster {
 
  private:
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
-  Vec2 centre(int x, int y) const { return {(x + 0.5) * kRasterCellMm, (y + 0.5) * kRasterCellMm}; }
+  Vec2 centre(int x, int y) const { return {(x + 0.5) * cell_, (y + 0.5) * cell_}; }
+  double centre_x(int x) const { return (x + 0.5) * cell_; }
+  int column_at(double x) const { return std::clamp(static_cast<int>(std::floor(x / cell_ - 0.5)), -1, nx_); }
 
-  void block_inflated(const Shape& s) {
-    block_cells(s, radius_, [&](Vec2 c) { return overlaps_disc(s, c, radius_); });
+  /// Blocks the cells within `margin` of shape `s` (margin 0: the cells whose centre lies in it).
+  void block(const Shape& s, double margin) {
+    if (const auto* poly = std::get_if<Polygon>(&s)) {
+      block_polygon(*poly, margin);
+      return;
+    }
+    // Rectangles and discs: each cell of the shape's bounds is tested, at constant cost.
+    if (margin > 0.0) block_cells(s, margin, [&](Vec2 c) { return overlaps_disc(s, c, margin); });
+    else block_cells(s, 0.0, [&](Vec2 c) { return contains(s, c); });
   }
 
   /// Marks blocked the cells within `margin` of the shape's bounds for which `blocked(centre)` holds.
   template <typename Pred>
   void block_cells(const Shape& s, double margin, Pred&& blocked) {
     const Rect b = bounds(s);
-    const int x0 = std::clamp(static_cast<int>((b.min.x - margin) / kRasterCellMm) - 1, 0, nx_ - 1);
-    const int x1 = std::clamp(static_cast<int>((b.max.x + margin) / kRasterCellMm) + 1, 0, nx_ - 1);
-    const int y0 = std::clamp(static_cast<int>((b.min.y - margin) / kRasterCellMm) - 1, 0, ny_ - 1);
-    const int y1 = std::clamp(static_cast<int>((b.max.y + margin) / kRasterCellMm) + 1, 0, ny_ - 1);
+    const int x0 = std::clamp(static_cast<int>((b.min.x - margin) / cell_) - 1, 0, nx_ - 1);
+    const int x1 = std::clamp(static_cast<int>((b.max.x + margin) / cell_) + 1, 0, nx_ - 1);
+    const int y0 = std::clamp(static_cast<int>((b.min.y - margin) / cell_) - 1, 0, ny_ - 1);
+    const int y1 = std::clamp(static_cast<int>((b.max.y + margin) / cell_) + 1, 0, ny_ - 1);
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         std::uint8_t& f = free_[index(x, y)];
@@ -128,7 +147,89 @@ class ReachabilityRaster {
     }
   }
 
+  /// A polygon, row by row: the cells inside it (even-odd, as Geometry's polygon_contains counts crossings)
+  /// and the cells closer than the margin to one of its edges (distance_to_segment, as overlaps_disc judges).
+  void block_polygon(const Polygon& poly, double margin) {
+    // overlaps_disc(c, margin) blocks at a distance under margin - 1e-9; contains() up to 1e-9.
+    const double reach = margin > 0.0 ? margin - 1e-9 : 1e-9;
+    const Rect b = bounds(poly);
+    const int y0 = std::clamp(static_cast<int>((b.min.y - reach) / cell_) - 1, 0, ny_ - 1);
+    const int y1 = std::clamp(static_cast<int>((b.max.y + reach) / cell_) + 1, 0, ny_ - 1);
+    std::vector<double> crossings;
+    const std::size_t n = poly.points.size();
+    for (int y = y0; y <= y1; ++y) {
+      const double cy = (y + 0.5) * cell_;
+      // Step 1. Inside: a centre is inside when an odd number of edges cross its row to its right.
+      crossings.clear();
+      for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+        const Vec2 a = poly.points[i];
+        const Vec2 c = poly.points[j];
+        if ((a.y > cy) != (c.y > cy)) crossings.push_back(a.x + (cy - a.y) * (c.x - a.x) / (c.y - a.y));
+      }
+      std::sort(crossings.begin(), crossings.end());
+      for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
+        // Centres x with crossings[k] <= x < crossings[k + 1] have an odd number of crossings beyond them.
+        int x = std::max(0, column_at(crossings[k]));
+        while (x < nx_ && centre_x(x) < crossings[k]) ++x;
+        for (; x < nx_ && centre_x(x) < crossings[k + 1]; ++x) free_[index(x, y)] = 0;
+      }
+      // Step 2. Near an edge: each edge's span on this row, exact at both ends.
+      for (std::size_t i = 0, j = n - 1; i < n; j = i++) block_near_segment(poly.points[j], poly.points[i], reach, y, cy);
+    }
+  }
+
+  /// The cells of row `y` (centre height `cy`) whose centre is closer than `reach` to segment ab.
+  void block_near_segment(Vec2 a, Vec2 b, double reach, int y, double cy) {
+    double lo = 0.0;
+    double hi = 0.0;
+    if (!capsule_span(a, b, reach, cy, lo, hi)) return;
+    // The span is an interval (the set is convex); its ends are settled by the exact distance.
+    int x0 = std::max(0, column_at(lo) - 1);
+    int x1 = std::min(nx_ - 1, column_at(hi) + 2);
+    const auto near = [&](int x) { return distance_to_segment({centre_x(x), cy}, a, b) < reach; };
+    while (x0 <= x1 && !near(x0)) ++x0;
+    while (x1 >= x0 && !near(x1)) --x1;
+    if (x0 <= x1) std::fill(free_.begin() + static_cast<std::ptrdiff_t>(index(x0, y)),
+                            free_.begin() + static_cast<std::ptrdiff_t>(index(x1, y)) + 1, std::uint8_t{0});
+  }
+
+  /// Where the row at height `cy` meets the capsule of radius `r` around segment ab: [lo, hi], or false.
+  static bool capsule_span(Vec2 a, Vec2 b, double r, double cy, double& lo, double& hi) {
+    bool any = false;
+    const auto take = [&](double l, double h) {
+      lo = any ? std::min(lo, l) : l;
+      hi = any ? std::max(hi, h) : h;
+      any = true;
+    };
+    for (const Vec2 p : {a, b}) {  // the end discs
+      const double dy = cy - p.y;
+      if (std::abs(dy) < r) {
+        const double w = std::sqrt(r * r - dy * dy);
+        take(p.x - w, p.x + w);
+      }
+    }
+    const double len = distance(a, b);
+    if (len > 0.0) {  // the band: the rectangle a ± n r, b ± n r
+      const Vec2 n{-(b.y - a.y) / len * r, (b.x - a.x) / len * r};
+      const Vec2 q[4] = {{a.x + n.x, a.y + n.y}, {b.x + n.x, b.y + n.y}, {b.x - n.x, b.y - n.y}, {a.x - n.x, a.y - n.y}};
+      for (int k = 0; k < 4; ++k) {
+        const Vec2 p = q[k];
+        const Vec2 s = q[(k + 1) % 4];
+        if ((p.y <= cy && cy <= s.y) || (s.y <= cy && cy <= p.y)) {
+          if (p.y == s.y) {
+            take(std::min(p.x, s.x), std::max(p.x, s.x));
+          } else {
+            const double x = p.x + (cy - p.y) * (s.x - p.x) / (s.y - p.y);
+            take(x, x);
+          }
+        }
+      }
+    }
+    return any;
+  }
+
   double radius_ = 0.0;
+  double cell_ = kRasterCellMm;
   int nx_ = 0;
   int ny_ = 0;
   std::vector<std::uint8_t> free_;
@@ -142,7 +243,55 @@ void check_shape_in_field(const Shape& s, const FieldSpec& f, const std::string&
   }
 }
 
+bool rects_overlap(const Rect& a, const Rect& b) {
+  return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
+}
+
+/// The elements already on the table, in a uniform grid, for the overlap check. Only elements that overlap
+/// no earlier one are added: they do not overlap each other, so few fit in any cell, and checking an element
+/// costs a bounded number of tests however many elements are stacked on one spot. (Every overlapping pair
+/// thus has at least one of its elements reported.)
+class PlacedElements {
+ public:
+  /// Larger than every footprint (a carpet: 100 x 350 mm), so a footprint spans at most 2 x 2 cells.
+  static constexpr double kCellMm = 400.0;
+
+  /// The index of the lowest placed element whose footprint overlaps `fp`, or nullopt.
+  std::optional<std::size_t> overlapping(const Shape& fp, const Rect& b, const Map& map) const {
+    std::optional<std::size_t> found;
+    for_cells(b, [&](std::int64_t key) {
+      const auto it = cells_.find(key);
+      if (it == cells_.end()) return;
+      for (const std::size_t k : it->second) {
+        if ((!found || k < *found) && rects_overlap(b, bounds_[k]) && shapes_overlap(fp, footprint(map.elements[k]))) found = k;
+      }
+    });
+    return found;
+  }
+
+  void place(std::size_t index, const Rect& b) {
+    if (bounds_.size() <= index) bounds_.resize(index + 1);
+    bounds_[index] = b;
+    for_cells(b, [&](std::int64_t key) { cells_[key].push_back(index); });
+  }
+
+ private:
+  template <typename F>
+  static void for_cells(const Rect& b, F&& f) {
+    const auto cell = [](double v) { return static_cast<std::int64_t>(std::floor(v / kCellMm)); };
+    for (std::int64_t y = cell(b.min.y); y <= cell(b.max.y); ++y) {
+      for (std::int64_t x = cell(b.min.x); x <= cell(b.max.x); ++x) f(y * 1'000'000 + x);
+    }
+  }
+
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
+  std::vector<Rect> bounds_;
+};
+
 void check_elements(const Map& map, IdRegistry& ids, Diagnostics& out) {
+  std::vector<Rect> obstacle_bounds;
+  for (const Obstacle& o : map.obstacles) obstacle_bounds.push_back(bounds(o.shape));
+  PlacedElements placed;
   for (std::size_t i = 0; i < map.elements.size(); ++i) {
     const Element& e = map.elements[i];
     const std::string path = index_path("elements", i);
@@ -153,16 +302,18 @@ void check_elements(const Map& map, IdRegistry& ids, Diagnostics& out) {
     }
     if (!e.held_by.empty()) continue;  // preloaded elements ride on their robot: no table geometry to check
     const Shape fp = footprint(e);
+    const Rect b = bounds(fp);
     const std::string what = std::string(to_string(e.type)) + " \"" + e.name + "\" at " + at(e.position_mm);
-    if (!inside_field(bounds(fp), map.field)) out.add(path, what + " extends outside the field");
-    for (const Obstacle& o : map.obstacles) {
-      if (shapes_overlap(fp, o.shape)) out.add(path, what + " lies inside obstacle \"" + o.name + "\"");
-    }
-    for (std::size_t k = 0; k < i; ++k) {
-      const Element& other = map.elements[k];
-      if (other.held_by.empty() && shapes_overlap(fp, footprint(other))) {
-        out.add(path, what + " overlaps " + index_path("elements", k) + " (\"" + other.name + "\")");
+    if (!inside_field(b, map.field)) out.add(path, what + " extends outside the field");
+    for (std::size_t k = 0; k < map.obstacles.size(); ++k) {
+      if (rects_overlap(b, obstacle_bounds[k]) && shapes_overlap(fp, map.obstacles[k].shape)) {
+        out.add(path, what + " lies inside obstacle \"" + map.obstacles[k].name + "\"");
       }
+    }
+    if (const std::optional<std::size_t> k = placed.overlapping(fp, b, map)) {
+      out.add(path, what + " overlaps " + index_path("elements", *k) + " (\"" + map.elements[*k].name + "\")");
+    } else {
+      placed.place(i, b);
     }
   }
 }
