@@ -11,6 +11,7 @@
 #include "Cli.h"
 #include "ExitCodes.h"
 #include "StopSignal.h"
+#include "common/JsonReader.h"
 #include "TelemetrySubscriber.h"
 #include "telemetry/LiveState.h"
 #include "telemetry/Recording.h"
@@ -32,7 +33,8 @@ OJson status_json(const telemetry::LiveState& s, double now_s) {
   const telemetry::LinkCounters& c = s.counters();
   OJson j{{"status", to_string(s.status(now_s))}, {"rate_hz", s.message_rate_hz(now_s)},
           {"age_s", nullptr}, {"latency_s", nullptr}, {"valid", c.valid}, {"invalid", c.invalid},
-          {"dropped", c.dropped}, {"protocol", telemetry::kProtocolVersion}, {"version_mismatches", c.version_mismatches}};
+          {"dropped", c.dropped}, {"bad_framing", c.bad_framing}, {"protocol", telemetry::kProtocolVersion},
+          {"version_mismatches", c.version_mismatches}};
   if (auto age = s.age_s(now_s)) j["age_s"] = *age;
   if (auto lat = s.latency_median_s()) j["latency_s"] = *lat;
   if (!s.last_error().empty()) j["last_error"] = s.last_error();
@@ -42,7 +44,7 @@ OJson status_json(const telemetry::LiveState& s, double now_s) {
 void print_status(const telemetry::LiveState& s, double now_s, bool json) {
   const OJson j = status_json(s, now_s);
   if (json) {
-    std::cout << j.dump() << std::endl;
+    std::cout << dump_json(j) << std::endl;
     return;
   }
   char age[32] = "-";
@@ -50,10 +52,11 @@ void print_status(const telemetry::LiveState& s, double now_s, bool json) {
   if (auto a = s.age_s(now_s)) std::snprintf(age, sizeof age, "%.2f s", *a);
   if (auto l = s.latency_median_s()) std::snprintf(lat, sizeof lat, "%.1f ms", *l * 1000.0);
   const telemetry::LinkCounters& c = s.counters();
-  std::printf("%-12s %6.1f msg/s  age %-9s latency %-9s valid %llu invalid %llu dropped %llu  protocol v%d\n",
+  std::printf("%-12s %6.1f msg/s  age %-9s latency %-9s valid %llu invalid %llu dropped %llu bad framing %llu  "
+              "protocol v%d\n",
               to_string(s.status(now_s)), s.message_rate_hz(now_s), age, lat, static_cast<unsigned long long>(c.valid),
               static_cast<unsigned long long>(c.invalid), static_cast<unsigned long long>(c.dropped),
-              telemetry::kProtocolVersion);
+              static_cast<unsigned long long>(c.bad_framing), telemetry::kProtocolVersion);
   std::fflush(stdout);
 }
 
@@ -94,6 +97,7 @@ int run_live(const LiveArgs& a) {
   Session session;
   std::vector<net::ReceivedFrame> frames;
   std::uint64_t dropped_seen = 0;
+  std::uint64_t bad_framing_seen = 0;
   const double t0 = net::wall_clock_s();
   double next_line = t0 + 1.0;
   // 1. Every 20 ms: drain, decode, apply, record. 2. Every second: a status line.
@@ -108,9 +112,11 @@ int run_live(const LiveArgs& a) {
         recorder.reset();
       }
     }
-    const std::uint64_t dropped = sub->counters().dropped;
-    state.add_dropped(dropped - dropped_seen);
-    dropped_seen = dropped;
+    const net::SubscriberCounters counters = sub->counters();
+    state.add_dropped(counters.dropped - dropped_seen);
+    state.add_bad_framing(counters.bad_framing - bad_framing_seen);
+    dropped_seen = counters.dropped;
+    bad_framing_seen = counters.bad_framing;
     const double now = net::wall_clock_s();
     track(session, state.status(now));
     if (now >= next_line) {
@@ -126,7 +132,7 @@ int run_live(const LiveArgs& a) {
   summary["robots"] = OJson::array();
   for (const telemetry::RobotView& r : state.robots()) summary["robots"].push_back(r.name);
   if (recorder) summary["recorded"] = recorder->frames_written();
-  std::cout << (a.json ? summary.dump() : "summary: " + summary.dump(2)) << std::endl;
+  std::cout << (a.json ? dump_json(summary) : "summary: " + dump_json(summary, 2)) << std::endl;
   if (!session.ever_connected) return kExitNeverConnected;
   return session.last == telemetry::LinkStatus::Disconnected ? kExitConnectionLost : kExitOk;
 }

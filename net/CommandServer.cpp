@@ -14,13 +14,17 @@
 namespace eurosim::net {
 namespace {
 
-/// Reads one whole multipart message; false when nothing was waiting.
-bool recv_all(zmq::socket_t& socket, std::vector<std::string>& parts) {
+/// Reads one whole multipart message; false when nothing was waiting. Only the first kKeptParts parts are
+/// kept, so a message of a million parts costs no more memory than a valid one; `count` gets them all.
+bool recv_all(zmq::socket_t& socket, std::vector<std::string>& parts, std::size_t& count) {
+  constexpr std::size_t kKeptParts = 8;
   parts.clear();
+  count = 0;
   zmq::message_t part;
   do {
-    if (!socket.recv(part, zmq::recv_flags::dontwait)) return !parts.empty();
-    parts.push_back(part.to_string());
+    if (!socket.recv(part, zmq::recv_flags::dontwait)) return count > 0;
+    if (parts.size() < kKeptParts) parts.push_back(part.to_string());
+    ++count;
   } while (part.more());
   return true;
 }
@@ -86,20 +90,53 @@ void CommandServer::stop() {
 
 void CommandServer::serve() {
   std::vector<std::string> parts;
+  std::size_t count = 0;
   while (!stopping_) {
-    if (!wait_readable(s_->rep, poll_ms_) || !recv_all(s_->rep, parts)) continue;
-    // REP must answer every request before it can take the next; extra parts are ignored.
-    const std::string reply = handler_(parts.front());
-    s_->rep.send(zmq::buffer(reply), zmq::send_flags::dontwait);
+    if (!wait_readable(s_->rep, poll_ms_) || !recv_all(s_->rep, parts, count)) continue;
+    // REP must answer every request before it can take the next. A request is exactly one frame: anything
+    // else is answered with a refusal and counted, and is not passed to the handler.
+    std::string reply;
+    if (count != 1) {
+      ++bad_framing_;
+      reply = telemetry::bad_framing_reply(count);
+    } else {
+      reply = answer(parts.front());
+    }
+    try {
+      s_->rep.send(zmq::buffer(reply), zmq::send_flags::dontwait);
+    } catch (const zmq::error_t&) {
+      // The client went away before its reply: nothing to answer, keep serving.
+    }
     ++served_;
+  }
+}
+
+std::string CommandServer::answer(const std::string& request) {
+  // The handler must not throw; if it does anyway, the robot keeps serving (an exception escaping this
+  // thread would end the process).
+  try {
+    return handler_(request);
+  } catch (const std::exception& e) {
+    ++handler_failures_;
+    telemetry::Reply r;
+    r.ok = false;
+    r.error = "request: the robot could not handle it (" + std::string(e.what()) + ")";
+    return telemetry::encode_reply(r);
+  } catch (...) {
+    ++handler_failures_;
+    telemetry::Reply r;
+    r.ok = false;
+    r.error = "request: the robot could not handle it";
+    return telemetry::encode_reply(r);
   }
 }
 
 void CommandServer::authenticate() {
   // ZAP request (RFC 27): version, request id, domain, address, routing id, mechanism, credentials...
   std::vector<std::string> req;
+  std::size_t count = 0;
   while (!stopping_) {
-    if (!wait_readable(s_->zap, poll_ms_) || !recv_all(s_->zap, req) || req.size() < 6) continue;
+    if (!wait_readable(s_->zap, poll_ms_) || !recv_all(s_->zap, req, count) || req.size() < 6) continue;
     const auto& allowed = curve_->allowed_client_public_z85;
     const bool ok = req[5] == "CURVE" && req.size() >= 7 &&
                     std::find(allowed.begin(), allowed.end(), z85_of(req[6])) != allowed.end();

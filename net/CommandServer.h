@@ -26,7 +26,8 @@ struct CommandServerOptions {
   // smaller oversized ones reach decode_request, which rejects them with a reply.
 };
 
-/// Turns one request into its reply. Runs on the server thread; must not throw.
+/// Turns one request (one frame) into its reply. Runs on the server thread; should not throw (an exception is
+/// caught, counted and answered with ok false).
 using CommandHandler = std::function<std::string(const std::string& request)>;
 
 class CommandServer {
@@ -45,11 +46,16 @@ class CommandServer {
   /// CURVE handshakes refused by the ZAP handler (unknown client key).
   std::uint64_t refused() const { return refused_; }
   std::uint64_t accepted() const { return accepted_; }
+  /// Requests that were not exactly one frame (answered with ok false, not passed to the handler).
+  std::uint64_t bad_framing() const { return bad_framing_; }
+  /// Requests whose handler threw (answered with ok false; the server keeps serving).
+  std::uint64_t handler_failures() const { return handler_failures_; }
 
  private:
   struct Sockets;
   CommandServer(std::unique_ptr<Sockets> s, CommandHandler handler, const CommandServerOptions& options);
   void serve();
+  std::string answer(const std::string& request);
   void authenticate();
 
   std::unique_ptr<Sockets> s_;
@@ -61,6 +67,8 @@ class CommandServer {
   std::atomic<std::uint64_t> served_{0};
   std::atomic<std::uint64_t> refused_{0};
   std::atomic<std::uint64_t> accepted_{0};
+  std::atomic<std::uint64_t> bad_framing_{0};
+  std::atomic<std::uint64_t> handler_failures_{0};
   std::thread server_thread_;
   std::thread zap_thread_;
 };

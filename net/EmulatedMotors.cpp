@@ -54,6 +54,14 @@ telemetry::Reply EmulatedMotors::handle(const telemetry::Request& request, doubl
   telemetry::Reply reply;
   reply.id = request.id;
   const telemetry::Command& c = request.command;
+  const bool is_move = std::holds_alternative<telemetry::MoveTo>(c) || std::holds_alternative<telemetry::RotateTo>(c);
+  if (is_move && queue_.size() >= static_cast<std::size_t>(telemetry::kMaxMotionQueue)) {
+    // Bounded: a client that floods moves gets a refusal it can act on, never unbounded memory.
+    reply.ok = false;
+    reply.error = std::string(telemetry::command_name(c)) + ": queue full (" + std::to_string(queue_.size()) +
+                  " moves queued, at most " + std::to_string(telemetry::kMaxMotionQueue) + "; send stop or wait)";
+    return reply;
+  }
   if (const auto* m = std::get_if<telemetry::MoveTo>(&c)) {
     queue_.push_back({false, m->target_mm, 0.0});
   } else if (const auto* r = std::get_if<telemetry::RotateTo>(&c)) {
@@ -61,8 +69,16 @@ telemetry::Reply EmulatedMotors::handle(const telemetry::Request& request, doubl
   } else if (const auto* a = std::get_if<telemetry::SetActuator>(&c)) {
     auto it = actuators_.begin();
     while (it != actuators_.end() && it->first != a->name) ++it;
-    if (it == actuators_.end()) actuators_.emplace_back(a->name, a->angle_rad);
-    else it->second = a->angle_rad;
+    if (it != actuators_.end()) {
+      it->second = a->angle_rad;
+    } else if (actuators_.size() < telemetry::kMaxActuators) {
+      actuators_.emplace_back(a->name, a->angle_rad);
+    } else {
+      reply.ok = false;
+      reply.error = "set_actuator: name: " + telemetry::quote_for_message(a->name) + " would be actuator " +
+                    std::to_string(actuators_.size() + 1) + "; this robot has at most " +
+                    std::to_string(telemetry::kMaxActuators);
+    }
   } else if (std::holds_alternative<telemetry::Stop>(c)) {
     if (active_) pose_ = pose_at(t_s);
     active_ = false;

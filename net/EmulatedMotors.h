@@ -3,7 +3,9 @@
 /// move_to targets are queued and executed one after the other with the motion model (rotate on the spot
 /// towards the target, then drive straight, trapezoidal profiles); rotate_to queues a turn on the spot;
 /// stop halts at once (the emulator does not model braking) and clears the queue; set_actuator stores an
-/// angle. No sockets and no clock: the caller passes the time, so it is tested like any core class.
+/// angle. The queue holds at most telemetry::kMaxMotionQueue moves and the robot at most kMaxActuators
+/// actuators: further ones are refused with ok false. No sockets and no clock: the caller passes the time,
+/// so it is tested like any core class.
 #include <deque>
 #include <string>
 #include <utility>

@@ -15,10 +15,8 @@ class SubscriberSource final : public workbench::FrameSource {
     sub_->drain(received_);
     for (ReceivedFrame& f : received_) out.push_back({f.received_s, std::move(f.frame)});
   }
-  std::uint64_t dropped() const override {
-    const SubscriberCounters c = sub_->counters();
-    return c.dropped + c.bad_framing;
-  }
+  std::uint64_t dropped() const override { return sub_->counters().dropped; }
+  std::uint64_t bad_framing() const override { return sub_->counters().bad_framing; }
   std::string describe() const override { return endpoint_; }
 
  private:

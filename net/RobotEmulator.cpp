@@ -59,6 +59,7 @@ void RobotEmulator::stop() {
 std::string RobotEmulator::telemetry_endpoint() const { return publisher_ ? publisher_->endpoint() : std::string(); }
 std::string RobotEmulator::command_endpoint() const { return server_ ? server_->endpoint() : std::string(); }
 std::uint64_t RobotEmulator::commands_refused() const { return server_ ? server_->refused() : 0; }
+std::uint64_t RobotEmulator::commands_bad_framing() const { return server_ ? server_->bad_framing() : 0; }
 
 std::vector<TruePose> RobotEmulator::true_log() const {
   const std::lock_guard<std::mutex> lock(mutex_);

@@ -57,6 +57,8 @@ class RobotEmulator {
   /// Pose messages sent so far (one per period; the other topics go with them).
   std::uint64_t poses_published() const { return poses_published_; }
   std::uint64_t commands_refused() const;
+  /// Requests that were not exactly one frame (refused and counted by the command server).
+  std::uint64_t commands_bad_framing() const;
   std::vector<TruePose> true_log() const;
   /// The log as text: a header line, then `time_s x_mm y_mm theta_rad` per line.
   std::string true_log_text() const;

@@ -1038,13 +1038,14 @@ void WorkbenchWindow::live_tab() {
 
 void WorkbenchWindow::live_details(const telemetry::LiveState& state, const std::vector<workbench::Ghost>& ghosts) {
   const telemetry::LinkCounters& c = state.counters();
-  if (c.invalid > 0) {
+  if (c.invalid > 0 || c.bad_framing > 0) {
     std::string by;
     for (int p = 1; p < telemetry::kProblemCount; ++p) {
       if (c.invalid_by_problem[static_cast<std::size_t>(p)] == 0) continue;
       by += std::string(by.empty() ? "" : ", ") + telemetry::to_string(static_cast<telemetry::Problem>(p)) + " " +
             std::to_string(c.invalid_by_problem[static_cast<std::size_t>(p)]);
     }
+    if (c.bad_framing > 0) by += std::string(by.empty() ? "" : ", ") + "bad framing " + std::to_string(c.bad_framing);
     ImGui::TextColored(im4(kErrorText), "rejected: %s", by.c_str());
   }
   if (const auto& m = state.match()) ImGui::Text("match t = %.2f s, score %d : %d", m->time_s, m->score, m->opponent_score);

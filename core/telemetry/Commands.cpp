@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "common/JsonReader.h"
 #include "telemetry/PayloadReader.h"
 
 namespace eurosim::telemetry {
@@ -82,7 +83,7 @@ std::string encode_request(const Request& r) {
   OJson j = header(r.id);
   j["cmd"] = command_name(r.command);
   std::visit([&j](const auto& c) { add_fields(j, c); }, r.command);
-  return j.dump();
+  return dump_json(j);
 }
 
 std::string encode_reply(const Reply& r) {
@@ -100,7 +101,7 @@ std::string encode_reply(const Reply& r) {
     for (const auto& [name, angle] : s.actuators) a[name] = angle;
     j["actuators"] = a;
   }
-  return j.dump();
+  return dump_json(j);
 }
 
 DecodedRequest decode_request(std::string_view text, const FieldSpec& field) {
@@ -155,6 +156,13 @@ Reply rejection_reply(const DecodedRequest& d) {
   r.ok = false;
   r.error = d.error.empty() ? std::string("request: not a valid request") : d.error;
   return r;
+}
+
+std::string bad_framing_reply(std::size_t frames) {
+  Reply r;
+  r.ok = false;
+  r.error = "request: expected one frame (one JSON object), got " + std::to_string(frames);
+  return encode_reply(r);
 }
 
 }  // namespace eurosim::telemetry

@@ -30,8 +30,13 @@ namespace eurosim::telemetry {
 inline constexpr std::size_t kMaxCommandBytes = 16 * 1024;
 /// Request ids are integers in [-kMaxCommandId, kMaxCommandId] (exact in every JSON implementation).
 inline constexpr std::int64_t kMaxCommandId = (std::int64_t{1} << 53) - 1;
-/// Actuator names are 1..kMaxActuatorNameBytes bytes. [Units: bytes]
+/// Actuator names are 1..kMaxActuatorNameBytes bytes, without control characters. [Units: bytes]
 inline constexpr std::size_t kMaxActuatorNameBytes = 64;
+/// Moves (move_to and rotate_to) EuroSim's emulated MotorController queues at most: one more is refused with
+/// `ok: false` and "queue full" (see docs/telemetry.md); a real robot may choose a smaller queue.
+inline constexpr int kMaxMotionQueue = 1000;
+/// Actuators the emulated MotorController keeps at most: set_actuator for a further name is refused.
+inline constexpr std::size_t kMaxActuators = 32;
 
 struct MoveTo {
   Vec2 target_mm;  ///< within the field plus kFieldMarginMm
@@ -93,5 +98,8 @@ DecodedReply decode_reply(std::string_view text, const FieldSpec& field);
 
 /// The reply a server sends for a request it could not decode: ok false, the decoder's message, its id.
 Reply rejection_reply(const DecodedRequest& d);
+
+/// The reply to a request that did not come as exactly one frame: ok false, no id (nothing was decoded).
+std::string bad_framing_reply(std::size_t frames);
 
 }  // namespace eurosim::telemetry

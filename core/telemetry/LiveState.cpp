@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/Text.h"
+
 namespace eurosim::telemetry {
 namespace {
 
@@ -53,7 +55,7 @@ void LiveState::apply(double rx_s, const Decoded& d) {
       ++counters_.version_mismatches;
       counters_.last_version_seen = d.version;
     }
-    last_error_ = d.error;
+    last_error_ = printable(d.error);  // decoders already make it printable; the status line relies on it
     return;
   }
   ++counters_.valid;

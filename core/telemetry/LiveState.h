@@ -81,6 +81,7 @@ struct LinkCounters {
   std::uint64_t invalid = 0;
   std::array<std::uint64_t, kProblemCount> invalid_by_problem{};  ///< indexed by Problem
   std::uint64_t dropped = 0;            ///< lost before decoding (queue overflow), as reported by the network layer
+  std::uint64_t bad_framing = 0;        ///< discarded before decoding: not exactly 3 frames (network layer)
   std::uint64_t version_mismatches = 0; ///< payloads with a "v" that is a number other than kProtocolVersion
   int last_version_seen = 0;            ///< the last such "v" (0 when none)
   std::uint64_t ignored_robots = 0;     ///< valid messages about robots beyond LiveConfig::max_robots
@@ -94,6 +95,8 @@ class LiveState {
   void apply(double rx_s, const Decoded& d);
   /// Messages the network layer lost before decoding (receive queue overflow).
   void add_dropped(std::uint64_t count) { counters_.dropped += count; }
+  /// Messages the network layer discarded for their number of frames (counted as bad framing).
+  void add_bad_framing(std::uint64_t count) { counters_.bad_framing += count; }
 
   /// Connected, Stale or Disconnected at `now_s` (see LiveConfig).
   LinkStatus status(double now_s) const;
@@ -113,7 +116,7 @@ class LiveState {
   const std::optional<MatchMsg>& match() const { return match_; }
   const std::optional<OpponentMsg>& opponent() const { return opponent_; }
   const Ring<TimedEvent>& events() const { return events_; }
-  /// The last rejection's message (for the status line), empty when none.
+  /// The last rejection's message (for the status line), empty when none; always printable (Text.h).
   const std::string& last_error() const { return last_error_; }
   const LiveConfig& config() const { return config_; }
 

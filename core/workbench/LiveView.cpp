@@ -135,6 +135,11 @@ void LiveView::update(double now_s) {
     state_.add_dropped(dropped - dropped_seen_);
     dropped_seen_ = dropped;
   }
+  const std::uint64_t bad_framing = source_->bad_framing();
+  if (bad_framing > bad_framing_seen_) {
+    state_.add_bad_framing(bad_framing - bad_framing_seen_);
+    bad_framing_seen_ = bad_framing;
+  }
 }
 
 bool LiveView::start_recording(const std::string& path, const std::string& started) {

@@ -27,6 +27,8 @@ class FrameSource {
   virtual void poll(std::vector<telemetry::RecordedFrame>& out) = 0;
   /// Frames lost before they could be queued, in total so far.
   virtual std::uint64_t dropped() const { return 0; }
+  /// Messages discarded for their number of frames (not exactly 3), in total so far.
+  virtual std::uint64_t bad_framing() const { return 0; }
   virtual std::string describe() const = 0;
 };
 
@@ -93,6 +95,7 @@ class LiveView {
   std::unique_ptr<telemetry::RecordingWriter> writer_;
   std::vector<telemetry::RecordedFrame> scratch_;
   std::uint64_t dropped_seen_ = 0;
+  std::uint64_t bad_framing_seen_ = 0;
   double now_s_ = 0.0;
   std::string error_;
 };
