@@ -14,8 +14,8 @@ constexpr const char* kDescription =
     "Without a subcommand it opens the GUI on the default map when a display is available.";
 
 constexpr const char* kFooter =
-    "\nExit codes: 0 success, 1 runtime failure, 2 bad input or usage; live: 3 never connected,\n"
-    "4 connection lost (telemetry stopped and had not resumed at the end).\n"
+    "\nExit codes: 0 success, 1 runtime failure, 2 bad input or usage; live and sim --robot: 3 never\n"
+    "connected (no telemetry / the robot never answered), 4 connection lost (and not back at the end).\n"
     "Run 'eurosim SUBCOMMAND --help' for the options of a subcommand.";
 
 }  // namespace

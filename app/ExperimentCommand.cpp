@@ -16,6 +16,8 @@
 #include "ExitCodes.h"
 #include "ExperimentFigures.h"
 #include "StopSignal.h"
+#include "common/AtomicFile.h"
+#include "common/InputLimits.h"
 #include "experiment/Report.h"
 
 namespace eurosim::app {
@@ -183,7 +185,7 @@ bool jobs_to_run(const ExperimentArgs& a, const ExperimentSpec& e, const Setting
     std::string text, why;
     const std::string file = (fs::path(dir) / experiment::job_file_name(j)).string();
     bool done = false;
-    if (read_whole_file(file, text, why)) {
+    if (read_whole_file(file, text, why, kMaxJobFileBytes)) {
       workbench::Loaded<JobResult> r = experiment::parse_job(text, file);
       done = r.ok() && r.value->job.seed == j.seed && r.value->job.index == j.index &&
              r.value->job.episodes == j.episodes && r.value->experiment == e.name;
@@ -196,12 +198,30 @@ bool jobs_to_run(const ExperimentArgs& a, const ExperimentSpec& e, const Setting
   return true;
 }
 
+/// A job file's writer killed between creating its temporary file and renaming it leaves `*.tmp-XXXXXX` in
+/// DIR/jobs: the next run removes them, and says so. (Two runs must not write into one folder at once.)
+void remove_leftover_temporaries(const std::string& dir) {
+  const std::vector<std::string> left = leftover_temporary_files((fs::path(dir) / "jobs").string());
+  std::size_t removed = 0;
+  for (const std::string& f : left) {
+    std::error_code ec;
+    if (fs::remove(f, ec)) ++removed;
+    else std::cerr << f << ": cannot remove this temporary file: " << ec.message() << "\n";
+  }
+  if (removed > 0) {
+    std::cerr << dir << "/jobs: removed " << removed << " temporary file" << (removed == 1 ? "" : "s")
+              << " left by an interrupted run (" << fs::path(left.front()).filename().string()
+              << (removed > 1 ? ", ..." : "") << ")\n";
+  }
+}
+
 int run_one(const ExperimentArgs& a, const ExperimentSpec& e, const std::string& dir) {
   const Settings s = settings_of(a, e);
   experiment::MapSet maps;
   if (!load_maps(a, e, maps)) return kExitBadInput;
   std::vector<JobSpec> jobs;
   if (!jobs_to_run(a, e, s, dir, jobs)) return kExitBadInput;
+  remove_leftover_temporaries(dir);
 
   // Every finished job is written at once, so an interrupted run keeps its work (continue with --resume).
   JobProgress progress(e.name, jobs.size());

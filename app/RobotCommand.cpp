@@ -7,6 +7,7 @@
 
 #include "Cli.h"
 #include "CurveKeys.h"
+#include "Endpoint.h"
 #include "ExitCodes.h"
 #include "RobotEmulator.h"
 #include "StopSignal.h"
@@ -48,6 +49,13 @@ int run_robot(RobotArgs a) {
   std::optional<learn::Policy> policy;
   if (!resolve_inputs(a, map, policy)) return kExitBadInput;
   a.emulator.telemetry.allow_remote = a.emulator.commands.allow_remote = a.allow_remote;
+  // An endpoint the bind guard refuses is a usage error (exit 2), unlike a port already in use (exit 1).
+  for (const std::string* endpoint : {&a.emulator.telemetry.endpoint, &a.emulator.commands.endpoint}) {
+    if (const std::string why = net::check_bind_endpoint(*endpoint, a.allow_remote); !why.empty()) {
+      std::cerr << "eurosim robot: " << why << "\n";
+      return kExitBadInput;
+    }
+  }
   a.emulator.keep_log = !a.log.empty();
   net::RobotEmulator robot(*map, a.emulator);
   std::string error;
@@ -65,7 +73,8 @@ int run_robot(RobotArgs a) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   robot.stop();
   std::cout << "published " << robot.poses_published() << " samples, refused " << robot.commands_refused()
-            << " unauthenticated clients" << std::endl;
+            << " unauthenticated clients and " << robot.commands_bad_framing() << " requests of other than one frame"
+            << std::endl;
   if (a.log.empty()) return kExitOk;
   const WriteResult w = write_file_atomically(a.log, robot.true_log_text());
   if (!w.ok) std::cerr << w.error << "\n";

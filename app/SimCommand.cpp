@@ -12,6 +12,7 @@
 #include "ExitCodes.h"
 #include "Version.h"
 #include "common/AtomicFile.h"
+#include "common/JsonReader.h"
 #include "learn/PolicyFile.h"
 #include "match/Match.h"
 #include "match/MatchRecord.h"
@@ -58,6 +59,21 @@ void print_timeline(const match::Match& m) {
   }
 }
 
+/// A match on a robot that never answered, or stopped answering, is not a match: exit 3 or 4 as `live` does.
+int robot_exit_code(const net::RemoteMotors& remote, const std::string& endpoint) {
+  if (remote.answered() == 0) {
+    std::cerr << "eurosim sim: never reached the robot at " << endpoint << " (" << remote.error()
+              << "); the score above is not a match result\n";
+    return kExitNeverConnected;
+  }
+  if (remote.unreachable()) {
+    std::cerr << "eurosim sim: lost the robot at " << endpoint << " (" << remote.error()
+              << ") and it had not answered again at the end\n";
+    return kExitConnectionLost;
+  }
+  return kExitOk;
+}
+
 int run_sim(const SimArgs& a) {
   std::optional<Map> map = load_map_reporting(a.map);
   if (!map) return kExitBadInput;
@@ -80,6 +96,7 @@ int run_sim(const SimArgs& a) {
   int stops = 0;
   int collisions = 0;
   config.duration_s = a.duration_s;
+  std::shared_ptr<net::RemoteMotors> remote;  // --robot: its drives, and whether they ever answered
   if (!a.robot.empty()) {
     if (a.runs != 1) {
       std::cerr << "eurosim sim: --runs: a match on a real robot is one match (got " << a.runs << ")\n";
@@ -96,7 +113,8 @@ int run_sim(const SimArgs& a) {
         return kExitBadInput;
       }
     }
-    config.motors = std::make_shared<net::RemoteMotors>(o, map->field);
+    remote = std::make_shared<net::RemoteMotors>(o, map->field);
+    config.motors = remote;
     std::cout << "driving the robot at " << a.robot << " in real time for " << a.duration_s << " s\n";
   }
   match::NavMeshNavigatorFactory navigators;  // each mesh is built once for all the matches
@@ -132,7 +150,7 @@ int run_sim(const SimArgs& a) {
         for (const auto& [name, pts] : m.score(ours).rows()) j["score"][name] = pts;
         for (const auto& [name, pts] : m.score(opposite(ours)).rows()) j["opponent_score"][name] = pts;
         for (const match::MatchEvent& e : m.events()) j["events"].push_back({{"t", e.t}, {"robot", e.robot}, {"kind", e.kind}, {"detail", e.detail}});
-        std::cout << j.dump(2) << "\n";
+        std::cout << dump_json(j, 2) << "\n";
       } else {
         print_timeline(m);
         print_breakdown(m, ours);
@@ -141,6 +159,7 @@ int run_sim(const SimArgs& a) {
       }
     }
   }
+  if (remote) return robot_exit_code(*remote, a.robot);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (a.runs > 1) {
     double mean = 0;
@@ -185,6 +204,8 @@ void add_sim_command(CLI::App& app, Action& action) {
   cmd->add_option("--record", a->record, "Write the match record (JSON Lines) of a single match");
   cmd->add_flag("--no-emergency-stop", a->no_emergency_stop, "Disable the emergency stop");
   cmd->add_flag("--json", a->json, "Print JSON");
+  cmd->footer("Exit codes: 0 ok, 1 cannot write the record, 2 bad input; with --robot also 3 the robot never "
+              "answered, 4 the robot stopped answering and had not answered again at the end.");
   cmd->callback([&action, a] { action = [a] { return run_sim(*a); }; });
 }
 

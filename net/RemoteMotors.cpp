@@ -11,10 +11,12 @@ bool RemoteMotors::send(const telemetry::Command& c, telemetry::Reply* reply) {
   r.id = next_id_++;
   r.command = c;
   const CommandResult result = client_.request(telemetry::encode_request(r));
+  unreachable_ = !result.ok;
   if (!result.ok) {
     error_ = result.error;
     return false;
   }
+  ++answered_;
   const telemetry::DecodedReply d = telemetry::decode_reply(result.reply, field_);
   if (!d.reply) {
     error_ = "bad reply to " + std::string(telemetry::command_name(c)) + ": " + d.error;

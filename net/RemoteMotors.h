@@ -21,6 +21,11 @@ class RemoteMotors final : public match::Motors {
   bool poll(Pose& pose, bool& moving) override;
   const std::string& error() const override { return error_; }
 
+  /// Requests the robot answered so far (with any reply, even a refusal): 0 means it was never reached.
+  std::uint64_t answered() const { return answered_; }
+  /// True when the latest request got no reply at all (the robot is lost, or was never there).
+  bool unreachable() const { return unreachable_; }
+
  private:
   /// Sends one request; false (error_ set) on no reply or an error reply.
   bool send(const telemetry::Command& c, telemetry::Reply* reply = nullptr);
@@ -29,6 +34,8 @@ class RemoteMotors final : public match::Motors {
   FieldSpec field_;
   std::int64_t next_id_ = 1;
   std::string error_;
+  std::uint64_t answered_ = 0;
+  bool unreachable_ = false;
 };
 
 }  // namespace eurosim::net
