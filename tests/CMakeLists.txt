@@ -53,5 +53,6 @@ if(EUROSIM_GUI)
   add_subdirectory(gui)
 endif()
 
+add_subdirectory(hostile)
 add_subdirectory(net)
 add_subdirectory(plot)

@@ -11,6 +11,7 @@
 #include "match/Match.h"
 #include "match/MatchRecord.h"
 #include "match/NavMeshNavigator.h"
+#include "common/JsonReader.h"
 #include "telemetry/Commands.h"
 #include "telemetry/LiveState.h"
 #include "telemetry/Recording.h"
@@ -121,7 +122,7 @@ TEST(Telemetry, EveryProblemHasItsMessage) {
       {"match", R"({"v":1,"time_s":1,"score":0.5,"opponent_score":0})", "1", Problem::BadField,
        "match: score: expected an integer, got 0.5"},
       {"match", R"({"v":1,"time_s":1,"score":0,"opponent_score":0})", "abc", Problem::BadTimestamp,
-       "match: timestamp: expected non-negative seconds as a decimal number, got \"abc\""},
+       "match: timestamp: expected seconds in 0..1e11 as a decimal number, got \"abc\""},
       {"match", R"({"v":1,"time_s":1,"score":0,"opponent_score":0})", "inf", Problem::BadTimestamp, "match: timestamp: "},
       {"match", R"({"v":1,"time_s":1,"score":0,"opponent_score":0})", " 1", Problem::BadTimestamp, "match: timestamp: "},
       {"sensors", R"({"v":1,"robot":"r","front_mm":-1,"rear_left_mm":0,"rear_right_mm":0})", "1", Problem::OutOfRange,
@@ -146,13 +147,20 @@ TEST(Telemetry, EveryProblemHasItsMessage) {
     EXPECT_EQ(d.error.rfind(c.error, 0), 0u) << "got: " << d.error << "\nwanted: " << c.error;
   }
   EXPECT_EQ(decode("match", R"({"v":7,"time_s":1})", "1", kField).version, 7);
-  // Deep nesting within the size limit neither overflows the stack nor gets through.
+  // Deep nesting within the size limit neither overflows the stack nor gets through; an unknown field may
+  // nest up to the depth limit of every reader (kMaxJsonDepth levels, the payload itself included).
   const std::string deep = std::string(30000, '[') + std::string(30000, ']');
   EXPECT_EQ(decode("pose", deep, "1", kField).problem, Problem::BadJson);
-  std::string nested = R"({"v":1,"robot":"r","x_mm":1,"y_mm":1,"theta_rad":0,"extra":)";
-  for (int i = 0; i < 5000; ++i) nested += R"({"a":)";
-  nested += "1" + std::string(5000, '}') + "}";
-  EXPECT_EQ(decode("pose", nested, "1", kField).problem, Problem::None);
+  const auto nested = [](int levels) {
+    std::string text = R"({"v":1,"robot":"r","x_mm":1,"y_mm":1,"theta_rad":0,"extra":)";
+    for (int i = 0; i < levels; ++i) text += R"({"a":)";
+    return text + "1" + std::string(static_cast<std::size_t>(levels), '}') + "}";
+  };
+  EXPECT_EQ(decode("pose", nested(kMaxJsonDepth - 1), "1", kField).problem, Problem::None);
+  const Decoded too_deep = decode("pose", nested(kMaxJsonDepth), "1", kField);
+  EXPECT_EQ(too_deep.problem, Problem::BadJson);
+  EXPECT_EQ(too_deep.error, "pose: invalid JSON: byte 374: nested deeper than 64 levels of arrays and objects (the "
+                            "limit of every EuroSim reader)");
 }
 
 // ---------------------------------------------------------------------------------------------------------

@@ -5,6 +5,7 @@ add_executable(eurosim_net_tests
   EndpointAndKeysTest.cpp
   TelemetryLinkTest.cpp
   HostilePublisherTest.cpp
+  HostileRobotTest.cpp
   CommandLinkTest.cpp
   RobotProcessTest.cpp
   RemoteMotorsTest.cpp
