@@ -10,6 +10,7 @@ add_executable(eurosim_tests
   core/MirrorTest.cpp
   core/ScoringTest.cpp
   core/AtomicFileTest.cpp
+  core/InputPolicyTest.cpp
   core/GridEnvTest.cpp
   core/GridSolverTest.cpp
   core/FeaturesTest.cpp

@@ -28,11 +28,13 @@ namespace {
 namespace fs = std::filesystem;
 
 #ifdef EUROSIM_SANITIZED_BUILD
-constexpr int kCpuLimitS = 30;           // address/undefined sanitizers run 5-20x slower
-constexpr double kMaxRssMb = 0.0;        // not checked: ASan's shadow memory and quarantine
+constexpr int kCpuLimitS = 30;                     // address/undefined sanitizers run 5-20x slower
+constexpr double kMaxRssMb = 0.0;                  // not checked: ASan's shadow memory and quarantine
+constexpr std::size_t kShapeBytes = 256 * 1024;    // the same shapes, smaller
 #else
 constexpr int kCpuLimitS = 2;
-constexpr double kMaxRssMb = 200.0;
+constexpr double kMaxRssMb = 200.0;  // ru_maxrss: an upper bound, it includes this test's own RSS at fork
+constexpr std::size_t kShapeBytes = 1024 * 1024;
 #endif
 
 struct LimitedRun {
@@ -56,7 +58,8 @@ LimitedRun run_limited(const std::vector<std::string>& args) {
   const std::string err = (fs::temp_directory_path() / ("eurosim_hostile_err_" + tag)).string();
   const pid_t pid = ::fork();
   if (pid == 0) {
-    const rlimit cpu{static_cast<rlim_t>(kCpuLimitS), static_cast<rlim_t>(kCpuLimitS)};
+    // Over the soft limit the kernel sends SIGXCPU (which ends the process), a second later SIGKILL.
+    const rlimit cpu{static_cast<rlim_t>(kCpuLimitS), static_cast<rlim_t>(kCpuLimitS) + 1};
     ::setrlimit(RLIMIT_CPU, &cpu);
     const int in_fd = ::open("/dev/null", O_RDONLY);
     const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -113,7 +116,7 @@ class Folder {
 LimitedRun expect_run(const std::vector<std::string>& args, int exit_code, const std::string& fragment,
                       const std::string& what) {
   const LimitedRun r = run_limited(args);
-  EXPECT_EQ(r.exit_code, exit_code) << what << " (128 + 24 is SIGXCPU: over " << kCpuLimitS << " s of CPU)\n" << r.err;
+  EXPECT_EQ(r.exit_code, exit_code) << what << " (152 = 128 + SIGXCPU: over " << kCpuLimitS << " s of CPU)\n" << r.err;
   EXPECT_NE((r.out + r.err).find(fragment), std::string::npos) << what << ": wanted \"" << fragment << "\" in\n"
                                                                << r.out << r.err.substr(0, 2000);
   if (kMaxRssMb > 0.0) EXPECT_LE(r.max_rss_mb, kMaxRssMb) << what;
@@ -125,7 +128,7 @@ const std::string kSmallGrid = EUROSIM_MAPS_DIR "/thesis/small_1.json";
 
 TEST(HostileCli, EveryLoaderTakesEveryOneMegabyteShapeWithinTheBounds) {
   Folder dir("shapes");
-  for (const hostile::Input& in : hostile::json_shapes(1024 * 1024)) {
+  for (const hostile::Input& in : hostile::json_shapes(kShapeBytes)) {
     const std::string f = dir.file("shape.json", in.text);
     expect_run({"map", "check", f}, 2, "shape.json: ", "map check: " + in.name);
     expect_run({"plan", "--map", kSmallGrid, "--policy", f}, 2, "shape.json: ", "plan --policy: " + in.name);

@@ -27,7 +27,12 @@
 namespace eurosim::test {
 namespace {
 
-constexpr std::size_t kFileBytes = 1024 * 1024;       // the acceptance's "any input of <= 1 MB"
+constexpr std::size_t kMegabyte = 1024 * 1024;  // the acceptance's "any input of <= 1 MB"
+#ifdef EUROSIM_SANITIZED_BUILD
+constexpr std::size_t kFileBytes = kMegabyte / 4;  // the same shapes, smaller: the sanitizers run 5-20x slower
+#else
+constexpr std::size_t kFileBytes = kMegabyte;
+#endif
 constexpr std::size_t kMaxPeakBytes = 200 * 1024 * 1024;
 constexpr std::size_t kMaxAllocatedBytes = 512 * 1024 * 1024;
 
@@ -170,7 +175,7 @@ TEST(HostileLoaders, MapsAtAndBeyondTheComplexityLimits) {
   const auto map = [](const std::string& t) { const MapLoadResult r = parse_map(t); return from(r.problems, r.ok()); };
   // The largest valid field map is accepted.
   const std::string largest = hostile::largest_valid_field_map();
-  EXPECT_LE(largest.size(), kFileBytes);
+  EXPECT_LE(largest.size(), kMegabyte);
   const Outcome ok = measured("map: largest valid field map", map, largest);
   EXPECT_TRUE(ok.accepted) << ok.first;
   // One element over each count limit: refused before validation, naming the limit.

@@ -54,6 +54,27 @@ TEST(CommandLink, ClientReachesARestartedRobotAfterATimeout) {
   EXPECT_GE(client.sockets_opened(), 2);
 }
 
+TEST(CommandLink, AThrowingHandlerIsAnsweredAndCountedAndTheServerKeepsServing) {
+  net::CommandServerOptions o;
+  o.endpoint = kAnyLoopbackPort;
+  std::string error;
+  int calls = 0;
+  auto server = net::CommandServer::start(o, [&](const std::string&) -> std::string {
+    if (++calls == 1) throw std::runtime_error("boom");
+    return telemetry::encode_reply(telemetry::Reply{});
+  }, error);
+  ASSERT_NE(server, nullptr) << error;
+  net::CommandClient client(client_to(server->endpoint()));
+  const net::CommandResult first = client.request("{\"v\":1,\"cmd\":\"stop\"}");
+  ASSERT_TRUE(first.ok);
+  EXPECT_EQ(first.reply, R"x({"v":1,"ok":false,"error":"request: the robot could not handle it (boom)"})x");
+  const net::CommandResult second = client.request("{\"v\":1,\"cmd\":\"stop\"}");
+  ASSERT_TRUE(second.ok);
+  EXPECT_EQ(second.reply, R"({"v":1,"ok":true})");
+  EXPECT_EQ(server->handler_failures(), 1u);
+  EXPECT_EQ(server->bad_framing(), 0u);
+}
+
 struct Keys {
   net::KeyPair server = *net::generate_key_pair();
   net::KeyPair client = *net::generate_key_pair();

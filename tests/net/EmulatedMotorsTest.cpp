@@ -67,5 +67,29 @@ TEST(EmulatedMotors, ActuatorsAndGetState) {
   EXPECT_EQ(r.state->pose.position_mm, kStart.position_mm);
 }
 
+TEST(EmulatedMotors, TheQueueAndTheActuatorsAreBoundedWithARefusal) {
+  EmulatedMotors m(kParams, kStart);
+  // The first move starts at once (it leaves the queue), then kMaxMotionQueue more are queued.
+  for (int i = 0; i <= telemetry::kMaxMotionQueue; ++i) {
+    ASSERT_TRUE(m.handle(req(telemetry::MoveTo{{1500.0 - (i % 2) * 1000.0, 500.0}}), 0.0).ok) << i;
+  }
+  EXPECT_EQ(m.queue_length(), telemetry::kMaxMotionQueue);
+  const telemetry::Reply full = m.handle(req(telemetry::RotateTo{1.0}), 0.0);
+  EXPECT_FALSE(full.ok);
+  EXPECT_EQ(full.id, 7);
+  EXPECT_EQ(full.error, "rotate_to: queue full (1000 moves queued, at most 1000; send stop or wait)");
+  EXPECT_EQ(m.queue_length(), telemetry::kMaxMotionQueue);
+  EXPECT_TRUE(m.handle(req(telemetry::Stop{}), 0.0).ok);  // stop always works, and makes room
+  EXPECT_TRUE(m.handle(req(telemetry::MoveTo{{900.0, 900.0}}), 0.0).ok);
+  for (std::size_t i = 0; i < telemetry::kMaxActuators; ++i) {
+    ASSERT_TRUE(m.handle(req(telemetry::SetActuator{"a" + std::to_string(i), 0.1}), 0.0).ok);
+  }
+  const telemetry::Reply more = m.handle(req(telemetry::SetActuator{"one more", 0.1}), 0.0);
+  EXPECT_FALSE(more.ok);
+  EXPECT_EQ(more.error, "set_actuator: name: \"one more\" would be actuator 33; this robot has at most 32");
+  EXPECT_TRUE(m.handle(req(telemetry::SetActuator{"a0", 0.9}), 0.0).ok);  // a known one still moves
+  EXPECT_EQ(m.actuator("a0"), 0.9);
+}
+
 }  // namespace
 }  // namespace eurosim::net
