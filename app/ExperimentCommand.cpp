@@ -356,7 +356,9 @@ void add_experiment_commands(CLI::App& app, Action& action) {
   run_cmd->add_option("--out,-o", r->out, "Output folder (default experiments/NAME; with `all`: OUT/NAME)");
   run_cmd->add_option("--job", r->only, "Run only job K of the plan (repeatable; see `plan`); no report")
       ->check(CLI::Range(0, 100000000));
-  run_cmd->add_flag("--resume", r->resume, "Skip jobs whose file is already in the output folder");
+  run_cmd->add_flag("--resume", r->resume,
+                    "Skip jobs whose file is already in the output folder (every run removes, and lists, the temporary "
+                    "files an interrupted run left in OUT/jobs)");
   run_cmd->callback([&action, r] { action = [r] { return run(*r); }; });
 
   auto p = std::make_shared<ExperimentArgs>();

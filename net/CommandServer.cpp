@@ -9,6 +9,7 @@
 
 #include "Endpoint.h"
 #include "TelemetrySubscriber.h"
+#include "common/Text.h"
 #include "telemetry/Commands.h"
 
 namespace eurosim::net {
@@ -120,7 +121,7 @@ std::string CommandServer::answer(const std::string& request) {
     ++handler_failures_;
     telemetry::Reply r;
     r.ok = false;
-    r.error = "request: the robot could not handle it (" + std::string(e.what()) + ")";
+    r.error = "request: the robot could not handle it (" + printable(e.what(), 256) + ")";
     return telemetry::encode_reply(r);
   } catch (...) {
     ++handler_failures_;

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "common/JsonReader.h"
+#include "common/Text.h"
 #include "telemetry/PayloadReader.h"
 
 namespace eurosim::telemetry {
@@ -154,7 +155,8 @@ Reply rejection_reply(const DecodedRequest& d) {
   Reply r;
   r.id = d.id;
   r.ok = false;
-  r.error = d.error.empty() ? std::string("request: not a valid request") : d.error;
+  // The decoders' messages are printable and short enough already; the reply must be a valid text field.
+  r.error = d.error.empty() ? std::string("request: not a valid request") : printable(d.error, detail::kMaxTextBytes);
   return r;
 }
 

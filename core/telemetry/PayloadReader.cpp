@@ -35,6 +35,8 @@ OJson parse_object(std::string_view text, const char* context, Problem& problem,
       case JsonProblem::Kind::DuplicateKey: error = prefix + p.path + ": " + p.what; break;
       default: error = prefix + "invalid JSON: byte " + std::to_string(p.offset) + ": " + p.what; break;
     }
+    // A text field's size: the message may travel back in a reply's "error".
+    error = printable(error, kMaxTextBytes);
     return OJson();
   }
   if (!j.is_object()) {
@@ -49,7 +51,7 @@ void PayloadReader::fail(Problem p, const std::string& field, const std::string&
   if (!ok()) return;
   problem_ = p;
   // Printable whatever the field or the message quotes: the error goes into replies, logs and JSON output.
-  error_ = printable(std::string(context_) + ": " + (field.empty() ? what : field + ": " + what));
+  error_ = printable(std::string(context_) + ": " + (field.empty() ? what : field + ": " + what), kMaxTextBytes);
 }
 
 const OJson* PayloadReader::member(const char* key, bool required) {

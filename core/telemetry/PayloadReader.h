@@ -38,7 +38,8 @@ class PayloadReader {
   const std::string& error() const { return error_; }
   const OJson& object() const { return object_; }
 
-  /// Records the first problem as `CONTEXT: FIELD: WHAT`.
+  /// Records the first problem as `CONTEXT: FIELD: WHAT`, printable and at most kMaxTextBytes long (it may
+  /// be sent back as a reply's "error", a text field).
   void fail(Problem p, const std::string& field, const std::string& what);
 
   /// The member `key`, or nullptr (reporting it when `required`).
