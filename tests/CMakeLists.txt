@@ -11,6 +11,7 @@ add_executable(eurosim_tests
   core/ScoringTest.cpp
   core/AtomicFileTest.cpp
   core/InputPolicyTest.cpp
+  core/ReachabilityTest.cpp
   core/GridEnvTest.cpp
   core/GridSolverTest.cpp
   core/FeaturesTest.cpp
