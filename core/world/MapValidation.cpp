@@ -363,7 +363,42 @@ void check_start(const Map& map, const Pose& start, double radius, Team team, co
   }
 }
 
+/// The complexity limits (MapLimits.h) for maps built in memory (the editor); the loader refuses files over
+/// them before this runs. False when over one: the costlier checks are then skipped.
+bool within_limits(const Map& map, Diagnostics& out) {
+  const std::size_t before = out.size();
+  const auto count = [&](std::size_t n, std::size_t limit, const std::string& path, const char* what) {
+    if (n > limit) out.add(path, std::to_string(n) + " " + what + " is over the limit of " + std::to_string(limit));
+  };
+  count(map.elements.size(), kMaxMapElements, "elements", "items");
+  count(map.obstacles.size(), kMaxMapObstacles, "obstacles", "items");
+  count(map.zones.size(), kMaxMapZones, "zones", "items");
+  count(map.robots.size(), kMaxMapRobots, "robots", "items");
+  if (map.opponent) count(map.opponent->waypoints_mm.size(), kMaxWaypoints, "opponent.waypoints_mm", "waypoints");
+  std::size_t points = 0;
+  const auto polygon = [&](const Shape& s, const std::string& path) {
+    if (const auto* p = std::get_if<Polygon>(&s)) {
+      count(p->points.size(), kMaxPolygonPoints, path + ".points_mm", "points");
+      points += p->points.size();
+    }
+  };
+  for (std::size_t i = 0; i < map.obstacles.size(); ++i) polygon(map.obstacles[i].shape, index_path("obstacles", i) + ".shape");
+  for (std::size_t i = 0; i < map.zones.size(); ++i) {
+    count(map.zones[i].shapes.size(), kMaxZoneShapes, index_path("zones", i) + ".shapes", "shapes");
+    for (std::size_t k = 0; k < map.zones[i].shapes.size(); ++k) polygon(map.zones[i].shapes[k], index_path(index_path("zones", i) + ".shapes", k));
+  }
+  if (points > kMaxMapPolygonPoints) {
+    out.add("", "the map's polygons have " + std::to_string(points) + " points in all, over the limit of " +
+                    std::to_string(kMaxMapPolygonPoints));
+  }
+  if (map.field.width_mm > kMaxFieldMm || map.field.height_mm > kMaxFieldMm) {
+    out.add("field", "over the limit of " + format_number(kMaxFieldMm) + " mm per side");
+  }
+  return out.size() == before;
+}
+
 void validate_field(const Map& map, Diagnostics& out) {
+  if (!within_limits(map, out)) return;
   IdRegistry ids(out);
   for (std::size_t i = 0; i < map.obstacles.size(); ++i) {
     const std::string path = index_path("obstacles", i);

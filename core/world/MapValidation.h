@@ -7,7 +7,8 @@
 
 namespace eurosim {
 
-/// Appends every semantic problem of `map` to `out`, with the JSON path of the offending entry.
+/// Appends every semantic problem of `map` to `out`, with the JSON path of the offending entry. A field map
+/// over a complexity limit (MapLimits.h) gets only those problems: the other checks are bounded by them.
 void validate_map(const Map& map, Diagnostics& out);
 
 /// Grid maps: distance in moves from `from` to every cell (row-major, -1 = unreachable), 4-connected,

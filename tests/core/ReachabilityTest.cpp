@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "world/MapFile.h"
+#include "world/MapLimits.h"
+#include "world/MapValidation.h"
 
 using namespace eurosim;
 
@@ -82,4 +84,15 @@ TEST(Reachability, AGapWiderThanTheRobotIsPassableANarrowerOneIsNot) {
     EXPECT_TRUE(reachable(100000, 100000, 600, kind)) << k;  // 100 mm cells: a coarser check
     EXPECT_FALSE(reachable(100000, 100000, 200, kind)) << k;
   }
+}
+
+TEST(MapLimits, ValidationRefusesAMapBuiltOverTheLimitsInMemory) {
+  // The editor builds maps in memory: validation holds them to the loader's limits, and stops there.
+  Map m = *parse_map(wall_map(3000, 2000, 400, Wall::Rects)).map;
+  Element e = m.elements.front();
+  for (std::size_t i = 0; i < kMaxMapElements; ++i) m.elements.push_back(e);  // 1,001, all on one spot
+  Diagnostics d;
+  validate_map(m, d);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d.format("m").front(), "m: elements: 1001 items is over the limit of 1000");
 }
