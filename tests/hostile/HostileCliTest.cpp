@@ -1,7 +1,8 @@
 // The hostile-input suite, as a user meets it: the `eurosim` binary on hostile files, each run under a CPU
 // time limit (RLIMIT_CPU: the kernel ends a run that takes longer, so a quadratic loader fails the test
-// instead of hanging it) with its peak memory read from the kernel (wait4's ru_maxrss). The limit is
-// generous, twice the acceptance's 1 s, and so never flaky; the measured figures are in the test log and in
+// instead of hanging it) with its peak memory read from the kernel (wait4's ru_maxrss). The limit is the
+// acceptance's 1 s of CPU (the slowest case measured takes about a quarter of it; CPU time, not wall time,
+// so a loaded machine does not make it flaky); the measured figures are in the test log and in
 // bench/HostileBench.cpp. Then the file and exit-code rules: regular files only, size caps, kept modes,
 // symbolic links, key sets, left-over temporary files, usage errors.
 #include <gtest/gtest.h>
@@ -32,7 +33,7 @@ constexpr int kCpuLimitS = 30;                     // address/undefined sanitize
 constexpr double kMaxRssMb = 0.0;                  // not checked: ASan's shadow memory and quarantine
 constexpr std::size_t kShapeBytes = 256 * 1024;    // the same shapes, smaller
 #else
-constexpr int kCpuLimitS = 2;
+constexpr int kCpuLimitS = 1;                      // the acceptance: <= 1 s per input
 constexpr double kMaxRssMb = 200.0;  // ru_maxrss: an upper bound, it includes this test's own RSS at fork
 constexpr std::size_t kShapeBytes = 1024 * 1024;
 #endif
