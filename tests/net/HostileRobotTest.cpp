@@ -219,12 +219,13 @@ TEST(HostileRobot, AMatchThatNeverReachedItsRobotExitsThreeAndOneThatLostItFour)
   // Nobody listens: every request times out.
   Child never({"sim", "--robot", "tcp://127.0.0.1:1", "--duration", "0.3"});
   EXPECT_EQ(never.wait(), 3);
-  // A robot that goes away during the match (it runs for 1 s; the match lasts 2 s).
-  // (Each request to a robot that is gone waits 500 ms: short matches keep this test short.)
-  Child robot({"robot", "--bind-telemetry", kAnyLoopbackPort, "--bind-commands", kAnyLoopbackPort, "--duration", "1"});
+  // A robot that goes away during the match (it runs for 3 s; the match lasts 6 s). The robot's 3 s must
+  // cover the match's start: 1 s did not in the sanitizer build on a loaded machine (the match first reached
+  // the robot after it had gone: exit 3). (Each request to a robot that is gone waits 500 ms.)
+  Child robot({"robot", "--bind-telemetry", kAnyLoopbackPort, "--bind-commands", kAnyLoopbackPort, "--duration", "3"});
   endpoint_in(robot.line());
   const std::string commands = endpoint_in(robot.line());
-  Child lost({"sim", "--robot", commands, "--duration", "2"});
+  Child lost({"sim", "--robot", commands, "--duration", "6"});
   EXPECT_EQ(robot.wait(), 0);
   EXPECT_EQ(lost.wait(), 4);
 }
