@@ -10,6 +10,8 @@ add_executable(eurosim_tests
   core/MirrorTest.cpp
   core/ScoringTest.cpp
   core/AtomicFileTest.cpp
+  core/InputPolicyTest.cpp
+  core/ReachabilityTest.cpp
   core/GridEnvTest.cpp
   core/GridSolverTest.cpp
   core/FeaturesTest.cpp
@@ -57,6 +59,7 @@ if(EUROSIM_GUI)
   add_subdirectory(gui)
 endif()
 
+add_subdirectory(hostile)
 add_subdirectory(net)
 add_subdirectory(plot)
 

@@ -66,7 +66,7 @@ PlanLoadResult parse_plan(const std::string& text) {
 
 PlanLoadResult load_plan_file(const std::string& path) {
   PlanLoadResult failed;
-  const std::optional<std::string> text = read_input_file(path, failed.problems);
+  const std::optional<std::string> text = read_input_file(path, failed.problems, kMaxPlanFileBytes);
   return text ? parse_plan(*text) : failed;
 }
 
