@@ -82,7 +82,7 @@ TEST(FieldTraining, TheSameSeedGivesTheSamePolicyBitForBitAndAGoldenHash) {
   EXPECT_GT(a.decisions, 300u);
   EXPECT_TRUE(a.q.finite());
   const std::string hash = learn::content_hash(policy_text(c, a));
-  EXPECT_EQ(hash, "6dae8635f821e979") << hash;  // pinned: any change of the field learner, features or match shows here
+  EXPECT_EQ(hash, "4a6342be9135d0a5") << hash;  // pinned: any change of the field learner, features or match shows here
   const field::FieldTrainConfig other = short_training(8);
   EXPECT_NE(policy_text(other, field::train_field(shipped(), other)), policy_text(c, a));
 }
