@@ -20,19 +20,23 @@ struct GenerateArgs {
   int time_limit = 0;
   bool opponent = false;
   int blocked = 0;
+  int boxes = 0;   // 0: the preset's
+  int stands = 0;  // 0: the preset's
   std::string name;
   std::string out;
 };
 
 int generate(const GenerateArgs& a) {
-  const auto preset = grid::find_preset(a.preset);
+  auto preset = grid::find_preset(a.preset);
   if (!preset) {
     std::cerr << "eurosim map generate: --preset: expected small, medium or large, got \"" << a.preset << "\"\n";
     return kExitBadInput;
   }
+  if (a.boxes > 0) preset->boxes = a.boxes;
+  if (a.stands > 0) preset->stands = a.stands;
   if (!grid::preset_fits(*preset, a.blocked)) {
-    std::cerr << "eurosim map generate: --blocked: " << a.blocked << " blocked cells do not fit beside the "
-              << preset->boxes << " boxes and " << preset->stands << " stands of a " << preset->width_cells << "x"
+    std::cerr << "eurosim map generate: " << preset->boxes << " boxes, " << preset->stands << " stands and "
+              << a.blocked << " blocked cells do not fit beside the start on a " << preset->width_cells << "x"
               << preset->height_cells << " grid\n";
     return kExitBadInput;
   }
@@ -140,6 +144,8 @@ void add_grid_commands(CLI::App& app, Action& action) {
   gen->add_option("--time-limit", g->time_limit, "Episode limit in updates (0: none)")->check(CLI::Range(0, 1000000));
   gen->add_flag("--opponent", g->opponent, "Place an opponent next to one box (threat distance 1)");
   gen->add_option("--blocked", g->blocked, "Random blocked cells (everything stays reachable)")->check(CLI::Range(0, 100000));
+  gen->add_option("--boxes", g->boxes, "Boxes instead of the preset's number (same grid)")->check(CLI::Range(1, 10000));
+  gen->add_option("--stands", g->stands, "Stands instead of the preset's number (same grid)")->check(CLI::Range(1, 1000));
   gen->add_option("--name", g->name, "Map name (default: PRESET_seedN)");
   gen->add_option("-o,--output", g->out, "Map file to write")->required();
   gen->callback([&action, g] { action = [g] { return generate(*g); }; });

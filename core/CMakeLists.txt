@@ -14,6 +14,7 @@ add_library(eurosim_core
   grid/GridEnv.cpp
   grid/GridSolver.cpp
   grid/GridBeam.cpp
+  grid/GreedyCompletion.cpp
   grid/MapGenerator.cpp
   learn/Features.cpp
   learn/LinearQ.cpp

@@ -28,19 +28,25 @@ struct Solution {
 };
 
 struct ExactSolverLimits {
-  std::uint64_t max_states = 400'000'000;  ///< table entries the exact DP may allocate (4 bytes each)
+  /// Table entries (4 bytes each) the exact DP may allocate: 250 M is 1 GB. 20 boxes with 2 stands need
+  /// 72 M (290 MB), 14 boxes with 2 stands 0.7 M.
+  std::uint64_t max_states = 250'000'000;
 };
 
 /// Exact optimum by dynamic programming over (picked boxes, closed stands, position, carried), valid for
 /// every variant: time limits, opponent crashes (never chosen when avoidable), carried boxes at the start.
-/// Returns TooLarge when the table would exceed `limits.max_states`.
+/// Only the states the rules allow are stored (see StateTable in GridSolver.cpp). Returns TooLarge when the
+/// table would exceed `limits.max_states`.
 Solution solve_exact(const GridEnv& env, Objective objective, ExactSolverLimits limits = {});
 
-/// Number of DP table entries `solve_exact` would need for this map.
+/// Number of table entries `solve_exact` would need for this map (UINT64_MAX: it cannot index them).
 std::uint64_t exact_state_count(const GridSpec& grid);
 
-/// Greedy baseline: deliver to the nearest open stand when full (or when no box is left), else pick the
-/// nearest box that is not threatened.
+/// Greedy baseline, nearest first: pick the nearest box that is not threatened and, under a time limit, can
+/// still be delivered in time (picked, then carried to the nearest open stand before the limit); when there
+/// is none (or the robot is full), deliver to the nearest open stand; with nothing to deliver, pick the
+/// nearest safe box that fits in the time left, else the nearest safe box. Without a time limit this is
+/// "deliver when full or when no box is left, else the nearest box that is not threatened".
 Solution solve_greedy(const GridEnv& env, Objective objective);
 
 /// The greedy baseline's choice among `legal` in `s` (the rule of solve_greedy).

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "grid/GreedyCompletion.h"
 #include "grid/GridSolver.h"
 #include "world/Scoring.h"
 
@@ -111,87 +112,110 @@ FeatureExtractor::FeatureExtractor(const grid::GridEnv& env, FeatureSet set) : e
   };
   for (const Cell& b : g.boxes) nearest_.push_back(sorted_from(b));
   for (const Cell& s : g.stands) nearest_.push_back(sorted_from(s));
+  for (Feature f : set_.features) {
+    nearest_ranks_ = std::max(nearest_ranks_, f == Feature::DistanceToBox1   ? 1
+                                              : f == Feature::DistanceToBox2 ? 2
+                                              : f == Feature::DistanceToBox3 ? 3
+                                                                             : 0);
+    if (f == Feature::GreedyRollout && !completion_) completion_ = std::make_unique<grid::GreedyCompletion>(env);
+  }
+}
+
+FeatureExtractor::~FeatureExtractor() = default;
+
+FeatureExtractor::Summary FeatureExtractor::summarise(const grid::GridState& s) const {
+  const auto count = [](const std::vector<std::uint8_t>& v) {
+    return static_cast<double>(std::count(v.begin(), v.end(), std::uint8_t{1}));
+  };
+  Summary sum{count(s.box_available), count(s.stand_open), {}};
+  if (completion_) completion_->prepare(s, sum.start);
+  return sum;
 }
 
 void FeatureExtractor::extract(const grid::GridState& s, grid::GridAction a, double* out) const {
-  const GridSpec& g = env_.spec();
-  const bool pick = a.kind == grid::GridAction::Kind::PickBox;
-  const Cell target = pick ? g.boxes[static_cast<std::size_t>(a.target)] : g.stands[static_cast<std::size_t>(a.target)];
-  const int duration = env_.duration(s, a);
-  for (int i = 0; i < set_.size(); ++i) out[i] = value(set_.features[static_cast<std::size_t>(i)], s, a, target, duration);
+  extract(summarise(s), s, a, out);
 }
 
-double FeatureExtractor::nearest_box(const grid::GridState& s, grid::GridAction a, int rank) const {
+void FeatureExtractor::extract_all(const grid::GridState& s, const std::vector<grid::GridAction>& legal, double* out) const {
+  const Summary sum = summarise(s);
+  for (std::size_t i = 0; i < legal.size(); ++i) extract(sum, s, legal[i], out + i * static_cast<std::size_t>(size()));
+}
+
+void FeatureExtractor::nearest_boxes(const grid::GridState& s, grid::GridAction a, double* out) const {
   const bool pick = a.kind == grid::GridAction::Kind::PickBox;
   const auto& list = nearest_[static_cast<std::size_t>(pick ? a.target : n_ + a.target)];
   int seen = 0;
   for (const auto& [d, b] : list) {
     if ((pick && b == a.target) || !s.box_available[static_cast<std::size_t>(b)]) continue;
-    if (++seen == rank) return std::min(1.0, d * scale_);
+    out[seen] = std::min(1.0, d * scale_);
+    if (++seen == nearest_ranks_) return;
   }
-  return 1.0;
+  for (; seen < nearest_ranks_; ++seen) out[seen] = 1.0;
 }
 
-double FeatureExtractor::rollout(const grid::GridState& s, grid::GridAction a) const {
-  thread_local std::vector<grid::GridAction> legal;
-  thread_local grid::GridState t;
-  t = s;
-  env_.step(t, a);
-  grid::complete_greedily(env_, t, legal);
-  return std::clamp((performance(t.outcome) - performance(s.outcome)) / pf_bound_, 0.0, 1.0);
+double FeatureExtractor::rollout(const Summary& sum, grid::GridAction a) const {
+  const grid::OutcomeGain g = completion_->complete_after(sum.start, a);
+  // Pf is a multiple of 0.5 well inside double precision, so this gain is exactly Pf(end) − Pf(now).
+  const double gain = 30.0 * g.delivered + 10.0 * g.picked - 0.5 * g.updates;
+  return std::clamp(gain / pf_bound_, 0.0, 1.0);
 }
 
-double FeatureExtractor::value(Feature f, const grid::GridState& s, grid::GridAction a, Cell target,
-                               int duration) const {
+void FeatureExtractor::extract(const Summary& sum, const grid::GridState& s, grid::GridAction a, double* out) const {
   const GridSpec& g = env_.spec();
   const auto ratio = [](double num, double den) { return den > 0 ? std::clamp(num / den, 0.0, 1.0) : 0.0; };
-  const auto count = [](const std::vector<std::uint8_t>& v) {
-    return static_cast<double>(std::count(v.begin(), v.end(), std::uint8_t{1}));
-  };
   // Board and time features describe the situation right after the action (its afterstate), which is
   // what makes them differ between the candidates of one decision.
   const bool pick = a.kind == grid::GridAction::Kind::PickBox;
+  const Cell target = pick ? g.boxes[static_cast<std::size_t>(a.target)] : g.stands[static_cast<std::size_t>(a.target)];
+  const int duration = env_.duration(s, a);
   const int carried_after = pick ? s.carried + 1 : 0;
-  const double available_after = count(s.box_available) - (pick ? 1.0 : 0.0);
-  const double closed_after = static_cast<double>(g.stands.size()) - count(s.stand_open) + (pick ? 0.0 : 1.0);
+  const double available_after = sum.available - (pick ? 1.0 : 0.0);
+  const double closed_after = static_cast<double>(g.stands.size()) - sum.open + (pick ? 0.0 : 1.0);
   const int updates_after = s.updates + duration;
-  switch (f) {
-    case Feature::PosNorth: return ratio(target.y, g.height_cells - 1);
-    case Feature::PosWest: return ratio(target.x, g.width_cells - 1);
-    case Feature::PosEast: return ratio(g.width_cells - 1 - target.x, g.width_cells - 1);
-    case Feature::PosSouth: return ratio(g.height_cells - 1 - target.y, g.height_cells - 1);
-    case Feature::BoxesCarrying: return ratio(carried_after, g.capacity);
-    case Feature::AvailableBoxes: return ratio(available_after, static_cast<double>(g.boxes.size()));
-    case Feature::TowersBuilt: return ratio(closed_after, static_cast<double>(g.stands.size()));
-    case Feature::TimeActionComplete: return std::min(1.0, duration * scale_);
-    case Feature::DistanceToBox1: return nearest_box(s, a, 1);
-    case Feature::DistanceToBox2: return nearest_box(s, a, 2);
-    case Feature::DistanceToBox3: return nearest_box(s, a, 3);
-    case Feature::TimeLeft:
-      return g.time_limit_updates ? ratio(*g.time_limit_updates - updates_after, *g.time_limit_updates) : 1.0;
-    case Feature::TimeFromBeginning:
-      return g.time_limit_updates ? ratio(updates_after, *g.time_limit_updates) : 0.0;
-    case Feature::DistanceToOpponent:
-      return g.opponent ? std::min(1.0, manhattan(s.robot, g.opponent->cell) * scale_) : 1.0;
-    case Feature::OpponentToTarget:
-      return g.opponent ? std::min(1.0, manhattan(target, g.opponent->cell) * scale_) : 1.0;
-    case Feature::StaticThreat:
-      return a.kind == grid::GridAction::Kind::PickBox && env_.is_threatened(a.target) ? 1.0 : 0.0;
-    case Feature::DynamicThreat:
-      return g.opponent ? std::min(manhattan(target, g.opponent->cell), static_cast<int>(kDynamicThreatRangeCells)) /
-                              kDynamicThreatRangeCells
-                        : 1.0;
-    case Feature::DistanceToStand: {
-      double best = 1.0;
-      for (std::size_t k = 0; k < g.stands.size(); ++k) {
-        if (!s.stand_open[k] || (!pick && static_cast<int>(k) == a.target)) continue;
-        best = std::min(best, env_.stand_distance(static_cast<int>(k), target) * scale_);
+  double nearest[3] = {1.0, 1.0, 1.0};
+  if (nearest_ranks_ > 0) nearest_boxes(s, a, nearest);
+  for (int i = 0; i < set_.size(); ++i) {
+    double v = 0.0;
+    switch (set_.features[static_cast<std::size_t>(i)]) {
+      case Feature::PosNorth: v = ratio(target.y, g.height_cells - 1); break;
+      case Feature::PosWest: v = ratio(target.x, g.width_cells - 1); break;
+      case Feature::PosEast: v = ratio(g.width_cells - 1 - target.x, g.width_cells - 1); break;
+      case Feature::PosSouth: v = ratio(g.height_cells - 1 - target.y, g.height_cells - 1); break;
+      case Feature::BoxesCarrying: v = ratio(carried_after, g.capacity); break;
+      case Feature::AvailableBoxes: v = ratio(available_after, static_cast<double>(g.boxes.size())); break;
+      case Feature::TowersBuilt: v = ratio(closed_after, static_cast<double>(g.stands.size())); break;
+      case Feature::TimeActionComplete: v = std::min(1.0, duration * scale_); break;
+      case Feature::DistanceToBox1: v = nearest[0]; break;
+      case Feature::DistanceToBox2: v = nearest[1]; break;
+      case Feature::DistanceToBox3: v = nearest[2]; break;
+      case Feature::TimeLeft:
+        v = g.time_limit_updates ? ratio(*g.time_limit_updates - updates_after, *g.time_limit_updates) : 1.0;
+        break;
+      case Feature::TimeFromBeginning: v = g.time_limit_updates ? ratio(updates_after, *g.time_limit_updates) : 0.0; break;
+      case Feature::DistanceToOpponent:
+        v = g.opponent ? std::min(1.0, manhattan(s.robot, g.opponent->cell) * scale_) : 1.0;
+        break;
+      case Feature::OpponentToTarget:
+        v = g.opponent ? std::min(1.0, manhattan(target, g.opponent->cell) * scale_) : 1.0;
+        break;
+      case Feature::StaticThreat: v = pick && env_.is_threatened(a.target) ? 1.0 : 0.0; break;
+      case Feature::DynamicThreat:
+        v = g.opponent ? std::min(manhattan(target, g.opponent->cell), static_cast<int>(kDynamicThreatRangeCells)) /
+                             kDynamicThreatRangeCells
+                       : 1.0;
+        break;
+      case Feature::DistanceToStand: {
+        v = 1.0;
+        for (std::size_t k = 0; k < g.stands.size(); ++k) {
+          if (!s.stand_open[k] || (!pick && static_cast<int>(k) == a.target)) continue;
+          v = std::min(v, env_.stand_distance(static_cast<int>(k), target) * scale_);
+        }
+        break;
       }
-      return best;
+      case Feature::GreedyRollout: v = rollout(sum, a); break;
     }
-    case Feature::GreedyRollout: return rollout(s, a);
+    out[i] = v;
   }
-  return 0.0;
 }
 
 }  // namespace eurosim::learn

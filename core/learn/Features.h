@@ -4,11 +4,13 @@
 /// Named feature extractors F(s, a) of the thesis (sections 4.3.2, 5.3.1, 5.4.2), on the grid experiment's
 /// decision state. Every feature is scaled to [0, 1]; `describe_features` documents name, formula and range.
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "grid/GreedyCompletion.h"
 #include "grid/GridEnv.h"
 
 namespace eurosim::learn {
@@ -66,30 +68,46 @@ struct FeatureSet {
 std::optional<FeatureSet> parse_feature_set(const std::string& spec, std::string& error);
 
 /// Computes feature vectors for one map. Holds pairwise distances between the map's boxes and stands so
-/// that extraction is a few table look-ups per feature.
+/// that extraction is a few table look-ups per feature, and for the Rollout feature a greedy completion
+/// that remembers the completions it played: an extractor is used by one thread at a time.
 class FeatureExtractor {
  public:
   FeatureExtractor(const grid::GridEnv& env, FeatureSet set);
+  ~FeatureExtractor();
+  FeatureExtractor(FeatureExtractor&&) = default;
 
   /// Writes F(s, a) into `out` (size() values, each in [0, 1]).
   void extract(const grid::GridState& s, grid::GridAction a, double* out) const;
+
+  /// F(s, a) of every action of `legal`, one row of size() values after the other: what depends on the
+  /// state alone is computed once for all of them. The same values as `extract`, bit for bit.
+  void extract_all(const grid::GridState& s, const std::vector<grid::GridAction>& legal, double* out) const;
 
   const FeatureSet& set() const { return set_; }
   int size() const { return set_.size(); }
 
  private:
-  double value(Feature f, const grid::GridState& s, grid::GridAction a, Cell target, int duration) const;
-  double nearest_box(const grid::GridState& s, grid::GridAction a, int rank) const;
+  /// Counts of the state shared by its candidates.
+  struct Summary {
+    double available = 0.0;  // boxes on the board
+    double open = 0.0;       // stands not yet delivered to
+    grid::GreedyCompletion::Start start;  // the state for the Rollout feature's completions
+  };
+  Summary summarise(const grid::GridState& s) const;
+  void extract(const Summary& sum, const grid::GridState& s, grid::GridAction a, double* out) const;
+  /// DistanceToBox1..nearest_ranks_ of the action's target.
+  void nearest_boxes(const grid::GridState& s, grid::GridAction a, double* out) const;
+  double rollout(const Summary& sum, grid::GridAction a) const;
 
   const grid::GridEnv& env_;
   FeatureSet set_;
-  double rollout(const grid::GridState& s, grid::GridAction a) const;
-
   double scale_ = 1.0;  // 1 / D
   double pf_bound_ = 1.0;
   int n_ = 0;
+  int nearest_ranks_ = 0;  // highest DistanceToBoxK in the set
   /// Per target (boxes 0..n-1, stands n..n+m-1): the boxes sorted by distance from it, with distances.
   std::vector<std::vector<std::pair<int, int>>> nearest_;
+  std::unique_ptr<grid::GreedyCompletion> completion_;  // with GreedyRollout only
 };
 
 }  // namespace eurosim::learn

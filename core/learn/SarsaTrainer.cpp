@@ -17,17 +17,40 @@ struct MapContext {
   FeatureExtractor fx;
 };
 
+/// Index in `legal` of the greedy action (highest Q, first on ties); `rows` receives every candidate's
+/// features (FeatureExtractor::extract_all) and `q_values`, when given, every candidate's Q.
+std::size_t greedy_index(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
+                         const std::vector<grid::GridAction>& legal, std::vector<double>& rows,
+                         std::vector<double>* q_values = nullptr) {
+  const std::size_t nf = static_cast<std::size_t>(fx.size());
+  rows.resize(legal.size() * nf);
+  fx.extract_all(s, legal, rows.data());
+  std::size_t best = 0;
+  double best_q = -INFINITY;
+  if (q_values) q_values->clear();
+  for (std::size_t i = 0; i < legal.size(); ++i) {
+    const double v = q.value(legal[i], rows.data() + i * nf);
+    if (q_values) q_values->push_back(v);
+    if (v > best_q) {
+      best_q = v;
+      best = i;
+    }
+  }
+  return best;
+}
+
 /// ε-greedy choice; writes the chosen action's features into `f`.
 grid::GridAction choose(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
-                        const std::vector<grid::GridAction>& legal, double rho, Rng& rng, std::vector<double>& f) {
-  grid::GridAction a;
+                        const std::vector<grid::GridAction>& legal, double rho, Rng& rng, std::vector<double>& f,
+                        std::vector<double>& rows) {
   if (rng.uniform() < rho) {
-    a = legal[rng.below(legal.size())];
-  } else {
-    a = greedy_action(q, fx, s, legal);
+    const grid::GridAction a = legal[rng.below(legal.size())];
+    fx.extract(s, a, f.data());
+    return a;
   }
-  fx.extract(s, a, f.data());
-  return a;
+  const std::size_t i = greedy_index(q, fx, s, legal, rows);
+  std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>(i * f.size()), f.size(), f.begin());
+  return legal[i];
 }
 
 /// The eligibility traces of a run: one vector per head, cleared at every episode's start.
@@ -43,6 +66,12 @@ class EligibilityTraces {
   /// adds g (accumulating) or sets e_i = g_i wherever g_i ≠ 0 (replacing), and moves the parameters by
   /// step·e. With λ = 0 the traces are exactly g and 0, so this is SARSA(0)'s update.
   void step(QFunction& q, std::size_t k, const Eigen::VectorXd& g, double step) {
+    if (decay_ == 0.0) {
+      // λ = 0 (or γ = 0): every trace is 0 but the acting head's, which is g, so θ_k += step·g is the whole
+      // update, bit for bit (the other heads would add step·0).
+      q.parameters()[k] += step * g;
+      return;
+    }
     for (Eigen::VectorXd& e : e_) e *= decay_;
     Eigen::VectorXd& e = e_[k];
     if (kind_ == Traces::Accumulating) {
@@ -103,20 +132,8 @@ std::optional<SarsaParams> find_params_preset(const std::string& name) {
 
 grid::GridAction greedy_action(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
                                const std::vector<grid::GridAction>& legal, std::vector<double>* q_values) {
-  double f[kMaxFeatures];
-  grid::GridAction best = legal.front();
-  double best_q = -INFINITY;
-  if (q_values) q_values->clear();
-  for (grid::GridAction a : legal) {
-    fx.extract(s, a, f);
-    const double v = q.value(a, f);
-    if (q_values) q_values->push_back(v);
-    if (v > best_q) {
-      best_q = v;
-      best = a;
-    }
-  }
-  return best;
+  thread_local std::vector<double> rows;
+  return legal[greedy_index(q, fx, s, legal, rows, q_values)];
 }
 
 grid::GridState play_greedy(const QFunction& q, const grid::GridEnv& env, const FeatureSet& features,
@@ -176,7 +193,9 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
   std::vector<double> f(static_cast<std::size_t>(nf));
   std::vector<double> f_next(f.size());
   Eigen::VectorXd grad(result.q.parameter_count());
+  std::vector<double> rows;  // features of every candidate of a decision
   std::vector<grid::GridAction> legal;
+  std::vector<Eigen::VectorXd> episode_start = result.q.parameters();
   EligibilityTraces traces(result.q, config.params);
   const SarsaParams& p = config.params;
   for (int e = 0; e < config.episodes; ++e) {
@@ -192,10 +211,10 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
     const double rho = p.rho_decay > 0.0 ? p.rho / (1.0 + p.rho_decay * e) : p.rho;
     grid::GridState s = ctx.env.initial_state();
     if (ctx.env.is_terminal(s)) continue;
-    const std::vector<Eigen::VectorXd> episode_start = result.q.parameters();
+    episode_start = result.q.parameters();  // same sizes: copied without allocating
     traces.clear();
     ctx.env.legal_actions(s, legal);
-    grid::GridAction a = choose(result.q, ctx.fx, s, legal, rho, rng, f);
+    grid::GridAction a = choose(result.q, ctx.fx, s, legal, rho, rng, f, rows);
     for (;;) {
       // Step 2. Act, observe the reward and the next state.
       const double q_sa = result.q.gradient(a, f.data(), grad.data()) * unit;
@@ -208,7 +227,7 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
       grid::GridAction next{};
       if (!r.done) {
         ctx.env.legal_actions(s, legal);
-        next = choose(result.q, ctx.fx, s, legal, rho, rng, f_next);
+        next = choose(result.q, ctx.fx, s, legal, rho, rng, f_next, rows);
         delta += p.gamma * result.q.value(next, f_next.data());
       }
       if (unit != 1.0) delta /= unit;

@@ -5,8 +5,10 @@
 #include <limits>
 
 #include "common/Random.h"
+#include "grid/GreedyCompletion.h"
 #include "grid/GridSolver.h"
 #include "grid/MapGenerator.h"
+#include "world/MapFile.h"
 #include "world/MapValidation.h"
 
 using namespace eurosim;
@@ -138,4 +140,114 @@ TEST(GridSolver, UpperBoundHoldsAndBeamNeverExceedsTheOptimum) {
       EXPECT_GE(beam.upper_bound + 1e-9, opt);
     }
   }
+}
+
+// ---- The greedy baseline and its fast completion ----------------------------------------------------------
+
+namespace {
+
+/// A state reached by `steps` random legal actions from the start (fewer when the episode ends first).
+GridState random_state(const GridEnv& env, Rng& rng, int steps) {
+  GridState s = env.initial_state();
+  std::vector<GridAction> legal;
+  for (int i = 0; i < steps && !env.is_terminal(s); ++i) {
+    env.legal_actions(s, legal);
+    env.step(s, legal[rng.below(legal.size())]);
+  }
+  return s;
+}
+
+OutcomeGain reference_gain(const GridEnv& env, GridState s) {
+  const GridOutcome before = s.outcome;
+  std::vector<GridAction> legal;
+  complete_greedily(env, s, legal);
+  return {s.outcome.delivered - before.delivered, s.outcome.picked - before.picked, s.outcome.updates - before.updates};
+}
+
+}  // namespace
+
+TEST(GreedyCompletion, EqualsTheReferenceGreedyOnRandomStatesAndFromItsCache) {
+  Rng rng(1717);
+  std::vector<GridSpec> maps;
+  for (int i = 0; i < 60; ++i) maps.push_back(random_small_map(rng));
+  for (const char* preset : {"medium", "large"}) {
+    for (const bool opponent : {false, true}) {
+      GenerateOptions o{*find_preset(preset), rng.next(), std::nullopt, opponent, 0};
+      maps.push_back(generate_grid_map(o).grid);
+      o.time_limit_updates = 40 + static_cast<int>(rng.below(200));
+      maps.push_back(generate_grid_map(o).grid);
+    }
+  }
+  int compared = 0;
+  std::uint64_t hits = 0;
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    SCOPED_TRACE("map " + std::to_string(i));
+    const GridEnv env(maps[i]);
+    const GreedyCompletion fast(env);
+    // Twice over the same states: the second pass is answered (at least partly) from the cache.
+    Rng states(i);
+    for (int pass = 0; pass < 2; ++pass) {
+      states.reseed(i);
+      for (int k = 0; k < 20; ++k) {
+        const GridState s = random_state(env, states, static_cast<int>(states.below(12)));
+        const OutcomeGain want = reference_gain(env, s);
+        const OutcomeGain got = fast.complete(s);
+        ASSERT_EQ(got.delivered, want.delivered);
+        ASSERT_EQ(got.picked, want.picked);
+        ASSERT_EQ(got.updates, want.updates);
+        std::vector<GridAction> legal;
+        env.legal_actions(s, legal);
+        for (const GridAction a : legal) {
+          GridState t = s;
+          const GridOutcome before = s.outcome;
+          env.step(t, a);
+          const OutcomeGain rest = reference_gain(env, t);
+          const OutcomeGain after = fast.complete_after(s, a);
+          ASSERT_EQ(after.delivered, t.outcome.delivered - before.delivered + rest.delivered);
+          ASSERT_EQ(after.picked, t.outcome.picked - before.picked + rest.picked);
+          ASSERT_EQ(after.updates, t.outcome.updates - before.updates + rest.updates);
+          ++compared;
+        }
+      }
+    }
+    hits += fast.cache_hits();
+  }
+  EXPECT_GT(compared, 5000);
+  EXPECT_GT(hits, 1000u);
+}
+
+TEST(GridSolver, GreedyBaselineRespectsTheTimeLimit) {
+  // Edge case A: 5 updates left, 3 boxes carried, next to a stand, every box too far to fetch and deliver in
+  // time. The old rule went for the nearest box and lost the load (Pf 7.5); the optimum delivers (87.5).
+  for (const char* name : {"edge_a", "edge_b"}) {
+    const MapLoadResult m = load_map_file(std::string(EUROSIM_MAPS_DIR) + "/thesis/" + name + ".json");
+    ASSERT_TRUE(m.ok());
+    const GridEnv env(m.map->grid);
+    const Solution greedy = solve_greedy(env, Objective::Performance);
+    EXPECT_EQ(greedy.actions.front().kind, GridAction::Kind::Deliver) << name;
+    EXPECT_DOUBLE_EQ(greedy.score, solve_exact(env, Objective::Performance).score) << name;
+  }
+  // On time-limited random maps the greedy episode stays legal and never above the optimum.
+  Rng rng(33);
+  for (int i = 0; i < 40; ++i) {
+    GridSpec g = random_small_map(rng);
+    g.time_limit_updates = 6 + static_cast<int>(rng.below(30));
+    const GridEnv env(g);
+    const Solution s = solve_greedy(env, Objective::GameScore);
+    GridState end;
+    ASSERT_TRUE(replay(env, s.actions, end));
+    EXPECT_LE(s.score, solve_exact(env, Objective::GameScore).score + 1e-9);
+  }
+}
+
+TEST(GridSolver, TwentyBoxesWithTwoStandsFitTheExactSolversDefaultLimit) {
+  GridPreset p = *find_preset("medium");
+  p.boxes = 20;
+  const Map m = generate_grid_map({p, 1, std::nullopt, false, 0});
+  const std::uint64_t states = exact_state_count(m.grid);
+  EXPECT_LE(states, ExactSolverLimits{}.max_states);
+  EXPECT_LE(states * 4, std::uint64_t{1} << 30);  // 4 bytes per entry: at most 1 GB
+  // The reachable-only table of a Medium map is a small part of the dense one it replaced.
+  const Map medium = generate_grid_map({*find_preset("medium"), 1, std::nullopt, false, 0});
+  EXPECT_LT(exact_state_count(medium.grid) * 4, (std::uint64_t{1} << 16) * 17 * 6);
 }
