@@ -143,7 +143,8 @@ int write_report(const ExperimentArgs& a, const std::vector<std::string>& dirs, 
     return kExitBadInput;
   }
   const experiment::Report report =
-      experiment::build_report(e, first.settings, *jobs.value, experiment::solve_optima(e, maps));
+      experiment::build_report(e, first.settings, *jobs.value,
+                               experiment::solve_optima(e, maps, experiment::report_search(first.settings)));
   const WriteResult w = experiment::write_report_files(out, report);
   if (!w.ok) {
     std::cerr << w.error << "\n";

@@ -9,6 +9,8 @@
 #include "ExitCodes.h"
 #include "grid/GridSolver.h"
 #include "grid/MapGenerator.h"
+#include "learn/PolicyFile.h"
+#include "learn/SarsaTrainer.h"
 #include "world/MapFile.h"
 
 namespace eurosim::app {
@@ -61,6 +63,8 @@ struct SolveArgs {
   std::string map;
   std::string objective = "pf";
   std::string method = "auto";
+  grid::SearchOptions search;
+  std::vector<std::string> policies;  // their greedy episodes start the local search
   bool json = false;
 };
 
@@ -79,8 +83,13 @@ void print_table(const Map& map, const grid::Solution& s, const std::string& obj
   }
   std::cout << std::setprecision(6) << ")\n";
   std::cout << "  delivered " << s.outcome.delivered << ", picked " << s.outcome.picked << ", updates "
-            << s.outcome.updates << "; " << s.states << " states in " << std::fixed << std::setprecision(3) << seconds
-            << " s\n" << std::defaultfloat;
+            << s.outcome.updates << "; " << s.states << " states";
+  if (s.iterations > 0) std::cout << " (" << s.iterations << " local-search moves)";
+  std::cout << " in " << std::fixed << std::setprecision(3) << seconds << " s\n" << std::defaultfloat;
+  if (s.stopped_by_time) {
+    std::cout << "  stopped by --time-limit after " << s.iterations << " moves (--iterations " << s.iterations
+              << " without a time limit reproduces this result)\n";
+  }
   std::cout << "\n  step  action                          updates\n";
   grid::GridEnv env(map.grid);
   grid::GridState st = env.initial_state();
@@ -96,23 +105,33 @@ int solve(const SolveArgs& a) {
   if (!map) return kExitBadInput;
   const grid::Objective obj = a.objective == "gs" ? grid::Objective::GameScore : grid::Objective::Performance;
   const grid::GridEnv env(map->grid);
+  grid::SearchOptions search = a.search;
+  for (const std::string& path : a.policies) {
+    std::optional<learn::Policy> policy;
+    if (!load_policy_reporting(path, policy)) return kExitBadInput;
+    std::vector<grid::GridAction> episode;
+    learn::play_greedy(policy->q, env, policy->features, &episode);
+    search.starts.push_back(std::move(episode));
+  }
   const auto start = std::chrono::steady_clock::now();
   grid::Solution s;
   if (a.method == "exact") {
     s = grid::solve_exact(env, obj);
     if (s.status == grid::SolveStatus::TooLarge) {
       std::cerr << a.map << ": the exact solver would need " << grid::exact_state_count(map->grid)
-                << " states; use --method auto or beam\n";
+                << " states (at most " << grid::ExactSolverLimits{}.max_states << "); use --method auto or search\n";
       return kExitBadInput;
     }
+  } else if (a.method == "search") {
+    s = grid::solve_search(env, obj, search);
   } else if (a.method == "beam") {
-    s = grid::solve_beam(env, obj);
+    s = grid::solve_beam(env, obj, search.beam_width);
   } else if (a.method == "greedy") {
     s = grid::solve_greedy(env, obj);
   } else if (a.method == "random") {
-    s = grid::solve_random(env, obj, 1);
+    s = grid::solve_random(env, obj, search.seed);
   } else {
-    s = grid::solve_best(env, obj);
+    s = grid::solve_best(env, obj, {}, search);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.json) {
@@ -122,7 +141,8 @@ int solve(const SolveArgs& a) {
   nlohmann::ordered_json j{{"map", map->name}, {"objective", a.objective}, {"method", a.method},
                            {"status", grid::to_string(s.status)}, {"score", s.score}, {"upper_bound", s.upper_bound},
                            {"delivered", s.outcome.delivered}, {"picked", s.outcome.picked},
-                           {"updates", s.outcome.updates}, {"states", s.states}, {"actions", nlohmann::json::array()}};
+                           {"updates", s.outcome.updates}, {"states", s.states}, {"iterations", s.iterations},
+                           {"stopped_by_time", s.stopped_by_time}, {"actions", nlohmann::json::array()}};
   for (grid::GridAction act : s.actions) {
     j["actions"].push_back({{"kind", act.kind == grid::GridAction::Kind::PickBox ? "pick_box" : "deliver"},
                             {"target", act.target}});
@@ -151,15 +171,27 @@ void add_grid_commands(CLI::App& app, Action& action) {
   gen->callback([&action, g] { action = [g] { return generate(*g); }; });
 
   auto s = std::make_shared<SolveArgs>();
-  CLI::App* solve_cmd = app.add_subcommand("solve", "Optimal score and action sequence of a grid map");
+  CLI::App* solve_cmd = app.add_subcommand("solve", "Optimal (or best known) score and action sequence of a grid map, with a bound");
   solve_cmd->add_option("--map", s->map, "Grid map file")->required();
   solve_cmd->add_option("--objective", s->objective, "pf (performance, eq. 5.1) or gs (game score, eq. 5.2)")
       ->check(CLI::IsMember({"pf", "gs"}))
       ->capture_default_str();
   solve_cmd->add_option("--method", s->method,
-                        "auto (exact when it fits, else beam search with an upper bound), exact, beam, greedy, random")
-      ->check(CLI::IsMember({"auto", "exact", "beam", "greedy", "random"}))
+                        "auto (exact DP up to 2^25 states, else search), exact (DP up to 2^28 states = 1 GiB), "
+                        "search (beam, then local search, with an upper bound), beam, greedy, random")
+      ->check(CLI::IsMember({"auto", "exact", "search", "beam", "greedy", "random"}))
       ->capture_default_str();
+  solve_cmd->add_option("--time-limit", s->search.time_limit_s,
+                        "Seconds the local search may take at most (0: no limit; it stops after --iterations)")
+      ->check(CLI::Range(0.0, 1e6));
+  solve_cmd->add_option("--iterations", s->search.iterations, "Local-search moves (deterministic for a --seed)")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1'000'000'000'000}))
+      ->capture_default_str();
+  solve_cmd->add_option("--beam-width", s->search.beam_width, "States the beam keeps per decision")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  solve_cmd->add_option("--seed", s->search.seed, "Seed of the local search (and of --method random)")->capture_default_str();
+  solve_cmd->add_option("--policy", s->policies, "Policy files whose greedy episodes also start the local search");
   solve_cmd->add_flag("--json", s->json, "Print the result as JSON");
   solve_cmd->callback([&action, s] { action = [s] { return solve(*s); }; });
 }

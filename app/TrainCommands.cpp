@@ -209,7 +209,7 @@ int eval(const EvalArgs& a) {
   if (a.json) {
     std::cout << rows.dump(2) << "\n";
   } else {
-    std::cout << "(* best known by beam search, not proven optimal)\n";
+    std::cout << "(* best known by beam and local search, not proven optimal)\n";
   }
   return kExitOk;
 }

@@ -15,6 +15,7 @@ add_library(eurosim_core
   grid/GridSolver.cpp
   grid/GridBeam.cpp
   grid/GreedyCompletion.cpp
+  grid/GridLocalSearch.cpp
   grid/MapGenerator.cpp
   learn/Features.cpp
   learn/LinearQ.cpp

@@ -196,7 +196,7 @@ class ReportWriter {
                                            : "Reading the tables: the thesis has no figures for this experiment; every "
                                              "cell is ours. ") +
           "The *optimum* row is the exact optimum of the map (dynamic programming) or, marked ≥, the best "
-          "solution known (beam search) with a proven upper bound; *greedy* is the nearest-box baseline.\n\n";
+          "solution known (beam and local search) with a proven upper bound; *greedy* is the nearest-box baseline.\n\n";
     for (const TableSpec& t : e_.tables) md += table(t);
     if (!e_.edge_cases.empty()) md += edge_score_table();
     for (const TableSpec& t : e_.tables) {
@@ -582,14 +582,14 @@ CellStats cell_stats(std::vector<double> scores) {
   return st;
 }
 
-Optima solve_optima(const ExperimentSpec& e, const MapSet& maps) {
+Optima solve_optima(const ExperimentSpec& e, const MapSet& maps, const grid::SearchOptions& search) {
   Optima out;
   std::set<std::string> names;
   for (const Variant& v : e.variants) names.insert(v.eval_maps.begin(), v.eval_maps.end());
   const grid::Objective objective = objective_of(e.scoring);
   for (const std::string& name : names) {
     const grid::GridEnv env(maps.at(name).grid);
-    const grid::Solution best = grid::solve_best(env, objective);
+    const grid::Solution best = grid::solve_best(env, objective, {}, search);
     out[name] = {best.score, best.upper_bound, best.status == grid::SolveStatus::Optimal,
                  grid::solve_greedy(env, objective).score};
   }
@@ -606,6 +606,15 @@ Optima solve_optima(const ExperimentSpec& e, const MapSet& maps) {
     out[g.name] = mean;
   }
   return out;
+}
+
+grid::SearchOptions report_search(const Settings& s) {
+  grid::SearchOptions o;
+  if (s.fast) {
+    o.beam_width = 4;
+    o.iterations = 2000;
+  }
+  return o;
 }
 
 std::string check_training_maps(const std::vector<JobResult>& jobs, const MapSet& maps) {

@@ -9,6 +9,7 @@
 
 #include "common/AtomicFile.h"
 #include "experiment/Runner.h"
+#include "grid/GridSolver.h"
 
 namespace eurosim::experiment {
 
@@ -21,8 +22,12 @@ struct Optimum {
 };
 using Optima = std::map<std::string, Optimum>;
 
-/// Solves every evaluation map of `e` (grid::solve_best and solve_greedy). Deterministic.
-Optima solve_optima(const ExperimentSpec& e, const MapSet& maps);
+/// Solves every evaluation map of `e` (grid::solve_best with `search` beyond the exact solver, and
+/// solve_greedy). Deterministic.
+Optima solve_optima(const ExperimentSpec& e, const MapSet& maps, const grid::SearchOptions& search = {});
+
+/// The search budget of a report: the default, or in fast mode a small beam and 2,000 moves (a first look).
+grid::SearchOptions report_search(const Settings& s);
 
 /// Checks that the maps the jobs were trained on are the maps in `maps` (content hashes in the policies);
 /// returns an empty string or one line per mismatch.

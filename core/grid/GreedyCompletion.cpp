@@ -139,7 +139,12 @@ void GreedyCompletion::remember(const std::uint64_t key[3], OutcomeGain gain) co
   e.used = true;
 }
 
-void GreedyCompletion::play(Start& r) const {
+bool GreedyCompletion::ended(const Start& r) const {
+  if (r.ended || (limit_ > 0 && r.updates >= limit_)) return true;
+  return !(r.carried < capacity_ && r.available_count > 0) && !(r.carried > 0 && r.open_count > 0);
+}
+
+void GreedyCompletion::play(Start& r, std::vector<GridAction>* record) const {
   ++completions_;
   // The states of this completion with the gain reached there: once it ends, each learns its own gain.
   struct Visited {
@@ -150,12 +155,11 @@ void GreedyCompletion::play(Start& r) const {
   path.clear();
   for (;;) {
     // Step 1. The end of the episode (GridEnv::is_terminal).
-    if (r.ended || (limit_ > 0 && r.updates >= limit_)) break;
+    if (ended(r)) break;
     const bool can_pick = r.carried < capacity_ && r.available_count > 0;
     const bool can_deliver = r.carried > 0 && r.open_count > 0;
-    if (!can_pick && !can_deliver) break;
     // Step 2. A state met before: its gain to the end is known.
-    if (cache_size_ > 0) {
+    if (cache_size_ > 0 && !record) {
       Visited v;
       key_of(r, v.key);
       if (const Entry* e = find(v.key)) {
@@ -208,6 +212,7 @@ void GreedyCompletion::play(Start& r) const {
            pick >= 0 ? pick : first_fit >= 0 ? first_fit : first_safe >= 0 ? first_safe : lowest_bit(r.available)};
     }
     // Step 4. Apply it.
+    if (record) record->push_back(a);
     apply(r, a, dist[a.kind == GridAction::Kind::PickBox ? a.target : n_ + a.target] + 1);
   }
   for (const Visited& v : path) {
@@ -230,6 +235,42 @@ OutcomeGain GreedyCompletion::complete_after(const Start& s, GridAction a) const
   // The first action may start from any cell (a mid-game state), so its duration comes from the map.
   apply(r, a, env_.duration(*s.state, a));
   play(r);
+  return r.gain;
+}
+
+OutcomeGain GreedyCompletion::complete_plan(const Start& s, const std::vector<GridAction>& plan,
+                                            std::vector<GridAction>* played) const {
+  if (!fast_ || s.location < 0) {
+    // The reference path: GridEnv for legality and steps, the reference greedy rule.
+    GridState t = *s.state;
+    std::vector<GridAction> legal;
+    for (const GridAction a : plan) {
+      if (env_.is_terminal(t)) break;
+      env_.legal_actions(t, legal);
+      if (std::find(legal.begin(), legal.end(), a) == legal.end()) continue;
+      env_.step(t, a);
+      if (played) played->push_back(a);
+    }
+    while (!env_.is_terminal(t)) {
+      env_.legal_actions(t, legal);
+      const GridAction a = greedy_baseline_action(env_, t, legal);
+      env_.step(t, a);
+      if (played) played->push_back(a);
+    }
+    return {t.outcome.delivered - s.state->outcome.delivered, t.outcome.picked - s.state->outcome.picked,
+            t.outcome.updates - s.state->outcome.updates};
+  }
+  Start r = s;
+  for (const GridAction a : plan) {
+    if (ended(r)) break;
+    const bool legal = a.kind == GridAction::Kind::PickBox
+                           ? r.carried < capacity_ && (r.available >> a.target & 1u)
+                           : r.carried > 0 && (r.open >> a.target & 1u);
+    if (!legal) continue;
+    if (played) played->push_back(a);
+    apply(r, a, dist_[static_cast<std::size_t>(r.location) * (n_ + m_) + (a.kind == GridAction::Kind::PickBox ? 0 : n_) + a.target] + 1);
+  }
+  play(r, played);
   return r.gain;
 }
 

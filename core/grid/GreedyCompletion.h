@@ -52,6 +52,11 @@ class GreedyCompletion {
   void prepare(const GridState& s, Start& out) const;
   OutcomeGain complete_after(const Start& s, GridAction a) const;
 
+  /// Plays the actions of `plan` that are legal when their turn comes (the others are skipped), then
+  /// completes greedily: any action sequence becomes a legal, complete episode (the local search's decoder).
+  /// Appends the actions played to `played` when given (the cache then goes unused).
+  OutcomeGain complete_plan(const Start& s, const std::vector<GridAction>& plan, std::vector<GridAction>* played) const;
+
   /// Completions ended by a cached state, and completions played, since construction.
   std::uint64_t cache_hits() const { return hits_; }
   std::uint64_t completions() const { return completions_; }
@@ -65,7 +70,8 @@ class GreedyCompletion {
 
   int location_of(Cell c) const;
   void apply(Start& r, GridAction a, int duration) const;
-  void play(Start& r) const;
+  void play(Start& r, std::vector<GridAction>* record = nullptr) const;
+  bool ended(const Start& r) const;
   OutcomeGain reference_after(const GridState& s, GridAction a) const;
   void key_of(const Start& r, std::uint64_t key[3]) const;
   const Entry* find(const std::uint64_t key[3]) const;

@@ -66,20 +66,23 @@ RunStatus status_of(const learn::TrainResult& r) {
   return r.diverged ? RunStatus::Diverged : RunStatus::Finished;
 }
 
-/// The optimum of one map under the given rewards (the beam search's bound counts the full-stand bonus),
-/// solved once and shared by every policy with those rewards.
+/// The optimum of one map under the given rewards (the search's bound counts the full-stand bonus), solved
+/// once and shared by every policy with those rewards; beyond the exact solver the policies' own episodes
+/// (`starts`) start the local search too, so the best known is never below a policy evaluated beside it.
 class OptimumCache {
  public:
   OptimumCache(grid::Objective objective, grid::ExactSolverLimits limits) : objective_(objective), limits_(limits) {}
 
-  const grid::Solution& get(const grid::GridEnv& env) {
+  const grid::Solution& get(const grid::GridEnv& env, const std::vector<std::vector<grid::GridAction>>& starts) {
     for (const Entry& e : entries_) {
       if (e.rewards.crash_penalty == env.rewards().crash_penalty &&
           e.rewards.full_stand_bonus == env.rewards().full_stand_bonus) {
         return e.solution;
       }
     }
-    entries_.push_back({env.rewards(), grid::solve_best(env, objective_, limits_)});
+    grid::SearchOptions search;
+    search.starts = starts;
+    entries_.push_back({env.rewards(), grid::solve_best(env, objective_, limits_, search)});
     return entries_.back().solution;
   }
 
@@ -435,13 +438,26 @@ Evaluation evaluate_policies(const std::vector<learn::Policy>& policies, const s
   for (std::size_t j = 0; j < maps.size(); ++j) {
     OptimumCache optima(objective, limits);
     std::vector<double> scores, gaps;
+    std::vector<std::vector<grid::GridAction>> episodes(policies.size());
+    std::vector<grid::GridState> ends;
+    for (std::size_t i = 0; i < policies.size(); ++i) {
+      const grid::GridEnv env(maps[j].grid, policies[i].rewards);
+      ends.push_back(learn::play_greedy(policies[i].q, env, policies[i].features, &episodes[i]));
+    }
     for (std::size_t i = 0; i < policies.size(); ++i) {
       const learn::Policy& p = policies[i];
       const grid::GridEnv env(maps[j].grid, p.rewards);
+      std::vector<std::vector<grid::GridAction>> starts;
+      for (std::size_t k = 0; k < policies.size(); ++k) {
+        if (policies[k].rewards.crash_penalty == p.rewards.crash_penalty &&
+            policies[k].rewards.full_stand_bonus == p.rewards.full_stand_bonus) {
+          starts.push_back(episodes[k]);
+        }
+      }
       PolicyOnMap cell;
-      cell.final_state = learn::play_greedy(p.q, env, p.features);
+      cell.final_state = ends[i];
       cell.score = grid::objective_value(cell.final_state.outcome, objective);
-      cell.optimum = optima.get(env);
+      cell.optimum = optima.get(env, starts);
       cell.gap = cell.optimum.score - cell.score;
       scores.push_back(cell.score);
       gaps.push_back(cell.gap);

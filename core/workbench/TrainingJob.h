@@ -214,8 +214,9 @@ class TrainingJob {
 struct PolicyOnMap {
   grid::GridState final_state;   ///< outcome (delivered, picked, updates), crashed, timed_out
   double score = 0.0;            ///< objective value of the greedy episode (Pf or Gs)
-  /// grid::solve_best: exact dynamic programming when the map fits its limits (status Optimal), else beam
-  /// search (BestKnown) with a proven upper bound.
+  /// grid::solve_best: exact dynamic programming when the map fits its limits (status Optimal), else beam and
+  /// local search, started also from the evaluated policies' episodes (BestKnown, or Optimal when it meets
+  /// its proven upper bound).
   grid::Solution optimum;
   double gap = 0.0;              ///< optimum.score − score: >= 0 when Optimal; may be < 0 against BestKnown
 };

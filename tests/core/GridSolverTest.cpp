@@ -251,3 +251,114 @@ TEST(GridSolver, TwentyBoxesWithTwoStandsFitTheExactSolversDefaultLimit) {
   const Map medium = generate_grid_map({*find_preset("medium"), 1, std::nullopt, false, 0});
   EXPECT_LT(exact_state_count(medium.grid) * 4, (std::uint64_t{1} << 16) * 17 * 6);
 }
+
+// ---- Beyond the exact solver: bound, beam, local search ----------------------------------------------------
+
+TEST(GridSearch, EqualsTheExactOptimumOnSmallMapsAndNeverExceedsTheBound) {
+  Rng rng(4242);
+  SearchOptions o;
+  o.beam_width = 8;
+  o.iterations = 3000;
+  int optimal_by_bound = 0;
+  for (int i = 0; i < 100; ++i) {
+    const GridSpec g = random_small_map(rng);
+    const GridEnv env(g);
+    for (Objective obj : {Objective::Performance, Objective::GameScore}) {
+      SCOPED_TRACE("map " + std::to_string(i));
+      const double opt = solve_exact(env, obj).score;
+      const double bound = upper_bound_of(env, obj);
+      EXPECT_GE(bound + 1e-9, opt);
+      for (const Solution& s : {solve_beam(env, obj, 8), solve_search(env, obj, o)}) {
+        GridState end;
+        ASSERT_TRUE(replay(env, s.actions, end));
+        EXPECT_TRUE(env.is_terminal(end));
+        EXPECT_DOUBLE_EQ(objective_value(end.outcome, obj), s.score);
+        EXPECT_LE(s.score, opt + 1e-9);
+        EXPECT_GE(s.upper_bound + 1e-9, opt);
+        // Optimal is claimed exactly when the score meets the bound, and then it is the optimum.
+        EXPECT_EQ(s.status == SolveStatus::Optimal, s.score >= s.upper_bound - 1e-9);
+        if (s.status == SolveStatus::Optimal) {
+          EXPECT_DOUBLE_EQ(s.score, opt);
+          ++optimal_by_bound;
+        }
+      }
+      EXPECT_DOUBLE_EQ(solve_search(env, obj, o).score, opt);
+    }
+  }
+  EXPECT_GT(optimal_by_bound, 20);
+}
+
+TEST(GridSearch, WithinOnePercentOfTheOptimumOnMediumMapsItNeverSaw) {
+  // Generated Medium maps (14 boxes, 2 stands) the search was not tuned on, solved by the search as if they
+  // were too large for the exact solver, against the exact optimum.
+  double worst = 1.0;
+#ifdef EUROSIM_SANITIZED_BUILD
+  const std::uint64_t last = 9002;  // 10-20x slower there
+#else
+  const std::uint64_t last = 9006;
+#endif
+  for (std::uint64_t seed = 9001; seed <= last; ++seed) {
+    const GridEnv env(generate_grid_map({*find_preset("medium"), seed, std::nullopt, false, 0}).grid);
+    ExactSolverLimits never_exact;
+    never_exact.auto_max_states = 0;
+    const Solution s = solve_best(env, Objective::Performance, never_exact);
+    const double opt = solve_exact(env, Objective::Performance).score;
+    EXPECT_LE(s.score, opt + 1e-9);
+    worst = std::min(worst, s.score / opt);
+  }
+  EXPECT_GE(worst, 0.99);
+}
+
+TEST(GridSearch, DeterministicPerSeedAndStartsFromGivenEpisodes) {
+  const GridEnv env(generate_grid_map({*find_preset("large"), 77, std::nullopt, false, 0}).grid);
+  SearchOptions o;
+  o.beam_width = 4;
+  o.iterations = 4000;
+  const Solution a = solve_search(env, Objective::Performance, o);
+  const Solution b = solve_search(env, Objective::Performance, o);
+  EXPECT_EQ(a.actions, b.actions);
+  EXPECT_EQ(a.iterations, 4000u);
+  EXPECT_FALSE(a.stopped_by_time);
+  const Solution greedy = solve_greedy(env, Objective::Performance);
+  EXPECT_GE(a.score, greedy.score);
+  EXPECT_GE(solve_beam(env, Objective::Performance, 4).score, greedy.score);
+  // A given start is used: the search's own best episode given back as a start cannot make it worse, and
+  // an illegal start (every action twice) is repaired instead of rejected.
+  SearchOptions with_start = o;
+  with_start.iterations = 0;
+  with_start.starts = {a.actions};
+  EXPECT_DOUBLE_EQ(solve_search(env, Objective::Performance, with_start).score, a.score);
+  std::vector<GridAction> doubled;
+  for (const GridAction act : a.actions) doubled.insert(doubled.end(), {act, act});
+  with_start.starts = {doubled};
+  EXPECT_DOUBLE_EQ(solve_search(env, Objective::Performance, with_start).score, a.score);
+  // A time limit stops it and says so.
+  SearchOptions quick = o;
+  quick.iterations = 1'000'000'000;
+  quick.time_limit_s = 0.05;
+  const Solution q = solve_search(env, Objective::Performance, quick);
+  EXPECT_TRUE(q.stopped_by_time);
+  EXPECT_LT(q.iterations, quick.iterations);
+}
+
+TEST(GridSearch, TighterBoundOnTheCorridorAndGameScoreOptimalWhenItMeetsTheBound) {
+  // start (0,0), box (3,0), stand (4,0): the path start -> box -> stand takes 4 + 2 = 6 updates, and the bound
+  // charges the box 1 + (1 + 3)/2, the stand 1 + (1 + 4)/2, the robot 3/2, minus the largest second-nearest
+  // distance 4/2: 3 + 3.5 + 1.5 - 2 = 6 updates, so Pf 30 + 10 - 3 = 37 is proven optimal by the bound.
+  GridSpec g;
+  g.width_cells = 5;
+  g.height_cells = 1;
+  g.start = {0, 0};
+  g.boxes = {{3, 0}};
+  g.stands = {{4, 0}};
+  const GridEnv env(g);
+  EXPECT_DOUBLE_EQ(upper_bound_of(env, Objective::Performance), 37.0);
+  const Solution s = solve_beam(env, Objective::Performance);
+  EXPECT_EQ(s.status, SolveStatus::Optimal);
+  EXPECT_DOUBLE_EQ(s.score, 37.0);
+  // Large maps in Gs: every stand filled is the bound, and the search reports it as optimal.
+  const GridEnv large(generate_grid_map({*find_preset("large"), 5, std::nullopt, false, 0}).grid);
+  const Solution gs = solve_beam(large, Objective::GameScore, 4);
+  EXPECT_DOUBLE_EQ(gs.score, 30.0 * 35);
+  EXPECT_EQ(gs.status, SolveStatus::Optimal);
+}
