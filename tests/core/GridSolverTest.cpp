@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "LearnFixtures.h"
 #include "common/Random.h"
 #include "grid/GreedyCompletion.h"
 #include "grid/GridSolver.h"
@@ -345,13 +346,7 @@ TEST(GridSearch, TighterBoundOnTheCorridorAndGameScoreOptimalWhenItMeetsTheBound
   // start (0,0), box (3,0), stand (4,0): the path start -> box -> stand takes 4 + 2 = 6 updates, and the bound
   // charges the box 1 + (1 + 3)/2, the stand 1 + (1 + 4)/2, the robot 3/2, minus the largest second-nearest
   // distance 4/2: 3 + 3.5 + 1.5 - 2 = 6 updates, so Pf 30 + 10 - 3 = 37 is proven optimal by the bound.
-  GridSpec g;
-  g.width_cells = 5;
-  g.height_cells = 1;
-  g.start = {0, 0};
-  g.boxes = {{3, 0}};
-  g.stands = {{4, 0}};
-  const GridEnv env(g);
+  const GridEnv env(learn::corridor().grid);
   EXPECT_DOUBLE_EQ(upper_bound_of(env, Objective::Performance), 37.0);
   const Solution s = solve_beam(env, Objective::Performance);
   EXPECT_EQ(s.status, SolveStatus::Optimal);
