@@ -69,6 +69,25 @@ double FieldPolicyRater::value(learn::Feature f, const WorldState& s, PlanAction
     case Feature::StaticThreat: return pick && opponent && opp_to_target <= kThreatDistanceMm ? 1.0 : 0.0;
     case Feature::DynamicThreat: return opponent ? std::min(opp_to_target, kDynamicThreatRangeMm) / kDynamicThreatRangeMm : 1.0;
     case Feature::GreedyRollout: return rollout(s, a);
+    case Feature::NearestGap: {
+      // As on the grid: how much longer than the quickest rated action of the same kind, over the span.
+      std::vector<PlanAction> c;
+      domain_.candidates(s, c);
+      double quickest = std::numeric_limits<double>::infinity();
+      for (const PlanAction x : c) {
+        if (rated(x) && (x.kind == ActionKind::PickBox) == pick) quickest = std::min(quickest, domain_.duration(s, x));
+      }
+      const double extra = std::isfinite(quickest) ? domain_.duration(s, a) - quickest : 0.0;
+      return std::clamp(extra * domain_.robot().max_speed_mm_s / span, 0.0, 1.0);
+    }
+    case Feature::BoxesNearTarget: {
+      int near = 0;
+      for (int b = 0; b < domain_.box_count(); ++b) {
+        if (!s.box_available[static_cast<std::size_t>(b)] || (pick && b == a.target)) continue;
+        if (distance(t, domain_.box_position(b)) <= span / 10.0) ++near;
+      }
+      return std::min(1.0, static_cast<double>(near) / capacity);
+    }
     case Feature::DistanceToStand: {
       double best = span;
       for (int d = 0; d < domain_.building_depots(); ++d) {

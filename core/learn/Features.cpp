@@ -1,6 +1,7 @@
 #include "learn/Features.h"
 
 #include <algorithm>
+#include <climits>
 #include <cstdlib>
 #include <sstream>
 
@@ -36,6 +37,10 @@ const std::vector<FeatureInfo>& table() {
        "min(1, distance target -> nearest open stand (another one when delivering) / (W + H)), 1 when none"},
       {Feature::GreedyRollout, "GreedyRollout",
        "clamp((Pf after the action and a nearest-first greedy completion - Pf now) / the map's Pf bound, 0, 1)"},
+      {Feature::NearestGap, "NearestGap",
+       "min(1, (duration - shortest duration of a legal action of the same kind) / (W + H)); safe boxes for picks"},
+      {Feature::BoxesNearTarget, "BoxesNearTarget",
+       "min(1, other available boxes within max(2, (W + H) / 10) cells of the target / capacity)"},
   };
   return kTable;
 }
@@ -83,11 +88,16 @@ std::optional<FeatureSet> parse_feature_set(const std::string& spec, std::string
       set.features.push_back(Feature::GreedyRollout);
     } else if (p == "Stand") {
       set.features.push_back(Feature::DistanceToStand);
+    } else if (p == "Gap") {
+      set.features.push_back(Feature::NearestGap);
+    } else if (p == "Density") {
+      set.features.push_back(Feature::BoxesNearTarget);
     } else if (p == "Opponent") {
       set.features.push_back(Feature::DistanceToOpponent);
       set.features.push_back(Feature::OpponentToTarget);
     } else if (p != "NoDetect") {
-      error = "unknown feature add-on \"" + p + "\" (expected Time, NoDetect, StaticThreat, DynamicThreat, Opponent, Stand or Rollout)";
+      error = "unknown feature add-on \"" + p +
+              "\" (expected Time, NoDetect, StaticThreat, DynamicThreat, Opponent, Stand, Rollout, Gap or Density)";
       return std::nullopt;
     }
   }
@@ -104,6 +114,7 @@ FeatureExtractor::FeatureExtractor(const grid::GridEnv& env, FeatureSet set) : e
   scale_ = 1.0 / std::max(1, g.width_cells + g.height_cells);
   pf_bound_ = std::max(1.0, max_score_grid(g).performance);
   n_ = static_cast<int>(g.boxes.size());
+  near_cells_ = std::max(2, (g.width_cells + g.height_cells) / 10);
   const auto sorted_from = [&](Cell from) {
     std::vector<std::pair<int, int>> list;
     for (int b = 0; b < n_; ++b) list.emplace_back(env.box_distance(b, from), b);
@@ -118,6 +129,7 @@ FeatureExtractor::FeatureExtractor(const grid::GridEnv& env, FeatureSet set) : e
                                               : f == Feature::DistanceToBox3 ? 3
                                                                              : 0);
     if (f == Feature::GreedyRollout && !completion_) completion_ = std::make_unique<grid::GreedyCompletion>(env);
+    if (f == Feature::NearestGap) needs_quickest_ = true;
   }
 }
 
@@ -127,8 +139,22 @@ FeatureExtractor::Summary FeatureExtractor::summarise(const grid::GridState& s) 
   const auto count = [](const std::vector<std::uint8_t>& v) {
     return static_cast<double>(std::count(v.begin(), v.end(), std::uint8_t{1}));
   };
-  Summary sum{count(s.box_available), count(s.stand_open), {}};
+  Summary sum{count(s.box_available), count(s.stand_open), {}, 0, 0};
   if (completion_) completion_->prepare(s, sum.start);
+  if (needs_quickest_) {
+    int safe = INT_MAX, any = INT_MAX, stand = INT_MAX;
+    for (std::size_t b = 0; b < s.box_available.size(); ++b) {
+      if (!s.box_available[b]) continue;
+      const int d = env_.box_distance(static_cast<int>(b), s.robot) + 1;
+      any = std::min(any, d);
+      if (!env_.is_threatened(static_cast<int>(b))) safe = std::min(safe, d);
+    }
+    for (std::size_t t = 0; t < s.stand_open.size(); ++t) {
+      if (s.stand_open[t]) stand = std::min(stand, env_.stand_distance(static_cast<int>(t), s.robot) + 1);
+    }
+    sum.quickest_pick = safe != INT_MAX ? safe : any != INT_MAX ? any : 0;
+    sum.quickest_delivery = stand != INT_MAX ? stand : 0;
+  }
   return sum;
 }
 
@@ -213,6 +239,20 @@ void FeatureExtractor::extract(const Summary& sum, const grid::GridState& s, gri
         break;
       }
       case Feature::GreedyRollout: v = rollout(sum, a); break;
+      case Feature::NearestGap:
+        v = std::clamp((duration - (pick ? sum.quickest_pick : sum.quickest_delivery)) * scale_, 0.0, 1.0);
+        break;
+      case Feature::BoxesNearTarget: {
+        const auto& list = nearest_[static_cast<std::size_t>(pick ? a.target : n_ + a.target)];
+        int near = 0;
+        for (const auto& [d, b] : list) {
+          if (d > near_cells_) break;
+          if ((pick && b == a.target) || !s.box_available[static_cast<std::size_t>(b)]) continue;
+          ++near;
+        }
+        v = std::min(1.0, static_cast<double>(near) / g.capacity);
+        break;
+      }
     }
     out[i] = v;
   }

@@ -37,8 +37,10 @@ enum class Feature : std::uint8_t {
   DynamicThreat,       ///< min(distance target–opponent, L) / L with L = 5 cells (1 without an opponent)
   DistanceToStand,     ///< target to the nearest open stand (another one when delivering) / D (1 when none)
   GreedyRollout,       ///< Pf gained by the action and a greedy-baseline completion after it / the map's Pf bound
+  NearestGap,          ///< (duration − the shortest duration of a legal action of the same kind) / D, clipped to 1
+  BoxesNearTarget,     ///< other available boxes within D/10 cells (at least 2) of the target / capacity, clipped to 1
 };
-inline constexpr int kFeatureCount = 19;
+inline constexpr int kFeatureCount = 21;
 inline constexpr int kMaxFeatures = kFeatureCount;
 
 const char* to_string(Feature f);
@@ -57,7 +59,10 @@ std::vector<FeatureInfo> describe_features();
 /// about the opponent; the default), StaticThreat, DynamicThreat, Opponent (distance to the opponent and
 /// its distance to the target), Stand (EuroSim's: the distance from the target to the nearest open stand,
 /// i.e. the way to the next delivery), Rollout (EuroSim's: what the action followed by the nearest-first
-/// greedy baseline would still score, a cost-to-go estimate; greedy over it alone is the rollout policy).
+/// greedy baseline would still score, a cost-to-go estimate; greedy over it alone is the rollout policy),
+/// Gap (EuroSim's: how much longer the action takes than the quickest of its kind) and Density (EuroSim's:
+/// how many boxes lie near the target). Stand, Gap and Density describe the geometry relative to the robot
+/// and the target only, never positions on the map, which is what lets a policy carry over to new maps.
 struct FeatureSet {
   std::string name;
   std::vector<Feature> features;
@@ -92,6 +97,8 @@ class FeatureExtractor {
     double available = 0.0;  // boxes on the board
     double open = 0.0;       // stands not yet delivered to
     grid::GreedyCompletion::Start start;  // the state for the Rollout feature's completions
+    int quickest_pick = 0;     // shortest PickBox duration (safe boxes; any box when none is safe), 0: none
+    int quickest_delivery = 0; // shortest Deliver duration, 0: no open stand
   };
   Summary summarise(const grid::GridState& s) const;
   void extract(const Summary& sum, const grid::GridState& s, grid::GridAction a, double* out) const;
@@ -105,6 +112,8 @@ class FeatureExtractor {
   double pf_bound_ = 1.0;
   int n_ = 0;
   int nearest_ranks_ = 0;  // highest DistanceToBoxK in the set
+  int near_cells_ = 2;     // BoxesNearTarget's radius: (W + H) / 10, at least 2
+  bool needs_quickest_ = false;  // the set has NearestGap
   /// Per target (boxes 0..n-1, stands n..n+m-1): the boxes sorted by distance from it, with distances.
   std::vector<std::vector<std::pair<int, int>>> nearest_;
   std::unique_ptr<grid::GreedyCompletion> completion_;  // with GreedyRollout only

@@ -37,7 +37,8 @@ TEST(Features, UnknownNamesAreRejectedWithTheAcceptedOnes) {
 
 TEST(Features, EveryFeatureStaysInZeroOneOverThousandsOfRandomStates) {
   std::string error;
-  const FeatureSet all = *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent+Stand+Rollout", error);
+  const FeatureSet all =
+      *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent+Stand+Rollout+Gap+Density", error);
   ASSERT_EQ(all.size(), kFeatureCount);
   Rng rng(3);
   long checked = 0;
@@ -78,7 +79,7 @@ TEST(Features, HandComputedValuesOnAFixedState) {
   g.time_limit_updates = 100;
   const grid::GridEnv env(g);
   std::string error;
-  const FeatureSet all = *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent", error);
+  const FeatureSet all = *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent+Gap+Density", error);
   const FeatureExtractor fx(env, all);
   grid::GridState s = env.initial_state();
   env.step(s, {GridAction::Kind::PickBox, 3});  // to (9,0): 9 moves + 1 = 10 updates, carrying 1
@@ -107,12 +108,19 @@ TEST(Features, HandComputedValuesOnAFixedState) {
   EXPECT_DOUBLE_EQ(at(Feature::OpponentToTarget), 3.0 / 16);
   EXPECT_DOUBLE_EQ(at(Feature::StaticThreat), 0.0);
   EXPECT_DOUBLE_EQ(at(Feature::DynamicThreat), 3.0 / 5);
+  EXPECT_DOUBLE_EQ(at(Feature::NearestGap), 0.0);          // the quickest safe pick (8 updates)
+  EXPECT_DOUBLE_EQ(at(Feature::BoxesNearTarget), 1.0 / 5);  // (6,2) within 2 cells, (4,5) is 3 away
+  fx.extract(s, {GridAction::Kind::PickBox, 2}, f);          // (4,5): 10 moves + 1
+  EXPECT_DOUBLE_EQ(at(Feature::NearestGap), 3.0 / 16);
+  EXPECT_DOUBLE_EQ(at(Feature::BoxesNearTarget), 0.0);
   fx.extract(s, {GridAction::Kind::Deliver, 0}, f);  // to the stand (0,5): 14 moves
   EXPECT_DOUBLE_EQ(at(Feature::BoxesCarrying), 0.0);
   EXPECT_DOUBLE_EQ(at(Feature::AvailableBoxes), 3.0 / 4);
   EXPECT_DOUBLE_EQ(at(Feature::TowersBuilt), 1.0);
   EXPECT_DOUBLE_EQ(at(Feature::DistanceToBox1), 4.0 / 16);  // stand (0,5) to box (4,5)
+  EXPECT_DOUBLE_EQ(at(Feature::NearestGap), 0.0);            // the only open stand
   fx.extract(s, {GridAction::Kind::PickBox, 1}, f);  // (6,2) is next to the opponent
+  EXPECT_DOUBLE_EQ(at(Feature::NearestGap), 0.0);    // quicker (6) than the quickest safe pick: clipped
   EXPECT_DOUBLE_EQ(at(Feature::StaticThreat), 1.0);
   EXPECT_DOUBLE_EQ(at(Feature::DynamicThreat), 1.0 / 5);
 }

@@ -401,3 +401,29 @@ TEST(StableFeatures, OnTheEurobotFieldEveryNewFeatureIsInRange) {
   }
   EXPECT_GT(rated, 0);
 }
+
+TEST(StableFeatures, GeometryFeaturesOnTheFieldAreInRangeAndTheQuickestPickHasNoGap) {
+  const goap::FieldDomain domain(test::eurobot2015());
+  std::string error;
+  const FeatureSet set = *parse_feature_set("NoPosition+Gap+Density", error);
+  const QFunction q(set.size(), WeightsMode::PerAction);
+  const goap::FieldPolicyRater rater(domain, q, set);
+  const goap::WorldState s = domain.initial_state();
+  std::vector<goap::PlanAction> actions;
+  domain.candidates(s, actions);
+  double quickest = INFINITY, gap_of_quickest = -1.0;
+  for (const goap::PlanAction a : actions) {
+    if (!rater.rated(a) || a.kind != goap::ActionKind::PickBox) continue;
+    double f[kMaxFeatures];
+    rater.extract(s, a, f);
+    for (int i = 0; i < set.size(); ++i) {
+      EXPECT_GE(f[i], 0.0) << i;
+      EXPECT_LE(f[i], 1.0) << i;
+    }
+    if (domain.duration(s, a) < quickest) {
+      quickest = domain.duration(s, a);
+      gap_of_quickest = f[set.size() - 2];
+    }
+  }
+  EXPECT_DOUBLE_EQ(gap_of_quickest, 0.0);
+}
