@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 #include "ExitCodes.h"
 #include "grid/GridSolver.h"
 #include "learn/PolicyFile.h"
+#include "learn/Recipes.h"
 #include "workbench/TrainingJob.h"
 
 namespace eurosim::app {
@@ -20,10 +22,11 @@ namespace {
 
 struct TrainArgs {
   std::vector<std::string> maps;
-  std::string features = "ActionStates";
-  std::string weights = "single";
-  std::string params = "normal";
-  double alpha = -1, gamma = -1, rho = -1, alpha_decay = -1;
+  // Set by the recipe (--params) unless given: only options the user gave override it (`given`).
+  std::string features;
+  std::string weights;
+  std::string params = learn::kDefaultRecipe;
+  double alpha = 0, gamma = 0, rho = 0, alpha_decay = 0;
   double lambda = 0.0;
   std::string traces = "replacing";
   std::string approximator = "linear";
@@ -41,7 +44,60 @@ struct TrainArgs {
   int runs = 1;
   int jobs = 0;
   std::string out;
+  std::set<std::string> given;  // the recipe options given on the command line
+  bool has(const char* option) const { return given.count(option) > 0; }
 };
+
+/// The options a recipe sets; any of them given on the command line overrides the recipe's value.
+const char* const kRecipeOptions[] = {"--features", "--weights", "--alpha", "--gamma", "--rho", "--alpha-decay",
+                                      "--lambda", "--traces", "--approximator", "--hidden", "--rho-decay",
+                                      "--normalised-step", "--delta-clip", "--select-every"};
+
+/// The recipe named by --params, then every recipe option the user gave. Returns false (after printing why)
+/// when an option's value is invalid.
+bool train_config(const TrainArgs& a, learn::TrainConfig& config) {
+  const learn::Recipe& r = *learn::find_recipe(a.params);  // --params is checked against the recipe names
+  config = learn::recipe_config(r);
+  std::string error;
+  if (a.has("--features")) {
+    const auto features = learn::parse_feature_set(a.features, error);
+    if (!features) {
+      std::cerr << "eurosim train: --features: " << error << "\n";
+      return false;
+    }
+    config.features = *features;
+  }
+  if (a.has("--weights")) config.weights = a.weights == "per-action" ? learn::WeightsMode::PerAction : learn::WeightsMode::Single;
+  learn::SarsaParams& p = config.params;
+  if (a.has("--alpha")) p.alpha = a.alpha;
+  if (a.has("--gamma")) p.gamma = a.gamma;
+  if (a.has("--rho")) p.rho = a.rho;
+  if (a.has("--alpha-decay")) p.alpha_decay = a.alpha_decay;
+  if (a.has("--lambda")) p.lambda = a.lambda;
+  if (a.has("--traces")) p.traces = *learn::parse_traces(a.traces);
+  if (a.has("--rho-decay")) p.rho_decay = a.rho_decay;
+  if (a.has("--normalised-step")) p.normalised_step = a.normalised_step;
+  if (a.has("--delta-clip")) p.delta_clip = a.delta_clip;
+  if (a.has("--approximator")) {
+    config.approximator = a.approximator == "neural" ? learn::Approximator::Neural : learn::Approximator::Linear;
+  }
+  if (a.has("--hidden") && !learn::parse_hidden_layers(a.hidden, config.hidden, error)) {
+    std::cerr << "eurosim train: --hidden: " << error << "\n";
+    return false;
+  }
+  if (a.has("--select-every")) config.select_every = a.select_every;
+  return true;
+}
+
+/// --params help: every recipe with all its values.
+std::string recipes_help() {
+  std::string out = "Recipe: sets features, weights, value function, SARSA parameters and snapshot selection; "
+                    "options given override it.";
+  for (const learn::Recipe& r : learn::recipes()) {
+    out += "\n  " + r.name + ": " + learn::describe(r) + " (" + r.source + ")";
+  }
+  return out;
+}
 
 bool load_grid_maps(const std::vector<std::string>& paths, std::vector<learn::TrainMap>& out) {
   for (const std::string& path : paths) {
@@ -80,38 +136,13 @@ class ProgressBar {
 int train(const TrainArgs& a) {
   std::vector<learn::TrainMap> maps;
   if (!load_grid_maps(a.maps, maps)) return kExitBadInput;
-  std::string error;
-  auto features = learn::parse_feature_set(a.features, error);
-  if (!features) {
-    std::cerr << "eurosim train: --features: " << error << "\n";
-    return kExitBadInput;
-  }
   learn::TrainConfig config;
-  config.features = *features;
-  config.weights = a.weights == "per-action" ? learn::WeightsMode::PerAction : learn::WeightsMode::Single;
-  config.params = *learn::find_params_preset(a.params);
-  config.params_name = a.params;
-  if (a.alpha >= 0) config.params.alpha = a.alpha;
-  if (a.gamma >= 0) config.params.gamma = a.gamma;
-  if (a.rho >= 0) config.params.rho = a.rho;
-  if (a.alpha_decay >= 0) config.params.alpha_decay = a.alpha_decay;
-  config.params.lambda = a.lambda;
-  config.params.traces = *learn::parse_traces(a.traces);
-  config.params.rho_decay = a.rho_decay;
-  config.params.normalised_step = a.normalised_step;
-  config.params.delta_clip = a.delta_clip;
-  config.approximator = a.approximator == "neural" ? learn::Approximator::Neural : learn::Approximator::Linear;
-  if (!learn::parse_hidden_layers(a.hidden, config.hidden, error)) {
-    std::cerr << "eurosim train: --hidden: " << error << "\n";
-    return kExitBadInput;
-  }
+  if (!train_config(a, config)) return kExitBadInput;
   config.output_scale = a.output_scale;
-  config.select_every = a.select_every;
   if (!load_grid_maps(a.select_maps, config.select_maps)) return kExitBadInput;
   config.episodes = a.episodes;
   config.rewards.crash_penalty = a.crash_penalty;
   config.rewards.full_stand_bonus = a.full_stand_bonus;
-
   config.seed = a.seed;
 
   // Each run is an independent job with its own seed derived from --seed, so results do not depend on --jobs.
@@ -220,36 +251,31 @@ void add_train_commands(CLI::App& app, Action& action) {
   auto t = std::make_shared<TrainArgs>();
   CLI::App* train_cmd = app.add_subcommand("train", "Train a SARSA(lambda) policy with a linear or neural value function");
   train_cmd->add_option("--map", t->maps, "Grid maps; several: a random one per episode")->required();
+  std::vector<std::string> recipe_names;
+  for (const learn::Recipe& r : learn::recipes()) recipe_names.push_back(r.name);
+  train_cmd->add_option("--params", t->params, recipes_help())->check(CLI::IsMember(recipe_names))->capture_default_str();
   train_cmd->add_option("--features", t->features,
-                        "Extractor: PosBoard|ActionStates|NoPosition[+Time][+NoDetect|+StaticThreat|+DynamicThreat][+Opponent]")
-      ->capture_default_str();
-  train_cmd->add_option("--weights", t->weights, "single (one weight vector) or per-action (one per action type)")
-      ->check(CLI::IsMember({"single", "per-action"}))
-      ->capture_default_str();
-  train_cmd->add_option("--params", t->params, "Preset: normal (0.1/0.6/0.05), multi (0.3/0.6/0.05), initial (0.7/0.3/0.2), tuned (0.02/0.99/0.1), "
-                        "stable (0.3/1/0.1, normalised step; linear), stable-neural (0.03/1/0.1, TD error clipped to 1)")
-      ->check(CLI::IsMember({"normal", "multi", "initial", "tuned", "stable", "stable-neural"}))
-      ->capture_default_str();
-  train_cmd->add_option("--alpha", t->alpha, "Override the learning rate")->check(CLI::Range(1e-9, 1e6));
-  train_cmd->add_option("--gamma", t->gamma, "Override the discount rate")->check(CLI::Range(0.0, 1.0));
-  train_cmd->add_option("--rho", t->rho, "Override the exploration rate")->check(CLI::Range(0.0, 1.0));
+                        "Extractor (default: the recipe's): PosBoard|ActionStates|NoPosition[+Time][+NoDetect|+StaticThreat|"
+                        "+DynamicThreat][+Opponent][+Stand][+Rollout][+Gap][+Density]");
+  train_cmd->add_option("--weights", t->weights, "single (one weight vector) or per-action (one per action type); default: the recipe's")
+      ->check(CLI::IsMember({"single", "per-action"}));
+  train_cmd->add_option("--alpha", t->alpha, "Learning rate instead of the recipe's")->check(CLI::Range(1e-9, 1e6));
+  train_cmd->add_option("--gamma", t->gamma, "Discount rate instead of the recipe's")->check(CLI::Range(0.0, 1.0));
+  train_cmd->add_option("--rho", t->rho, "Exploration rate instead of the recipe's")->check(CLI::Range(0.0, 1.0));
   train_cmd->add_option("--alpha-decay", t->alpha_decay, "alpha_e = alpha / (1 + decay * e)")->check(CLI::Range(0.0, 1e6));
-  train_cmd->add_option("--lambda", t->lambda, "SARSA(lambda) trace decay; 0 is SARSA(0)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  train_cmd->add_option("--lambda", t->lambda, "SARSA(lambda) trace decay; 0 is SARSA(0)")->check(CLI::Range(0.0, 1.0));
   train_cmd->add_option("--traces", t->traces, "Eligibility traces: replacing or accumulating (with --lambda > 0)")
-      ->check(CLI::IsMember({"replacing", "accumulating"}))
-      ->capture_default_str();
+      ->check(CLI::IsMember({"replacing", "accumulating"}));
   train_cmd->add_option("--approximator", t->approximator,
                         "linear (w0 + sum wi Fi, the thesis) or neural (a tanh network on the same features)")
-      ->check(CLI::IsMember({"linear", "neural"}))
-      ->capture_default_str();
-  train_cmd->add_option("--hidden", t->hidden, "Hidden layers of the network, e.g. 32x32 (neural only)")->capture_default_str();
+      ->check(CLI::IsMember({"linear", "neural"}));
+  train_cmd->add_option("--hidden", t->hidden, "Hidden layers of the network, e.g. 32x32 (neural only)");
   train_cmd->add_option("--output-scale", t->output_scale, "The network learns Q / scale (neural only)")
       ->check(CLI::Range(1e-3, 1e6))
       ->capture_default_str();
   train_cmd->add_option("--rho-decay", t->rho_decay, "rho_e = rho / (1 + decay * e)")->check(CLI::Range(0.0, 1e6));
-  train_cmd->add_flag("--normalised-step", t->normalised_step, "Step size alpha / |grad Q|^2 (normalised LMS)");
+  train_cmd->add_flag("--normalised-step,!--no-normalised-step", t->normalised_step,
+                      "Step size alpha / |grad Q|^2 (normalised LMS), or not");
   train_cmd->add_option("--delta-clip", t->delta_clip, "Clip the TD error to +-C (in output-scale units; 0: off)")
       ->check(CLI::Range(0.0, 1e9));
   train_cmd->add_option("--select-every", t->select_every,
@@ -268,7 +294,12 @@ void add_train_commands(CLI::App& app, Action& action) {
   train_cmd->add_option("--runs", t->runs, "Independent runs")->check(CLI::Range(1, 10000))->capture_default_str();
   train_cmd->add_option("--jobs", t->jobs, "Parallel runs (0: every core)")->check(CLI::Range(0, 256));
   train_cmd->add_option("-o,--output", t->out, "Policy file to write (the best run when --runs > 1)")->required();
-  train_cmd->callback([&action, t] { action = [t] { return train(*t); }; });
+  train_cmd->callback([&action, t, train_cmd] {
+    for (const char* option : kRecipeOptions) {
+      if (train_cmd->count(option) > 0) t->given.insert(option);
+    }
+    action = [t] { return train(*t); };
+  });
 
   auto e = std::make_shared<EvalArgs>();
   CLI::App* eval_cmd = app.add_subcommand("eval", "Evaluate a policy greedily on grid maps, beside the optimum");

@@ -22,6 +22,7 @@ add_library(eurosim_core
   learn/Mlp.cpp
   learn/QFunction.cpp
   learn/SarsaTrainer.cpp
+  learn/Recipes.cpp
   learn/PolicyFile.cpp
   goap/Domain.cpp
   goap/GridDomain.cpp

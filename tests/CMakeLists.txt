@@ -30,6 +30,7 @@ add_executable(eurosim_tests
   core/ExperimentTest.cpp
   cli/CliTest.cpp
   cli/ExperimentCliTest.cpp
+  cli/TrainCliTest.cpp
   fuzz/FuzzCorpusTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core eurosim_fuzz_targets GTest::gtest_main)

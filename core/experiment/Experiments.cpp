@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include "learn/Recipes.h"
+
 namespace eurosim::experiment {
 namespace {
 
@@ -385,6 +387,18 @@ ExperimentSpec edge_cases() {
 
 // Beyond the thesis ---------------------------------------------------------------------------------------------
 
+/// A variant trained with a recipe (learn/Recipes.h): what `eurosim train --params NAME` trains.
+Variant recipe_variant(const std::string& recipe, std::string id, std::string label, std::vector<std::string> train,
+                       std::vector<std::string> eval) {
+  const learn::Recipe& r = *learn::find_recipe(recipe);
+  Variant v = variant(std::move(id), std::move(label), std::move(train), r.features, r.weights, std::move(eval));
+  v.params = r.name;
+  v.approximator = r.approximator;
+  v.hidden = r.hidden;
+  v.select_every = r.select_every;
+  return v;
+}
+
 /// EuroSim's learners, step by step from the thesis's linear SARSA(0), as used by `stability` and
 /// `generalisation`.
 enum class Learner { Thesis, Tuned, Selected, StableLinear, StableNeural };
@@ -394,27 +408,19 @@ Variant learner_variant(Learner l, const std::string& suffix, std::vector<std::s
   struct Info {
     const char* id;
     const char* label;
-    const char* features;
-    WeightsMode weights;
-    const char* params;
-    bool neural;
-    bool select;
+    const char* recipe;
   };
   static const Info kInfo[] = {
-      {"thesis", "Thesis SARSA(0)", "ActionStates", WeightsMode::Single, "normal", false, false},
-      {"tuned", "Per-action, tuned", "ActionStates", WeightsMode::PerAction, "tuned", false, false},
-      {"selected", "+ snapshot selection", "ActionStates", WeightsMode::PerAction, "tuned", false, true},
-      {"linear", "Stable linear", "ActionStates+Rollout", WeightsMode::PerAction, "stable", false, true},
-      {"neural", "Stable neural", "ActionStates+Rollout", WeightsMode::PerAction, "stable-neural", true, true},
+      {"thesis", "Thesis SARSA(0)", "normal"},      {"tuned", "Per-action, tuned", "tuned"},
+      {"selected", "+ snapshot selection", "tuned"}, {"linear", "Stable linear", "stable"},
+      {"neural", "Stable neural", "stable-neural"},
   };
   const Info& i = kInfo[static_cast<int>(l)];
-  Variant v = variant(std::string(i.id) + suffix, i.label, std::move(train), i.features, i.weights, std::move(eval));
-  v.params = i.params;
-  if (i.neural) v.approximator = learn::Approximator::Neural;
-  if (i.select) v.select_every = 250;
+  Variant v = recipe_variant(i.recipe, std::string(i.id) + suffix, i.label, std::move(train), std::move(eval));
+  if (l == Learner::Selected) v.select_every = 250;
   // The Rollout feature plays a greedy completion per candidate action: costly on Large maps, where the
   // stable learners get `rollout_episodes` instead of the default 30,000.
-  if (std::string(i.features).find("Rollout") != std::string::npos) v.thesis_episodes = rollout_episodes;
+  if (v.features.find("Rollout") != std::string::npos) v.thesis_episodes = rollout_episodes;
   return v;
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "common/Random.h"
+#include "learn/Recipes.h"
 #include "world/Scoring.h"
 
 namespace eurosim::learn {
@@ -108,26 +109,9 @@ std::optional<Traces> parse_traces(const std::string& name) {
 }
 
 std::optional<SarsaParams> find_params_preset(const std::string& name) {
-  if (name == "normal") return SarsaParams{0.1, 0.6, 0.05, 0.0};
-  if (name == "multi") return SarsaParams{0.3, 0.6, 0.05, 0.0};
-  if (name == "initial") return SarsaParams{0.7, 0.3, 0.2, 0.0};
-  // Not from the thesis: a far-sighted discount and a small step, which per-action weights need to learn
-  // to fill the robot before delivering (see the note of the decision-policy issue for the measurements).
-  if (name == "tuned") return SarsaParams{0.02, 0.99, 0.1, 0.0};
-  // EuroSim's stabilised recipes (docs/experiments/stability): undiscounted episodes (the score is what
-  // counts), a step normalised by the gradient's norm for the linear function, a clipped TD error for the
-  // network. Both are meant for snapshot selection and the Rollout feature; see the stability experiment.
-  if (name == "stable") {
-    SarsaParams p{0.3, 1.0, 0.1, 0.0};
-    p.normalised_step = true;
-    return p;
-  }
-  if (name == "stable-neural") {
-    SarsaParams p{0.03, 1.0, 0.1, 0.0};
-    p.delta_clip = 1.0;
-    return p;
-  }
-  return std::nullopt;
+  const Recipe* r = find_recipe(name);
+  if (!r) return std::nullopt;
+  return r->params;
 }
 
 grid::GridAction greedy_action(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,

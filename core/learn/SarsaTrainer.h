@@ -34,9 +34,9 @@ struct SarsaParams {
   double delta_clip = 0.0;   ///< |δ| / output_scale clipped to this; 0: no clipping [Limit: >= 0]
 };
 
-/// "normal" (0.1, 0.6, 0.05), "multi" (0.3, 0.6, 0.05), "initial" (0.7, 0.3, 0.2) from the thesis, and
-/// "tuned" (0.02, 0.99, 0.1), EuroSim's own; "stable" (0.3, 1, 0.1, normalised step) for linear and
-/// "stable-neural" (0.03, 1, 0.1, TD error clipped to ±1) for neural policies, EuroSim's stabilised recipes.
+/// The SARSA parameters of the recipe `name` (learn/Recipes.h): "normal" (0.1, 0.6, 0.05), "multi" (0.3,
+/// 0.6, 0.05), "initial" (0.7, 0.3, 0.2) from the thesis; EuroSim's "tuned" (0.02, 0.99, 0.1), "stable" and
+/// "geometry" (0.3, 1, 0.1, normalised step) and "stable-neural" (0.03, 1, 0.1, TD error clipped to ±1).
 std::optional<SarsaParams> find_params_preset(const std::string& name);
 
 struct TrainMap {
