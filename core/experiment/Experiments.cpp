@@ -504,6 +504,61 @@ ExperimentSpec generalisation() {
   return e;
 }
 
+ExperimentSpec ablation() {
+  ExperimentSpec e;
+  e.name = "ablation";
+  e.section = "beyond 6.3.1";
+  e.title = "Ablation: what learning adds over the Rollout heuristic";
+  e.description =
+      "Every learner trains 30,000 episodes on 100 generated Medium maps (gen-medium-1001 to 1100, a random one "
+      "per episode), keeping the best greedy snapshot on 30 other generated maps (gen-medium-2001 to 2030), and "
+      "is evaluated on 20 held-out generated Medium maps (gen-medium-3001 to 3020), on 20 fresh ones "
+      "(gen-medium-4001 to 4020, which no learner or feature was chosen on) and on both thesis Large maps, in "
+      "Pf. *Rollout heuristic* is not trained: weight 1 on GreedyRollout, 0 on every other feature, i.e. greedy "
+      "over the Rollout feature alone (the rollout policy of the nearest-first baseline; its 20 runs are the "
+      "same policy). *Stable linear* and *Stable neural* are the recipes stable and stable-neural, each also "
+      "without the Rollout feature (ActionStates only); *Geometry* is the recipe geometry, learnt without the "
+      "Rollout feature on position-free features (NoPosition+Stand+Gap+Density). Run r of every learner has the "
+      "same seed.";
+  e.scoring = Scoring::Performance;
+  e.shared_seeds = true;
+  const std::vector<std::string> train = generated("medium", 1001, 100);
+  const std::vector<std::string> select = generated("medium", 2001, 30);
+  const std::vector<std::string> held_out = generated("medium", 3001, 20);
+  const std::vector<std::string> fresh = generated("medium", 4001, 20);
+  e.map_groups = {{"held-out", held_out}, {"fresh", fresh}};
+  const std::vector<std::string> eval = concat(concat(held_out, fresh), {"large_1", "large_2"});
+  const std::vector<std::string> cells = {"held-out", "fresh", "large_1", "large_2"};
+  const std::vector<std::string> columns = {"Held-out (20 maps)", "Fresh (20 maps)", "Large 1", "Large 2"};
+  TableSpec mean = table("A.1", "Mean Pf of the 20 seeds of each learner on maps it never trained on", TableKind::Mean,
+                         "Learner", columns);
+  TableSpec best = table("A.2", "Best seed of each learner", TableKind::Best, "Learner", columns);
+  const auto add = [&](Variant v) {
+    if (v.select_every > 0) v.select_maps = select;
+    mean.rows.push_back(row(v.label, v.id, cells, {}));
+    best.rows.push_back(row(v.label, v.id, cells, {}));
+    e.variants.push_back(std::move(v));
+  };
+  Variant rollout = recipe_variant("stable", "rollout-only", "Rollout heuristic (untrained)", train, eval);
+  rollout.features = "NoPosition+Rollout";
+  rollout.weights = WeightsMode::Single;
+  rollout.select_every = 0;
+  rollout.thesis_episodes = 0;
+  rollout.initial_weights = {0, 0, 0, 0, 0, 0, 0, 0, 1};  // bias, the 7 NoPosition features, GreedyRollout
+  add(rollout);
+  add(recipe_variant("stable", "linear", "Stable linear", train, eval));
+  Variant linear = recipe_variant("stable", "linear-no-rollout", "Stable linear, no Rollout", train, eval);
+  linear.features = "ActionStates";
+  add(linear);
+  add(recipe_variant("stable-neural", "neural", "Stable neural", train, eval));
+  Variant neural = recipe_variant("stable-neural", "neural-no-rollout", "Stable neural, no Rollout", train, eval);
+  neural.features = "ActionStates";
+  add(neural);
+  add(recipe_variant("geometry", "geometry", "Geometry (no Rollout)", train, eval));
+  e.tables = {std::move(mean), std::move(best)};
+  return e;
+}
+
 }  // namespace
 
 const char* to_string(Scoring s) { return s == Scoring::Performance ? "Pf" : "Gs"; }
@@ -518,7 +573,8 @@ const Variant* ExperimentSpec::find_variant(const std::string& id) const {
 const std::vector<ExperimentSpec>& experiments() {
   static const std::vector<ExperimentSpec> all = {feature_extractors(), multi_map(),      multi_weights(),
                                                   variants_overview(),  delivery_on_time(), avoid_opponent(),
-                                                  edge_cases(),         stability(),        generalisation()};
+                                                  edge_cases(),         stability(),        generalisation(),
+                                                  ablation()};
   return all;
 }
 

@@ -30,13 +30,15 @@ struct Variant {
   learn::WeightsMode weights = learn::WeightsMode::Single;
   std::string params = "normal";         ///< SARSA preset (learn::find_params_preset)
   double full_stand_bonus = 0.0;         ///< the thesis's "bonus" variants (reward per full delivery)
-  int thesis_episodes = 30000;           ///< episodes in the thesis; scaled by Settings::episodes / 30000
+  int thesis_episodes = 30000;           ///< episodes in the thesis; scaled by Settings::episodes / 30000;
+                                         ///< 0: not trained (the initial weights are the policy)
   std::vector<std::string> eval_maps;    ///< where its policies are evaluated
   // Beyond the thesis (issue "learning beyond the thesis"); the defaults are the thesis's linear SARSA.
   learn::Approximator approximator = learn::Approximator::Linear;
   std::vector<int> hidden = {32, 32};    ///< network layers (neural only)
   int select_every = 0;                  ///< snapshot selection every N episodes (learn::TrainConfig)
   std::vector<std::string> select_maps;  ///< its maps (empty: the training maps)
+  std::vector<double> initial_weights;   ///< linear: every head starts from [w0, w1..wn] (learn::TrainConfig)
 };
 
 /// Map names of the form "gen-PRESET-SEED" ("gen-medium-1001") are generated maps (grid::generate_grid_map

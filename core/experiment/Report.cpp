@@ -374,6 +374,10 @@ class ReportWriter {
       };
       const int episodes = rs.empty() ? 0 : rs.front()->job.episodes;
       std::string how = std::string(learn::to_string(v.weights)) + ", " + v.params;
+      if (v.thesis_episodes == 0) {
+        how = std::string(learn::to_string(v.weights)) + ", untrained: weights";
+        for (const double w : v.initial_weights) how += " " + format_number(w);
+      }
       if (v.approximator == learn::Approximator::Neural) {
         how = "neural " + learn::Mlp(1, v.hidden).describe() + ", " + how;
       }
@@ -412,7 +416,7 @@ class ReportWriter {
     out.push_back(curves());
     for (const Variant& v : e_.variants) {
       // A network's parameters have no meaning per feature: no heat map (the planner explains by gradient × input).
-      if (v.approximator == learn::Approximator::Linear) out.push_back(weights(v));
+      if (v.approximator == learn::Approximator::Linear && v.thesis_episodes > 0) out.push_back(weights(v));
     }
   }
 
@@ -513,6 +517,7 @@ class ReportWriter {
                           "runs, with their minimum and maximum as a band.");
     for (const Variant& v : e_.variants) {
       const std::vector<const JobResult*>& rs = runs(v.id);
+      if (v.thesis_episodes == 0) continue;  // not trained: no learning curve
       CurveLine line;
       line.label = v.label;
       std::size_t n = 0;

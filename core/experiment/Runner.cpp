@@ -32,6 +32,10 @@ std::string config_key(const Variant& v) {
     key += "|select:" + std::to_string(v.select_every);
     for (const std::string& m : v.select_maps) key += ":" + m;
   }
+  if (!v.initial_weights.empty()) {
+    key += "|init";
+    for (double w : v.initial_weights) key += ":" + format_number(w);
+  }
   return key;
 }
 
@@ -60,6 +64,7 @@ learn::TrainConfig train_config(const Variant& v, const JobSpec& job) {
   c.approximator = v.approximator;
   c.hidden = v.hidden;
   c.select_every = v.select_every;
+  c.initial_weights = v.initial_weights;
   return c;
 }
 
@@ -154,7 +159,7 @@ class JobParser {
     if (auto v = r_.required_string(*j, "job", "variant")) job.variant = *v;
     if (auto v = r_.required_integer(*j, "job", "run", 0, 10000)) job.run = *v;
     if (const Json* v = r_.required(*j, "job", "seed")) job.seed = u64(*v, "job.seed");
-    if (auto v = r_.required_integer(*j, "job", "episodes", 1, 1'000'000'000)) job.episodes = *v;
+    if (auto v = r_.required_integer(*j, "job", "episodes", 0, 1'000'000'000)) job.episodes = *v;
   }
 
   void maps(const Json& root, std::vector<MapResult>& out) {
@@ -230,7 +235,7 @@ std::vector<JobSpec> plan_jobs(const ExperimentSpec& e, const Settings& s) {
     }
     const std::uint64_t base = Rng::derive(s.seed, fnv1a(seed_key));
     const double scaled = std::round(static_cast<double>(s.episodes) * v.thesis_episodes / kThesisEpisodes);
-    const int episodes = static_cast<int>(std::clamp(scaled, 1.0, 1e9));
+    const int episodes = v.thesis_episodes == 0 ? 0 : static_cast<int>(std::clamp(scaled, 1.0, 1e9));
     for (int r = 0; r < s.runs; ++r) {
       jobs.push_back({static_cast<int>(jobs.size()), v.id, r, workbench::run_seed(base, r), episodes});
     }

@@ -1,6 +1,7 @@
 #include "learn/SarsaTrainer.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <memory>
 
@@ -150,6 +151,12 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
                  ? QFunction::neural(nf, config.weights, config.hidden, config.output_scale,
                                      Rng::derive(config.seed, 0x6e6e))
                  : QFunction(nf, config.weights);
+  if (!config.initial_weights.empty() && config.approximator == Approximator::Linear) {
+    assert(static_cast<int>(config.initial_weights.size()) == nf + 1 && "one weight per feature plus the bias");
+    for (Eigen::VectorXd& w : result.q.parameters()) {
+      w = Eigen::Map<const Eigen::VectorXd>(config.initial_weights.data(), nf + 1);
+    }
+  }
   const double unit = result.q.output_scale();
   std::vector<std::unique_ptr<MapContext>> contexts;
   for (const TrainMap& m : maps) contexts.push_back(std::make_unique<MapContext>(m, config));

@@ -54,7 +54,7 @@ struct TrainConfig {
   Approximator approximator = Approximator::Linear;
   std::vector<int> hidden = {32, 32};  ///< hidden layers of the network (neural only)
   double output_scale = 100.0;         ///< Q = output_scale · network output (neural only) [Limit: > 0]
-  int episodes = 30000;                ///< [Limit: >= 1]
+  int episodes = 30000;                ///< [Limit: >= 0; 0: the initial weights, untrained]
   std::uint64_t seed = 1;
   int curve_points = 100;              ///< learning-curve resolution: averages over episodes / curve_points
   /// Snapshot selection: every `select_every` episodes (and at the end) the greedy policy is played on
@@ -62,6 +62,9 @@ struct TrainConfig {
   /// the latest on ties. 0: the result is the last weights.
   int select_every = 0;
   std::vector<TrainMap> select_maps;
+  /// Linear only: the weights every head starts from, [w0, w1..wn] (empty: zeros). With 0 episodes this is
+  /// a fixed, untrained policy (the ablation's "Rollout heuristic": weight 1 on GreedyRollout).
+  std::vector<double> initial_weights;
 };
 
 /// Episodes averaged into one learning-curve point: max(1, episodes / curve_points).

@@ -94,6 +94,10 @@ std::vector<ThesisTable> thesis_tables() {
                                                 "Stable linear",   "Stable neural",     "*optimum*", "*greedy*"};
   const std::vector<std::string> general_rows = {"Thesis SARSA(0)", "+ snapshot selection", "Stable linear",
                                                  "Stable neural",   "*optimum*",            "*greedy*"};
+  const std::vector<std::string> ablation_rows = {"Rollout heuristic (untrained)", "Stable linear",
+                                                  "Stable linear, no Rollout",     "Stable neural",
+                                                  "Stable neural, no Rollout",     "Geometry (no Rollout)",
+                                                  "*optimum*",                     "*greedy*"};
   const std::vector<std::string> four = {"Variation", "Box A", "Box B", "Box C", "Deliver"};
   const std::vector<std::string> three = {"Variation", "Box A", "Box B", "Box C"};
   return {
@@ -110,6 +114,7 @@ std::vector<ThesisTable> thesis_tables() {
       {"avoid-opponent", "5.13", with("Variation", opp_cols), opp_rows},
       {"stability", "S.1", {"Learner", "Medium 1", "Medium 2", "Large 1", "Large 2"}, beyond_rows},
       {"generalisation", "G.1", with("Learner", with("Held-out (20 maps)", kStatic)), general_rows},
+      {"ablation", "A.1", {"Learner", "Held-out (20 maps)", "Fresh (20 maps)", "Large 1", "Large 2"}, ablation_rows},
       {"edge-cases", "5.14", four, edge_rows},
       {"edge-cases", "5.15", four, edge_rows},
       {"edge-cases", "5.16", three, edge_rows},
@@ -125,7 +130,7 @@ const std::string kFast = EUROSIM_EXPERIMENT_FAST_ARGS;
 
 const std::vector<std::string> kExperiments = {"feature-extractors", "multi-map",      "multi-weights", "variants",
                                                "delivery-on-time",   "avoid-opponent", "edge-cases",    "stability",
-                                               "generalisation"};
+                                               "generalisation",     "ablation"};
 
 bool is_png(const std::string& path) {
   std::string text;

@@ -57,7 +57,7 @@ TEST(ExperimentSpecs, EveryExperimentOfChapterFiveIsThere) {
   for (const ExperimentSpec& e : experiments()) names.push_back(e.name);
   EXPECT_EQ(names, (std::vector<std::string>{"feature-extractors", "multi-map", "multi-weights", "variants",
                                              "delivery-on-time", "avoid-opponent", "edge-cases", "stability",
-                                             "generalisation"}));
+                                             "generalisation", "ablation"}));
   std::set<std::string> tables;
   for (const ExperimentSpec& e : experiments()) {
     for (const TableSpec& t : e.tables) tables.insert(t.id);
@@ -128,6 +128,49 @@ TEST(ExperimentSpecs, GeneratedMapsAndMapGroups) {
   EXPECT_FALSE(loaded.ok());
   EXPECT_NE(loaded.error.find("gen-huge-1: expected a generated map gen-PRESET-SEED"), std::string::npos) << loaded.error;
   EXPECT_NE(loaded.error.find("gen-medium-x"), std::string::npos) << loaded.error;
+}
+
+// Issue 17, item 5: without the Rollout feature, the geometry recipe learns a policy that reaches 97% of the
+// optimum on the 20 held-out generated Medium maps, here for the first two seeds of the committed ablation run
+// (docs/experiments/ablation: the mean of 20 seeds). The greedy baseline is printed beside it: on these maps
+// it is already at 97.1%, which is what the note and docs/learning.md say.
+TEST(Ablation, TheGeometryRecipeWithoutRolloutReaches97PercentOnHeldOutMaps) {
+#ifdef EUROSIM_SANITIZED_BUILD
+  GTEST_SKIP() << "30,000 training episodes: Release only (the fast experiment run covers the sanitizer build)";
+#endif
+  const ExperimentSpec& e = *find_experiment("ablation");
+  const MapGroup* held = e.find_group("held-out");
+  ASSERT_TRUE(held);
+  Settings s;
+  s.runs = 2;
+  s.seed = 1;
+  s = resolve(e, s);
+  ASSERT_EQ(s.episodes, 30000);
+  const MapSet& maps = maps_for(e);
+  ExperimentSpec only = e;
+  only.variants = {*e.find_variant("geometry")};
+  only.variants[0].eval_maps = held->maps;
+  only.map_groups = {*held};
+  const Optima optima = solve_optima(only, maps);
+  ASSERT_TRUE(optima.at("held-out").exact);
+  const double optimum = optima.at("held-out").score;
+  double greedy = 0.0;
+  for (const std::string& m : held->maps) greedy += optima.at(m).greedy / static_cast<double>(held->maps.size());
+  int checked = 0;
+  for (const JobSpec& job : plan_jobs(e, s)) {
+    if (job.variant != "geometry") continue;
+    const JobResult r = run_job(e, s, job, maps);
+    EXPECT_EQ(r.policy.features.name, "NoPosition+Stand+Gap+Density");
+    double mean = 0.0;
+    for (const std::string& m : held->maps) {
+      const MapResult* on = r.on(m);
+      ASSERT_TRUE(on) << m;
+      mean += on->pf / static_cast<double>(held->maps.size());
+    }
+    EXPECT_GE(mean, 0.97 * optimum) << "run " << job.run << ": " << mean << " of " << optimum << " (greedy " << greedy << ")";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
 }
 
 TEST(ExperimentSpecs, TablesHaveTheThesisRowsAndColumns) {
