@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "grid/GridSolver.h"
+#include "learn/Recipes.h"
 #include "learn/SarsaTrainer.h"
 #include "world/MapFile.h"
 
@@ -30,7 +31,7 @@ void BM_BaselineRandomEpisodes(benchmark::State& state, const std::string& map) 
 
 void BM_TrainSarsa(benchmark::State& state, const std::string& map, const std::string& params, eurosim::learn::WeightsMode mode,
                    const std::string& features = "ActionStates",
-                   eurosim::learn::Approximator approximator = eurosim::learn::Approximator::Linear) {
+                   eurosim::learn::Approximator approximator = eurosim::learn::Approximator::Linear, int episodes = 1000) {
   const eurosim::GridSpec g = thesis_map(map);
   std::string error;
   eurosim::learn::TrainConfig c;
@@ -38,7 +39,7 @@ void BM_TrainSarsa(benchmark::State& state, const std::string& map, const std::s
   c.params = *eurosim::learn::find_params_preset(params);
   c.weights = mode;
   c.approximator = approximator;
-  c.episodes = 1000;
+  c.episodes = episodes;
   std::uint64_t decisions = 0;
   for (auto _ : state) {
     c.seed++;
@@ -46,8 +47,29 @@ void BM_TrainSarsa(benchmark::State& state, const std::string& map, const std::s
     decisions += r.decisions;
     benchmark::DoNotOptimize(r.q.parameters()[0][0]);
   }
-  state.counters["episodes/s"] = benchmark::Counter(1000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["episodes/s"] =
+      benchmark::Counter(static_cast<double>(episodes) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["decisions/s"] = benchmark::Counter(static_cast<double>(decisions), benchmark::Counter::kIsRate);
+}
+
+/// A whole recipe as `eurosim train --params NAME` trains it (snapshot selection included), for `episodes`.
+void BM_TrainRecipe(benchmark::State& state, const std::string& map, const std::string& recipe, int episodes) {
+  const eurosim::GridSpec g = thesis_map(map);
+  eurosim::learn::TrainConfig c = eurosim::learn::recipe_config(*eurosim::learn::find_recipe(recipe));
+  c.episodes = episodes;
+  for (auto _ : state) {
+    c.seed++;
+    benchmark::DoNotOptimize(eurosim::learn::train_sarsa({{map, "", g}}, c).q.parameters()[0][0]);
+  }
+  state.counters["episodes/s"] =
+      benchmark::Counter(static_cast<double>(episodes) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_SolveSearch(benchmark::State& state, const std::string& map) {
+  const eurosim::grid::GridEnv env(thesis_map(map));
+  double score = 0.0;
+  for (auto _ : state) benchmark::DoNotOptimize(score = eurosim::grid::solve_search(env, eurosim::grid::Objective::Performance).score);
+  state.counters["Pf"] = score;
 }
 
 void BM_SolveExact(benchmark::State& state, const std::string& map) {
@@ -77,5 +99,13 @@ BENCHMARK_CAPTURE(BM_BaselineRandomEpisodes, large_1, std::string("large_1"));
 BENCHMARK_CAPTURE(BM_TrainSarsa, large_1, std::string("large_1"), std::string("normal"), WeightsMode::Single)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SolveGreedyBaseline, medium_1, std::string("medium_1"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SolveExact, medium_1, std::string("medium_1"))->Unit(benchmark::kMillisecond);
+// Issue 17's targets, at their real episode counts (one core; compare with the random-episode baselines):
+// the thesis preset for 30,000 episodes on medium_1 and large_1, the stable recipe for 3,000 on large_1.
+BENCHMARK_CAPTURE(BM_TrainSarsa, medium_1_thesis_30k, std::string("medium_1"), std::string("normal"), WeightsMode::Single,
+                  std::string("ActionStates"), eurosim::learn::Approximator::Linear, 30000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSarsa, large_1_thesis_30k, std::string("large_1"), std::string("normal"), WeightsMode::Single,
+                  std::string("ActionStates"), eurosim::learn::Approximator::Linear, 30000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainRecipe, large_1_stable_3k, std::string("large_1"), std::string("stable"), 3000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SolveSearch, large_1, std::string("large_1"))->Unit(benchmark::kMillisecond);
 
 }  // namespace
