@@ -68,7 +68,11 @@ void BM_TrainRecipe(benchmark::State& state, const std::string& map, const std::
 void BM_SolveSearch(benchmark::State& state, const std::string& map) {
   const eurosim::grid::GridEnv env(thesis_map(map));
   double score = 0.0;
-  for (auto _ : state) benchmark::DoNotOptimize(score = eurosim::grid::solve_search(env, eurosim::grid::Objective::Performance).score);
+  for (auto _ : state) {
+    const eurosim::grid::Solution s = eurosim::grid::solve_search(env, eurosim::grid::Objective::Performance);
+    benchmark::DoNotOptimize(s.score);  // a const operand: GCC's "+m,r" on a non-const double can lose the store
+    score = s.score;
+  }
   state.counters["Pf"] = score;
 }
 

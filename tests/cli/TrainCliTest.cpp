@@ -105,15 +105,18 @@ TEST(TrainCli, TheReadmesStableRecipeCommandReachesTheOptimumOnMedium1) {
 #ifdef EUROSIM_SANITIZED_BUILD
   GTEST_SKIP() << "30,000 episodes: Release only";
 #endif
-  // README.md, "A tour of the command line": the stable linear recipe, exactly as written there.
-  const std::string out = temp_file("readme");
-  const CliRun r = run_eurosim("train --map " + kMedium1 +
-                               " --weights per-action --features ActionStates+Rollout --params stable --select-every 250 -o " + out);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const CliRun eval = run_eurosim("eval --policy " + out + " --map " + kMedium1 + " --json");
-  ASSERT_EQ(eval.exit_code, 0) << eval.err;
-  const nlohmann::json rows = nlohmann::json::parse(eval.out);
-  EXPECT_EQ(rows[0]["optimum_pf"], 370.5);
-  EXPECT_GE(rows[0]["pf"].get<double>(), 369.5);  // README: within 0.3% of the optimum
-  fs::remove(out);
+  // README.md, "A tour of the command line": plain train (the stable recipe), exactly as written there, then
+  // with --seed 2..5 (seed 1 is the default): ">= 99.7% of the optimum (seeds 1-5)".
+  for (int seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const std::string out = temp_file("readme");
+    const CliRun r = run_eurosim("train --map " + kMedium1 + " -o " + out + (seed == 1 ? "" : " --seed " + std::to_string(seed)));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const CliRun eval = run_eurosim("eval --policy " + out + " --map " + kMedium1 + " --json");
+    ASSERT_EQ(eval.exit_code, 0) << eval.err;
+    const nlohmann::json rows = nlohmann::json::parse(eval.out);
+    EXPECT_EQ(rows[0]["optimum_pf"], 370.5);
+    EXPECT_GE(rows[0]["pf"].get<double>(), 0.997 * 370.5);
+    fs::remove(out);
+  }
 }
