@@ -145,6 +145,11 @@ TEST(ExperimentCli, EveryExperimentRunsFastWithItsOutputsAndRerunsByteForByte) {
   std::map<std::string, std::string> reports;
   for (const std::string& name : kExperiments) {
     SCOPED_TRACE(name);
+#ifdef EUROSIM_SANITIZED_BUILD
+    // 40 generated maps solved exactly and every learner evaluated on them: about 3 min there. Its
+    // untrained learner is covered by Ablation.TheUntrainedRolloutHeuristic... (tests/core/ExperimentTest.cpp).
+    if (name == "ablation") continue;
+#endif
     const std::string dir = base + "/" + name;
     const CliRun r = run_eurosim("experiment run " + name + " " + kFast + " --jobs 2 --out " + dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -175,6 +180,7 @@ TEST(ExperimentCli, EveryExperimentRunsFastWithItsOutputsAndRerunsByteForByte) {
   }
   for (const ThesisTable& t : thesis_tables()) {
     SCOPED_TRACE("table " + t.id);
+    if (!reports.count(t.experiment)) continue;  // left out in this build (above)
     const MdTable got = table_after(reports[t.experiment], "## Table " + t.id + " ");
     EXPECT_EQ(got.header, t.header);
     EXPECT_EQ(got.row_labels, t.rows);

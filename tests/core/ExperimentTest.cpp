@@ -130,6 +130,40 @@ TEST(ExperimentSpecs, GeneratedMapsAndMapGroups) {
   EXPECT_NE(loaded.error.find("gen-medium-x"), std::string::npos) << loaded.error;
 }
 
+// The ablation's untrained learner: 0 episodes planned and trained, its policy is its initial weights (1 on
+// GreedyRollout), and greedy over that feature never loses to the nearest-first baseline. Cheap enough for
+// the sanitizer build, where the fast experiment run leaves the ablation out.
+TEST(Ablation, TheUntrainedRolloutHeuristicIsPlannedWithoutEpisodesAndPlaysItsInitialWeights) {
+  const ExperimentSpec& e = *find_experiment("ablation");
+  Settings s;
+  s.runs = 1;
+  s.episodes = 60;
+  s.seed = 3;
+  s = resolve(e, s);
+  const std::vector<JobSpec> jobs = plan_jobs(e, s);
+  ASSERT_EQ(jobs.size(), e.variants.size());
+  for (const JobSpec& j : jobs) EXPECT_EQ(j.episodes, j.variant == "rollout-only" ? 0 : 60) << j.variant;
+  ExperimentSpec only = e;
+  only.variants = {*e.find_variant("rollout-only")};
+  only.variants[0].eval_maps = {"gen-medium-3001", "gen-medium-4001"};
+  const MapSet& maps = maps_for(e);
+  const JobResult r = run_job(only, s, jobs.front(), maps);
+  ASSERT_EQ(r.job.variant, "rollout-only");
+  EXPECT_EQ(r.policy.episodes, 0);
+  EXPECT_EQ(r.decisions, 0u);
+  ASSERT_EQ(r.policy.q.parameters().size(), 1u);
+  const Eigen::VectorXd& w = r.policy.q.parameters()[0];
+  ASSERT_EQ(w.size(), 9);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(w[i], 0.0) << i;
+  EXPECT_EQ(w[8], 1.0);
+  for (const std::string& m : only.variants[0].eval_maps) {
+    const MapResult* on = r.on(m);
+    ASSERT_TRUE(on) << m;
+    const grid::GridEnv env(maps.at(m).grid);
+    EXPECT_GE(on->pf, grid::solve_greedy(env, grid::Objective::Performance).score) << m;
+  }
+}
+
 // Issue 17, item 5: without the Rollout feature, the geometry recipe learns a policy that reaches 97% of the
 // optimum on the 20 held-out generated Medium maps, here for the first two seeds of the committed ablation run
 // (docs/experiments/ablation: the mean of 20 seeds). The greedy baseline is printed beside it: on these maps
