@@ -56,13 +56,6 @@ void add_field_solve_options(CLI::App* solve, FieldSolveOptions& o) {
                                               "(static, patrol, random, rival)")
       ->check(CLI::IsMember({"static", "patrol", "random", "rival"}))
       ->capture_default_str();
-  solve->add_option("--time-limit", o.time_limit_s, "Field maps: seconds the search may take (the best plan so far and "
-                                                    "the bound of what is left are reported)")
-      ->check(CLI::Range(0.1, 86400.0))
-      ->capture_default_str();
-  solve->add_option("--beam-width", o.beam_width, "Field maps: partial plans the first search keeps per step")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
   solve->add_option("-o,--out", o.out, "Field maps: write the plan file (eurosim sim --plan plays it)");
 }
 
@@ -81,7 +74,7 @@ int solve_field_map(const std::string& path, const Map& map, const FieldSolveOpt
   Clock clock{t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.time_limit_s)),
               ::isatty(STDERR_FILENO) != 0};
   field::FieldSolveConfig config;
-  config.out_of_time = out_of_time;
+  if (o.time_limit_s > 0.0) config.out_of_time = out_of_time;  // 0: no limit but the node budget
   config.progress = progress;
   config.user = &clock;
   config.beam_width = o.beam_width;

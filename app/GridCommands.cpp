@@ -9,6 +9,8 @@
 #include "ExitCodes.h"
 #include "grid/GridSolver.h"
 #include "grid/MapGenerator.h"
+#include "learn/PolicyFile.h"
+#include "learn/SarsaTrainer.h"
 #include "world/MapFile.h"
 
 namespace eurosim::app {
@@ -20,19 +22,23 @@ struct GenerateArgs {
   int time_limit = 0;
   bool opponent = false;
   int blocked = 0;
+  int boxes = 0;   // 0: the preset's
+  int stands = 0;  // 0: the preset's
   std::string name;
   std::string out;
 };
 
 int generate(const GenerateArgs& a) {
-  const auto preset = grid::find_preset(a.preset);
+  auto preset = grid::find_preset(a.preset);
   if (!preset) {
     std::cerr << "eurosim map generate: --preset: expected small, medium or large, got \"" << a.preset << "\"\n";
     return kExitBadInput;
   }
+  if (a.boxes > 0) preset->boxes = a.boxes;
+  if (a.stands > 0) preset->stands = a.stands;
   if (!grid::preset_fits(*preset, a.blocked)) {
-    std::cerr << "eurosim map generate: --blocked: " << a.blocked << " blocked cells do not fit beside the "
-              << preset->boxes << " boxes and " << preset->stands << " stands of a " << preset->width_cells << "x"
+    std::cerr << "eurosim map generate: " << preset->boxes << " boxes, " << preset->stands << " stands and "
+              << a.blocked << " blocked cells do not fit beside the start on a " << preset->width_cells << "x"
               << preset->height_cells << " grid\n";
     return kExitBadInput;
   }
@@ -57,6 +63,8 @@ struct SolveArgs {
   std::string map;
   std::string objective = "pf";
   std::string method = "auto";
+  grid::SearchOptions search;
+  std::vector<std::string> policies;  // their greedy episodes start the local search
   bool json = false;
   FieldSolveOptions field;  ///< field maps only
 };
@@ -76,8 +84,13 @@ void print_table(const Map& map, const grid::Solution& s, const std::string& obj
   }
   std::cout << std::setprecision(6) << ")\n";
   std::cout << "  delivered " << s.outcome.delivered << ", picked " << s.outcome.picked << ", updates "
-            << s.outcome.updates << "; " << s.states << " states in " << std::fixed << std::setprecision(3) << seconds
-            << " s\n" << std::defaultfloat;
+            << s.outcome.updates << "; " << s.states << " states";
+  if (s.iterations > 0) std::cout << " (" << s.iterations << " local-search moves)";
+  std::cout << " in " << std::fixed << std::setprecision(3) << seconds << " s\n" << std::defaultfloat;
+  if (s.stopped_by_time) {
+    std::cout << "  stopped by --time-limit after " << s.iterations << " moves (--iterations " << s.iterations
+              << " without a time limit reproduces this result)\n";
+  }
   std::cout << "\n  step  action                          updates\n";
   grid::GridEnv env(map.grid);
   grid::GridState st = env.initial_state();
@@ -98,23 +111,33 @@ int solve(const SolveArgs& a) {
   }
   const grid::Objective obj = a.objective == "gs" ? grid::Objective::GameScore : grid::Objective::Performance;
   const grid::GridEnv env(map->grid);
+  grid::SearchOptions search = a.search;
+  for (const std::string& path : a.policies) {
+    std::optional<learn::Policy> policy;
+    if (!load_policy_reporting(path, policy)) return kExitBadInput;
+    std::vector<grid::GridAction> episode;
+    learn::play_greedy(policy->q, env, policy->features, &episode);
+    search.starts.push_back(std::move(episode));
+  }
   const auto start = std::chrono::steady_clock::now();
   grid::Solution s;
   if (a.method == "exact") {
     s = grid::solve_exact(env, obj);
     if (s.status == grid::SolveStatus::TooLarge) {
       std::cerr << a.map << ": the exact solver would need " << grid::exact_state_count(map->grid)
-                << " states; use --method auto or beam\n";
+                << " states (at most " << grid::ExactSolverLimits{}.max_states << "); use --method auto or search\n";
       return kExitBadInput;
     }
+  } else if (a.method == "search") {
+    s = grid::solve_search(env, obj, search);
   } else if (a.method == "beam") {
-    s = grid::solve_beam(env, obj);
+    s = grid::solve_beam(env, obj, search.beam_width);
   } else if (a.method == "greedy") {
     s = grid::solve_greedy(env, obj);
   } else if (a.method == "random") {
-    s = grid::solve_random(env, obj, 1);
+    s = grid::solve_random(env, obj, search.seed);
   } else {
-    s = grid::solve_best(env, obj);
+    s = grid::solve_best(env, obj, {}, search);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.json) {
@@ -124,7 +147,8 @@ int solve(const SolveArgs& a) {
   nlohmann::ordered_json j{{"map", map->name}, {"objective", a.objective}, {"method", a.method},
                            {"status", grid::to_string(s.status)}, {"score", s.score}, {"upper_bound", s.upper_bound},
                            {"delivered", s.outcome.delivered}, {"picked", s.outcome.picked},
-                           {"updates", s.outcome.updates}, {"states", s.states}, {"actions", nlohmann::json::array()}};
+                           {"updates", s.outcome.updates}, {"states", s.states}, {"iterations", s.iterations},
+                           {"stopped_by_time", s.stopped_by_time}, {"actions", nlohmann::json::array()}};
   for (grid::GridAction act : s.actions) {
     j["actions"].push_back({{"kind", act.kind == grid::GridAction::Kind::PickBox ? "pick_box" : "deliver"},
                             {"target", act.target}});
@@ -146,6 +170,8 @@ void add_grid_commands(CLI::App& app, Action& action) {
   gen->add_option("--time-limit", g->time_limit, "Episode limit in updates (0: none)")->check(CLI::Range(0, 1000000));
   gen->add_flag("--opponent", g->opponent, "Place an opponent next to one box (threat distance 1)");
   gen->add_option("--blocked", g->blocked, "Random blocked cells (everything stays reachable)")->check(CLI::Range(0, 100000));
+  gen->add_option("--boxes", g->boxes, "Boxes instead of the preset's number (same grid)")->check(CLI::Range(1, 10000));
+  gen->add_option("--stands", g->stands, "Stands instead of the preset's number (same grid)")->check(CLI::Range(1, 1000));
   gen->add_option("--name", g->name, "Map name (default: PRESET_seedN)");
   gen->add_option("-o,--output", g->out, "Map file to write")->required();
   gen->callback([&action, g] { action = [g] { return generate(*g); }; });
@@ -157,12 +183,30 @@ void add_grid_commands(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"pf", "gs"}))
       ->capture_default_str();
   solve_cmd->add_option("--method", s->method,
-                        "auto (exact when it fits, else beam search with an upper bound), exact, beam, greedy, random")
-      ->check(CLI::IsMember({"auto", "exact", "beam", "greedy", "random"}))
+                        "auto (exact DP up to 2^25 states, else search), exact (DP up to 2^28 states = 1 GiB), "
+                        "search (beam, then local search, with an upper bound), beam, greedy, random")
+      ->check(CLI::IsMember({"auto", "exact", "search", "beam", "greedy", "random"}))
       ->capture_default_str();
   add_field_solve_options(solve_cmd, s->field);
+  CLI::Option* time_limit = solve_cmd->add_option("--time-limit", s->search.time_limit_s,
+                        "Seconds the search may take at most (0: no limit). Grid maps: the local search, which "
+                        "otherwise stops after --iterations; field maps: 60 s unless given")
+      ->check(CLI::Range(0.0, 1e6));
+  solve_cmd->add_option("--iterations", s->search.iterations, "Local-search moves (deterministic for a --seed)")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1'000'000'000'000}))
+      ->capture_default_str();
+  CLI::Option* beam = solve_cmd->add_option("--beam-width", s->search.beam_width,
+                        "States the beam keeps per decision (field maps: partial plans per step, 128 unless given)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  solve_cmd->add_option("--seed", s->search.seed, "Seed of the local search (and of --method random)")->capture_default_str();
+  solve_cmd->add_option("--policy", s->policies, "Policy files whose greedy episodes also start the local search");
   solve_cmd->add_flag("--json", s->json, "Print the result as JSON");
-  solve_cmd->callback([&action, s] { action = [s] { return solve(*s); }; });
+  solve_cmd->callback([&action, s, time_limit, beam] {
+    if (time_limit->count() > 0) s->field.time_limit_s = s->search.time_limit_s;
+    if (beam->count() > 0) s->field.beam_width = s->search.beam_width;
+    action = [s] { return solve(*s); };
+  });
 }
 
 }  // namespace eurosim::app

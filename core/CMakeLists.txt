@@ -15,12 +15,15 @@ add_library(eurosim_core
   grid/GridEnv.cpp
   grid/GridSolver.cpp
   grid/GridBeam.cpp
+  grid/GreedyCompletion.cpp
+  grid/GridLocalSearch.cpp
   grid/MapGenerator.cpp
   learn/Features.cpp
   learn/LinearQ.cpp
   learn/Mlp.cpp
   learn/QFunction.cpp
   learn/SarsaTrainer.cpp
+  learn/Recipes.cpp
   learn/PolicyFile.cpp
   goap/Domain.cpp
   goap/GridDomain.cpp

@@ -36,6 +36,7 @@ add_executable(eurosim_tests
   cli/CliTest.cpp
   cli/FieldCliTest.cpp
   cli/ExperimentCliTest.cpp
+  cli/TrainCliTest.cpp
   fuzz/FuzzCorpusTest.cpp
 )
 target_link_libraries(eurosim_tests PRIVATE eurosim::core eurosim_fuzz_targets GTest::gtest_main)

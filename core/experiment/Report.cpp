@@ -196,7 +196,7 @@ class ReportWriter {
                                            : "Reading the tables: the thesis has no figures for this experiment; every "
                                              "cell is ours. ") +
           "The *optimum* row is the exact optimum of the map (dynamic programming) or, marked ≥, the best "
-          "solution known (beam search) with a proven upper bound; *greedy* is the nearest-box baseline.\n\n";
+          "solution known (beam and local search) with a proven upper bound; *greedy* is the nearest-box baseline.\n\n";
     for (const TableSpec& t : e_.tables) md += table(t);
     if (!e_.edge_cases.empty()) md += edge_score_table();
     for (const TableSpec& t : e_.tables) {
@@ -374,6 +374,10 @@ class ReportWriter {
       };
       const int episodes = rs.empty() ? 0 : rs.front()->job.episodes;
       std::string how = std::string(learn::to_string(v.weights)) + ", " + v.params;
+      if (v.thesis_episodes == 0) {
+        how = std::string(learn::to_string(v.weights)) + ", untrained: weights";
+        for (const double w : v.initial_weights) how += " " + format_number(w);
+      }
       if (v.approximator == learn::Approximator::Neural) {
         how = "neural " + learn::Mlp(1, v.hidden).describe() + ", " + how;
       }
@@ -412,7 +416,7 @@ class ReportWriter {
     out.push_back(curves());
     for (const Variant& v : e_.variants) {
       // A network's parameters have no meaning per feature: no heat map (the planner explains by gradient × input).
-      if (v.approximator == learn::Approximator::Linear) out.push_back(weights(v));
+      if (v.approximator == learn::Approximator::Linear && v.thesis_episodes > 0) out.push_back(weights(v));
     }
   }
 
@@ -513,6 +517,7 @@ class ReportWriter {
                           "runs, with their minimum and maximum as a band.");
     for (const Variant& v : e_.variants) {
       const std::vector<const JobResult*>& rs = runs(v.id);
+      if (v.thesis_episodes == 0) continue;  // not trained: no learning curve
       CurveLine line;
       line.label = v.label;
       std::size_t n = 0;
@@ -582,14 +587,14 @@ CellStats cell_stats(std::vector<double> scores) {
   return st;
 }
 
-Optima solve_optima(const ExperimentSpec& e, const MapSet& maps) {
+Optima solve_optima(const ExperimentSpec& e, const MapSet& maps, const grid::SearchOptions& search) {
   Optima out;
   std::set<std::string> names;
   for (const Variant& v : e.variants) names.insert(v.eval_maps.begin(), v.eval_maps.end());
   const grid::Objective objective = objective_of(e.scoring);
   for (const std::string& name : names) {
     const grid::GridEnv env(maps.at(name).grid);
-    const grid::Solution best = grid::solve_best(env, objective);
+    const grid::Solution best = grid::solve_best(env, objective, {}, search);
     out[name] = {best.score, best.upper_bound, best.status == grid::SolveStatus::Optimal,
                  grid::solve_greedy(env, objective).score};
   }
@@ -606,6 +611,15 @@ Optima solve_optima(const ExperimentSpec& e, const MapSet& maps) {
     out[g.name] = mean;
   }
   return out;
+}
+
+grid::SearchOptions report_search(const Settings& s) {
+  grid::SearchOptions o;
+  if (s.fast) {
+    o.beam_width = 4;
+    o.iterations = 2000;
+  }
+  return o;
 }
 
 std::string check_training_maps(const std::vector<JobResult>& jobs, const MapSet& maps) {

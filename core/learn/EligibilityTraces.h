@@ -22,6 +22,12 @@ class EligibilityTraces {
   /// adds g (accumulating) or sets e_i = g_i wherever g_i ≠ 0 (replacing), and moves the parameters by
   /// step·e. With λ = 0 the traces are exactly g and 0, so this is SARSA(0)'s update.
   void step(QFunction& q, std::size_t k, const Eigen::VectorXd& g, double step) {
+    if (decay_ == 0.0) {
+      // λ = 0 (or γ = 0): every trace is 0 but the acting head's, which is g, so θ_k += step·g is the whole
+      // update, bit for bit (the other heads would add step·0).
+      q.parameters()[k] += step * g;
+      return;
+    }
     for (Eigen::VectorXd& e : e_) e *= decay_;
     Eigen::VectorXd& e = e_[k];
     if (kind_ == Traces::Accumulating) {

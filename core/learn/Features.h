@@ -4,11 +4,13 @@
 /// Named feature extractors F(s, a) of the thesis (sections 4.3.2, 5.3.1, 5.4.2), on the grid experiment's
 /// decision state. Every feature is scaled to [0, 1]; `describe_features` documents name, formula and range.
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "grid/GreedyCompletion.h"
 #include "grid/GridEnv.h"
 
 namespace eurosim::learn {
@@ -35,6 +37,8 @@ enum class Feature : std::uint8_t {
   DynamicThreat,       ///< min(distance target–opponent, L) / L with L = 5 cells (1 without an opponent)
   DistanceToStand,     ///< target to the nearest open stand (another one when delivering) / D (1 when none)
   GreedyRollout,       ///< Pf gained by the action and a greedy-baseline completion after it / the map's Pf bound
+  NearestGap,          ///< (duration − the shortest duration of a legal action of the same kind) / D, clipped to 1
+  BoxesNearTarget,     ///< other available boxes within D/10 cells (at least 2) of the target / capacity, clipped to 1
   // The 2015 field (goap/FieldFeatures.h computes them; distances in mm over W + H, positions in the team's
   // own frame, so that one policy plays both colours):
   FieldPoints,         ///< Eurobot points the action scores / 30
@@ -56,7 +60,7 @@ enum class Feature : std::uint8_t {
   FieldOpponentToTarget,  ///< opponent to the action's target / (W + H); 1 without an opponent
   FieldOpponentNear,   ///< min(opponent to the target, 500 mm) / 500 mm; 1 without an opponent
 };
-inline constexpr int kFeatureCount = 37;
+inline constexpr int kFeatureCount = 39;
 inline constexpr int kMaxFeatures = kFeatureCount;
 
 const char* to_string(Feature f);
@@ -75,7 +79,10 @@ std::vector<FeatureInfo> describe_features();
 /// about the opponent; the default), StaticThreat, DynamicThreat, Opponent (distance to the opponent and
 /// its distance to the target), Stand (EuroSim's: the distance from the target to the nearest open stand,
 /// i.e. the way to the next delivery), Rollout (EuroSim's: what the action followed by the nearest-first
-/// greedy baseline would still score, a cost-to-go estimate; greedy over it alone is the rollout policy).
+/// greedy baseline would still score, a cost-to-go estimate; greedy over it alone is the rollout policy),
+/// Gap (EuroSim's: how much longer the action takes than the quickest of its kind) and Density (EuroSim's:
+/// how many boxes lie near the target). Stand, Gap and Density describe the geometry relative to the robot
+/// and the target only, never positions on the map, which is what lets a policy carry over to new maps.
 struct FeatureSet {
   std::string name;
   std::vector<Feature> features;
@@ -92,30 +99,50 @@ bool is_field_feature(Feature f);
 bool is_field_set(const FeatureSet& set);
 
 /// Computes feature vectors for one map. Holds pairwise distances between the map's boxes and stands so
-/// that extraction is a few table look-ups per feature.
+/// that extraction is a few table look-ups per feature, and for the Rollout feature a greedy completion
+/// that remembers the completions it played: an extractor is used by one thread at a time.
 class FeatureExtractor {
  public:
   FeatureExtractor(const grid::GridEnv& env, FeatureSet set);
+  ~FeatureExtractor();
+  FeatureExtractor(FeatureExtractor&&) = default;
 
   /// Writes F(s, a) into `out` (size() values, each in [0, 1]).
   void extract(const grid::GridState& s, grid::GridAction a, double* out) const;
+
+  /// F(s, a) of every action of `legal`, one row of size() values after the other: what depends on the
+  /// state alone is computed once for all of them. The same values as `extract`, bit for bit.
+  void extract_all(const grid::GridState& s, const std::vector<grid::GridAction>& legal, double* out) const;
 
   const FeatureSet& set() const { return set_; }
   int size() const { return set_.size(); }
 
  private:
-  double value(Feature f, const grid::GridState& s, grid::GridAction a, Cell target, int duration) const;
-  double nearest_box(const grid::GridState& s, grid::GridAction a, int rank) const;
+  /// Counts of the state shared by its candidates.
+  struct Summary {
+    double available = 0.0;  // boxes on the board
+    double open = 0.0;       // stands not yet delivered to
+    grid::GreedyCompletion::Start start;  // the state for the Rollout feature's completions
+    int quickest_pick = 0;     // shortest PickBox duration (safe boxes; any box when none is safe), 0: none
+    int quickest_delivery = 0; // shortest Deliver duration, 0: no open stand
+  };
+  Summary summarise(const grid::GridState& s) const;
+  void extract(const Summary& sum, const grid::GridState& s, grid::GridAction a, double* out) const;
+  /// DistanceToBox1..nearest_ranks_ of the action's target.
+  void nearest_boxes(const grid::GridState& s, grid::GridAction a, double* out) const;
+  double rollout(const Summary& sum, grid::GridAction a) const;
 
   const grid::GridEnv& env_;
   FeatureSet set_;
-  double rollout(const grid::GridState& s, grid::GridAction a) const;
-
   double scale_ = 1.0;  // 1 / D
   double pf_bound_ = 1.0;
   int n_ = 0;
+  int nearest_ranks_ = 0;  // highest DistanceToBoxK in the set
+  int near_cells_ = 2;     // BoxesNearTarget's radius: (W + H) / 10, at least 2
+  bool needs_quickest_ = false;  // the set has NearestGap
   /// Per target (boxes 0..n-1, stands n..n+m-1): the boxes sorted by distance from it, with distances.
   std::vector<std::vector<std::pair<int, int>>> nearest_;
+  std::unique_ptr<grid::GreedyCompletion> completion_;  // with GreedyRollout only
 };
 
 }  // namespace eurosim::learn

@@ -1,11 +1,13 @@
 #include "learn/SarsaTrainer.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <memory>
 
 #include "common/Random.h"
 #include "learn/EligibilityTraces.h"
+#include "learn/Recipes.h"
 #include "world/Scoring.h"
 
 namespace eurosim::learn {
@@ -18,17 +20,40 @@ struct MapContext {
   FeatureExtractor fx;
 };
 
+/// Index in `legal` of the greedy action (highest Q, first on ties); `rows` receives every candidate's
+/// features (FeatureExtractor::extract_all) and `q_values`, when given, every candidate's Q.
+std::size_t greedy_index(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
+                         const std::vector<grid::GridAction>& legal, std::vector<double>& rows,
+                         std::vector<double>* q_values = nullptr) {
+  const std::size_t nf = static_cast<std::size_t>(fx.size());
+  rows.resize(legal.size() * nf);
+  fx.extract_all(s, legal, rows.data());
+  std::size_t best = 0;
+  double best_q = -INFINITY;
+  if (q_values) q_values->clear();
+  for (std::size_t i = 0; i < legal.size(); ++i) {
+    const double v = q.value(legal[i], rows.data() + i * nf);
+    if (q_values) q_values->push_back(v);
+    if (v > best_q) {
+      best_q = v;
+      best = i;
+    }
+  }
+  return best;
+}
+
 /// ε-greedy choice; writes the chosen action's features into `f`.
 grid::GridAction choose(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
-                        const std::vector<grid::GridAction>& legal, double rho, Rng& rng, std::vector<double>& f) {
-  grid::GridAction a;
+                        const std::vector<grid::GridAction>& legal, double rho, Rng& rng, std::vector<double>& f,
+                        std::vector<double>& rows) {
   if (rng.uniform() < rho) {
-    a = legal[rng.below(legal.size())];
-  } else {
-    a = greedy_action(q, fx, s, legal);
+    const grid::GridAction a = legal[rng.below(legal.size())];
+    fx.extract(s, a, f.data());
+    return a;
   }
-  fx.extract(s, a, f.data());
-  return a;
+  const std::size_t i = greedy_index(q, fx, s, legal, rows);
+  std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>(i * f.size()), f.size(), f.begin());
+  return legal[i];
 }
 
 /// Mean greedy Pf over the selection maps.
@@ -49,44 +74,15 @@ std::optional<Traces> parse_traces(const std::string& name) {
 }
 
 std::optional<SarsaParams> find_params_preset(const std::string& name) {
-  if (name == "normal") return SarsaParams{0.1, 0.6, 0.05, 0.0};
-  if (name == "multi") return SarsaParams{0.3, 0.6, 0.05, 0.0};
-  if (name == "initial") return SarsaParams{0.7, 0.3, 0.2, 0.0};
-  // Not from the thesis: a far-sighted discount and a small step, which per-action weights need to learn
-  // to fill the robot before delivering (see the note of the decision-policy issue for the measurements).
-  if (name == "tuned") return SarsaParams{0.02, 0.99, 0.1, 0.0};
-  // EuroSim's stabilised recipes (docs/experiments/stability): undiscounted episodes (the score is what
-  // counts), a step normalised by the gradient's norm for the linear function, a clipped TD error for the
-  // network. Both are meant for snapshot selection and the Rollout feature; see the stability experiment.
-  if (name == "stable") {
-    SarsaParams p{0.3, 1.0, 0.1, 0.0};
-    p.normalised_step = true;
-    return p;
-  }
-  if (name == "stable-neural") {
-    SarsaParams p{0.03, 1.0, 0.1, 0.0};
-    p.delta_clip = 1.0;
-    return p;
-  }
-  return std::nullopt;
+  const Recipe* r = find_recipe(name);
+  if (!r) return std::nullopt;
+  return r->params;
 }
 
 grid::GridAction greedy_action(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
                                const std::vector<grid::GridAction>& legal, std::vector<double>* q_values) {
-  double f[kMaxFeatures];
-  grid::GridAction best = legal.front();
-  double best_q = -INFINITY;
-  if (q_values) q_values->clear();
-  for (grid::GridAction a : legal) {
-    fx.extract(s, a, f);
-    const double v = q.value(a, f);
-    if (q_values) q_values->push_back(v);
-    if (v > best_q) {
-      best_q = v;
-      best = a;
-    }
-  }
-  return best;
+  thread_local std::vector<double> rows;
+  return legal[greedy_index(q, fx, s, legal, rows, q_values)];
 }
 
 grid::GridState play_greedy(const QFunction& q, const grid::GridEnv& env, const FeatureSet& features,
@@ -119,6 +115,12 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
                  ? QFunction::neural(nf, config.weights, config.hidden, config.output_scale,
                                      Rng::derive(config.seed, 0x6e6e))
                  : QFunction(nf, config.weights);
+  if (!config.initial_weights.empty() && config.approximator == Approximator::Linear) {
+    assert(static_cast<int>(config.initial_weights.size()) == nf + 1 && "one weight per feature plus the bias");
+    for (Eigen::VectorXd& w : result.q.parameters()) {
+      w = Eigen::Map<const Eigen::VectorXd>(config.initial_weights.data(), nf + 1);
+    }
+  }
   const double unit = result.q.output_scale();
   std::vector<std::unique_ptr<MapContext>> contexts;
   for (const TrainMap& m : maps) contexts.push_back(std::make_unique<MapContext>(m, config));
@@ -146,7 +148,9 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
   std::vector<double> f(static_cast<std::size_t>(nf));
   std::vector<double> f_next(f.size());
   Eigen::VectorXd grad(result.q.parameter_count());
+  std::vector<double> rows;  // features of every candidate of a decision
   std::vector<grid::GridAction> legal;
+  std::vector<Eigen::VectorXd> episode_start = result.q.parameters();
   EligibilityTraces traces(result.q, config.params);
   const SarsaParams& p = config.params;
   for (int e = 0; e < config.episodes; ++e) {
@@ -162,10 +166,10 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
     const double rho = p.rho_decay > 0.0 ? p.rho / (1.0 + p.rho_decay * e) : p.rho;
     grid::GridState s = ctx.env.initial_state();
     if (ctx.env.is_terminal(s)) continue;
-    const std::vector<Eigen::VectorXd> episode_start = result.q.parameters();
+    episode_start = result.q.parameters();  // same sizes: copied without allocating
     traces.clear();
     ctx.env.legal_actions(s, legal);
-    grid::GridAction a = choose(result.q, ctx.fx, s, legal, rho, rng, f);
+    grid::GridAction a = choose(result.q, ctx.fx, s, legal, rho, rng, f, rows);
     for (;;) {
       // Step 2. Act, observe the reward and the next state.
       const double q_sa = result.q.gradient(a, f.data(), grad.data()) * unit;
@@ -178,7 +182,7 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
       grid::GridAction next{};
       if (!r.done) {
         ctx.env.legal_actions(s, legal);
-        next = choose(result.q, ctx.fx, s, legal, rho, rng, f_next);
+        next = choose(result.q, ctx.fx, s, legal, rho, rng, f_next, rows);
         delta += p.gamma * result.q.value(next, f_next.data());
       }
       if (unit != 1.0) delta /= unit;

@@ -95,6 +95,10 @@ std::vector<ThesisTable> thesis_tables() {
                                                 "Stable linear",   "Stable neural",     "*optimum*", "*greedy*"};
   const std::vector<std::string> general_rows = {"Thesis SARSA(0)", "+ snapshot selection", "Stable linear",
                                                  "Stable neural",   "*optimum*",            "*greedy*"};
+  const std::vector<std::string> ablation_rows = {"Rollout heuristic (untrained)", "Stable linear",
+                                                  "Stable linear, no Rollout",     "Stable neural",
+                                                  "Stable neural, no Rollout",     "Geometry (no Rollout)",
+                                                  "*optimum*",                     "*greedy*"};
   const std::vector<std::string> four = {"Variation", "Box A", "Box B", "Box C", "Deliver"};
   const std::vector<std::string> three = {"Variation", "Box A", "Box B", "Box C"};
   return {
@@ -111,6 +115,7 @@ std::vector<ThesisTable> thesis_tables() {
       {"avoid-opponent", "5.13", with("Variation", opp_cols), opp_rows},
       {"stability", "S.1", {"Learner", "Medium 1", "Medium 2", "Large 1", "Large 2"}, beyond_rows},
       {"generalisation", "G.1", with("Learner", with("Held-out (20 maps)", kStatic)), general_rows},
+      {"ablation", "A.1", {"Learner", "Held-out (20 maps)", "Fresh (20 maps)", "Large 1", "Large 2"}, ablation_rows},
       {"edge-cases", "5.14", four, edge_rows},
       {"edge-cases", "5.15", four, edge_rows},
       {"edge-cases", "5.16", three, edge_rows},
@@ -126,7 +131,7 @@ const std::string kFast = EUROSIM_EXPERIMENT_FAST_ARGS;
 
 const std::vector<std::string> kExperiments = {"feature-extractors", "multi-map",      "multi-weights", "variants",
                                                "delivery-on-time",   "avoid-opponent", "edge-cases",    "stability",
-                                               "generalisation"};
+                                               "generalisation",     "ablation"};
 
 bool is_png(const std::string& path) {
   std::string text;
@@ -141,6 +146,11 @@ TEST(ExperimentCli, EveryExperimentRunsFastWithItsOutputsAndRerunsByteForByte) {
   std::map<std::string, std::string> reports;
   for (const std::string& name : kExperiments) {
     SCOPED_TRACE(name);
+#ifdef EUROSIM_SANITIZED_BUILD
+    // 40 generated maps solved exactly and every learner evaluated on them: about 3 min there. Its
+    // untrained learner is covered by Ablation.TheUntrainedRolloutHeuristic... (tests/core/ExperimentTest.cpp).
+    if (name == "ablation") continue;
+#endif
     const std::string dir = base + "/" + name;
     const CliRun r = run_eurosim("experiment run " + name + " " + kFast + " --jobs 2 --out " + dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -171,6 +181,7 @@ TEST(ExperimentCli, EveryExperimentRunsFastWithItsOutputsAndRerunsByteForByte) {
   }
   for (const ThesisTable& t : thesis_tables()) {
     SCOPED_TRACE("table " + t.id);
+    if (!reports.count(t.experiment)) continue;  // left out in this build (above)
     const MdTable got = table_after(reports[t.experiment], "## Table " + t.id + " ");
     EXPECT_EQ(got.header, t.header);
     EXPECT_EQ(got.row_labels, t.rows);

@@ -100,7 +100,7 @@ TEST(FieldCli, TrainsOnTheFieldAndRejectsGridPoliciesThere) {
   EXPECT_TRUE(p["weights"].contains("lay_carpet"));
   EXPECT_EQ(json_of(run_eurosim("sim --map " + kMap + " --policy " + out + " --json"))["opponent"], "static");
   const std::string grid = temp_path("grid_policy.json");
-  ASSERT_EQ(run_eurosim("train --map " + std::string(EUROSIM_MAPS_DIR) + "/thesis/small_1.json --episodes 10 -o " + grid).exit_code, 0);
+  ASSERT_EQ(run_eurosim("train --map " + std::string(EUROSIM_MAPS_DIR) + "/thesis/small_1.json --features ActionStates --episodes 10 -o " + grid).exit_code, 0);
   const CliRun r = run_eurosim("sim --map " + kMap + " --policy " + grid);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("features: features \"ActionStates\" are grid features"), std::string::npos) << r.err;

@@ -109,8 +109,8 @@ TEST(DefaultPolicy, IsAFieldPolicyThatUsesEveryScoringRuleButClimbing) {
     used.clapperboards += s.clapperboards;
     used.popcorn += s.popcorn;
     used.carpets += s.carpets;
-    if (o == match::OpponentKind::Static) EXPECT_GE(s.total, 60) << "static";
-    if (o == match::OpponentKind::Rival) EXPECT_GE(s.total, 45) << "rival";
+    if (o == match::OpponentKind::Static) { EXPECT_GE(s.total, 60) << "static"; }
+    if (o == match::OpponentKind::Rival) { EXPECT_GE(s.total, 45) << "rival"; }
   }
   EXPECT_GT(used.stands, 0);
   EXPECT_GT(used.spotlights, 0);

@@ -128,7 +128,7 @@ Outcome measured(const std::string& what, const std::function<Outcome(const std:
     EXPECT_LE(o.first.size(), 2048u) << what;
   }
   std::printf("  %-44s %-9s peak %6.1f MB, allocated %7.1f MB: %s\n", what.c_str(), o.accepted ? "accepted" : "rejected",
-              use.peak_bytes / 1048576.0, use.allocated_bytes / 1048576.0, printable(o.first, 110).c_str());
+              static_cast<double>(use.peak_bytes) / 1048576.0, static_cast<double>(use.allocated_bytes) / 1048576.0, printable(o.first, 110).c_str());
   return o;
 }
 
