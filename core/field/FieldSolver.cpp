@@ -16,11 +16,6 @@ using goap::WorldState;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxMemo = 6'000'000;  // dominance entries kept (about 200 MB)
 
-bool is_zone(ActionKind k) {
-  return k == ActionKind::BuildSpotlight || k == ActionKind::DeliverCup || k == ActionKind::EmptyPopcorn ||
-         k == ActionKind::LayCarpet || k == ActionKind::Climb;
-}
-
 /// Step 3's relaxation, with the legs between every pair of action points computed once.
 class Relaxation {
  public:

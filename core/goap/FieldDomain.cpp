@@ -40,11 +40,6 @@ std::size_t count_set(const std::vector<std::uint8_t>& v) {
   return static_cast<std::size_t>(std::count(v.begin(), v.end(), std::uint8_t{1}));
 }
 
-bool is_zone_kind(ActionKind k) {
-  return k == ActionKind::BuildSpotlight || k == ActionKind::DeliverCup || k == ActionKind::EmptyPopcorn ||
-         k == ActionKind::LayCarpet || k == ActionKind::Climb;
-}
-
 bool sets_down(ActionKind k) {
   return k == ActionKind::BuildSpotlight || k == ActionKind::DeliverCup || k == ActionKind::EmptyPopcorn;
 }

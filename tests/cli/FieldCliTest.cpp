@@ -57,7 +57,9 @@ TEST(FieldCli, AFullMatchPlanIsReproducedBySimWithinAPoint) {
       const std::string kind = e["kind"], detail = e["detail"];
       if (kind == "state" && detail.rfind("EmergencyStop", 0) == 0) last_stop = detail, ++stops;
       if (kind == "state" && detail.rfind("PerformPlan", 0) == 0) last_stop.clear();
-      if (kind == "skip") EXPECT_EQ(last_stop.find("threat in the direction of travel"), std::string::npos) << seed << " " << detail;
+      if (kind == "skip") {
+        EXPECT_EQ(last_stop.find("threat in the direction of travel"), std::string::npos) << seed << " " << detail;
+      }
     }
   }
   EXPECT_GT(stops, 0);  // the opponent did get in the way

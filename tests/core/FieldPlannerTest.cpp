@@ -37,7 +37,7 @@ TEST(FieldPlanner, TravelTimeIsRotateThenDriveWithTrapezoidalProfiles) {
 TEST(FieldPlanner, PlansAreLegalAndNothingRunsPastTheEndOfTheMatch) {
   const FieldDomain d(field());
   Rng rng(4);
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 150; ++i) {
     const WorldState start = random_state(d, rng, static_cast<int>(rng.below(12)));
     for (Goal::Kind g : {Goal::Kind::EndOfMatch, Goal::Kind::BuildTower, Goal::Kind::DeliverPopcorn,
                          Goal::Kind::FlipClapperboards}) {

@@ -43,7 +43,7 @@ TEST(Printable, CutsBetweenCharactersAndIsIdempotent) {
   EXPECT_EQ(printable(std::string(10, 'x'), 10), std::string(10, 'x'));  // fits exactly: not cut
   const std::string euros = "\xe2\x82\xac\xe2\x82\xac\xe2\x82\xac\xe2\x82\xac";  // 4 x 3 bytes
   EXPECT_EQ(printable(euros, 10), "\xe2\x82\xac\xe2\x82\xac...");
-  for (const std::string s : {std::string("\xff\xfe\x01 abc \xe2\x82\xac", 12), std::string(3000, '\x80'), euros}) {
+  for (const std::string& s : {std::string("\xff\xfe\x01 abc \xe2\x82\xac", 12), std::string(3000, '\x80'), euros}) {
     for (std::size_t n : {8u, 16u, 1024u}) {
       const std::string once = printable(s, n);
       EXPECT_LE(once.size(), n);

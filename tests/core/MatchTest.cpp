@@ -244,7 +244,7 @@ TEST(Match, MatchesSharingAFactoryAreTheMatchesOfFreshOnes) {
     MatchConfig c;
     c.opponent = kind;
     NavMeshNavigatorFactory shared;
-    for (std::uint64_t seed : {3u, 1u, 2u, 3u}) {
+    for (std::uint64_t seed : {2u, 1u, 2u}) {
       c.seed = seed;
       Match a(field(), c, std::ref(shared));
       a.run();

@@ -120,7 +120,9 @@ LimitedRun expect_run(const std::vector<std::string>& args, int exit_code, const
   EXPECT_EQ(r.exit_code, exit_code) << what << " (152 = 128 + SIGXCPU: over " << kCpuLimitS << " s of CPU)\n" << r.err;
   EXPECT_NE((r.out + r.err).find(fragment), std::string::npos) << what << ": wanted \"" << fragment << "\" in\n"
                                                                << r.out << r.err.substr(0, 2000);
-  if (kMaxRssMb > 0.0) EXPECT_LE(r.max_rss_mb, kMaxRssMb) << what;
+  if (kMaxRssMb > 0.0) {
+    EXPECT_LE(r.max_rss_mb, kMaxRssMb) << what;
+  }
   std::printf("  %-46s exit %d  cpu %5.2f s  peak %6.1f MB\n", what.c_str(), r.exit_code, r.cpu_s, r.max_rss_mb);
   return r;
 }
