@@ -138,9 +138,7 @@ FieldTrainResult train_field(const Map& map, const FieldTrainConfig& config, lea
   learn::EligibilityTraces traces(result.q, config.params);
   Learner learner(result.q, config, rng, traces);
   match::NavMeshNavigatorFactory navigators;
-  const int bucket = std::max(1, config.episodes / std::max(1, config.curve_points));
-  double bucket_sum = 0.0;
-  int bucket_count = 0;
+  learn::CurveBuckets curve(std::max(1, config.episodes / std::max(1, config.curve_points)));
   std::vector<Eigen::VectorXd> best = result.q.parameters();
   double best_score = -INFINITY;
   const auto consider_snapshot = [&](int episodes_done) {
@@ -190,19 +188,14 @@ FieldTrainResult train_field(const Map& map, const FieldTrainConfig& config, lea
       break;
     }
     // Step 3. Learning curve, snapshots, progress.
-    bucket_sum += score;
-    if (++bucket_count == bucket) {
-      result.curve.push_back(bucket_sum / bucket_count);
-      bucket_sum = 0.0;
-      bucket_count = 0;
-    }
+    curve.add(score, result.curve);
     result.episodes_run = e + 1;
     if (config.select_every > 0 && (e + 1) % config.select_every == 0) consider_snapshot(e + 1);
     if (progress.callback && progress.every > 0 && (e + 1) % progress.every == 0) {
       progress.callback(progress.user, e + 1, config.episodes, result.curve.empty() ? 0.0 : result.curve.back());
     }
   }
-  if (bucket_count > 0) result.curve.push_back(bucket_sum / bucket_count);
+  curve.flush(result.curve);
   result.decisions = learner.decisions();
   if (config.select_every > 0 && !result.diverged) {
     if (result.episodes_run % config.select_every != 0 || result.episodes_run == 0) consider_snapshot(result.episodes_run);

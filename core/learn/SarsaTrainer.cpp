@@ -142,9 +142,7 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
     }
   };
   Rng rng(config.seed);
-  const int bucket = curve_bucket_episodes(config);
-  double bucket_sum = 0.0;
-  int bucket_count = 0;
+  CurveBuckets curve(curve_bucket_episodes(config));
   std::vector<double> f(static_cast<std::size_t>(nf));
   std::vector<double> f_next(f.size());
   Eigen::VectorXd grad(result.q.parameter_count());
@@ -204,19 +202,14 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
       f.swap(f_next);
     }
     // Step 4. Learning curve, snapshot selection and progress.
-    bucket_sum += performance(s.outcome);
-    if (++bucket_count == bucket) {
-      result.curve.push_back(bucket_sum / bucket_count);
-      bucket_sum = 0.0;
-      bucket_count = 0;
-    }
+    curve.add(performance(s.outcome), result.curve);
     result.episodes_run = e + 1;
     if (config.select_every > 0 && (e + 1) % config.select_every == 0) consider_snapshot(e + 1);
     if (progress.callback && progress.every > 0 && (e + 1) % progress.every == 0) {
       progress.callback(progress.user, e + 1, config.episodes, result.curve.empty() ? 0.0 : result.curve.back());
     }
   }
-  if (bucket_count > 0) result.curve.push_back(bucket_sum / bucket_count);
+  curve.flush(result.curve);
   if (config.select_every > 0) {
     if (result.episodes_run % config.select_every != 0 || result.episodes_run == 0) consider_snapshot(result.episodes_run);
     result.q.parameters() = best;

@@ -70,6 +70,29 @@ struct TrainConfig {
 /// Episodes averaged into one learning-curve point: max(1, episodes / curve_points).
 int curve_bucket_episodes(const TrainConfig& config);
 
+/// A learning curve built episode by episode: the mean of every `episodes` consecutive values is one point
+/// (the grid trainer and the field trainer).
+class CurveBuckets {
+ public:
+  explicit CurveBuckets(int episodes) : episodes_(episodes) {}
+  /// Adds one episode's value; a full bucket becomes a point of `curve`.
+  void add(double value, std::vector<double>& curve) {
+    sum_ += value;
+    if (++count_ == episodes_) flush(curve);
+  }
+  /// A last, partly filled bucket becomes a point too (the run ended or stopped early).
+  void flush(std::vector<double>& curve) {
+    if (count_ > 0) curve.push_back(sum_ / count_);
+    sum_ = 0.0;
+    count_ = 0;
+  }
+
+ private:
+  int episodes_;
+  double sum_ = 0.0;
+  int count_ = 0;
+};
+
 struct TrainResult {
   QFunction q;
   std::vector<double> curve;           ///< mean Pf of the episodes in each learning-curve bucket
