@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -171,8 +172,9 @@ int write_report(const ExperimentArgs& a, const std::vector<std::string>& dirs, 
 }
 
 /// The jobs to run: all, or the --job indices; with --resume, those without a valid job file in `dir`.
+/// `selected` gets the jobs this process is responsible for (all, or the --job ones), done or not.
 bool jobs_to_run(const ExperimentArgs& a, const ExperimentSpec& e, const Settings& s, const std::string& dir,
-                 std::vector<JobSpec>& out) {
+                 std::vector<JobSpec>& out, std::vector<JobSpec>& selected) {
   const std::vector<JobSpec> plan = experiment::plan_jobs(e, s);
   if (a.only.empty()) {
     out = plan;
@@ -186,6 +188,7 @@ bool jobs_to_run(const ExperimentArgs& a, const ExperimentSpec& e, const Setting
       out.push_back(plan[static_cast<std::size_t>(k)]);
     }
   }
+  selected = out;
   if (!a.resume) return true;
   std::vector<JobSpec> left;
   for (const JobSpec& j : out) {
@@ -206,9 +209,17 @@ bool jobs_to_run(const ExperimentArgs& a, const ExperimentSpec& e, const Setting
 }
 
 /// A job file's writer killed between creating its temporary file and renaming it leaves `*.tmp-XXXXXX` in
-/// DIR/jobs: the next run removes them, and says so. (Two runs must not write into one folder at once.)
-void remove_leftover_temporaries(const std::string& dir) {
-  const std::vector<std::string> left = leftover_temporary_files((fs::path(dir) / "jobs").string());
+/// DIR/jobs: the next run removes those of the jobs it owns, and says so. Only its own: the workers of a
+/// scheduler (`--job K`, one process per job) share DIR/jobs, and another worker's temporary file may be one
+/// that is being written right now.
+void remove_leftover_temporaries(const std::string& dir, const std::vector<JobSpec>& owned) {
+  std::set<std::string> mine;
+  for (const JobSpec& j : owned) mine.insert(fs::path(experiment::job_file_name(j)).filename().string());
+  std::vector<std::string> left;
+  for (const std::string& f : leftover_temporary_files((fs::path(dir) / "jobs").string())) {
+    const std::string name = fs::path(f).filename().string();
+    if (mine.count(name.substr(0, name.rfind(".tmp-"))) > 0) left.push_back(f);
+  }
   std::size_t removed = 0;
   for (const std::string& f : left) {
     std::error_code ec;
@@ -226,9 +237,9 @@ int run_one(const ExperimentArgs& a, const ExperimentSpec& e, const std::string&
   const Settings s = settings_of(a, e);
   experiment::MapSet maps;
   if (!load_maps(a, e, maps)) return kExitBadInput;
-  std::vector<JobSpec> jobs;
-  if (!jobs_to_run(a, e, s, dir, jobs)) return kExitBadInput;
-  remove_leftover_temporaries(dir);
+  std::vector<JobSpec> jobs, selected;
+  if (!jobs_to_run(a, e, s, dir, jobs, selected)) return kExitBadInput;
+  remove_leftover_temporaries(dir, selected);
 
   // Every finished job is written at once, so an interrupted run keeps its work (continue with --resume).
   JobProgress progress(e.name, jobs.size());

@@ -204,16 +204,31 @@ TEST(HostileCli, AnExperimentRunRemovesTheTemporaryFilesOfAKilledWriterAndSaysSo
   Folder dir("resume");
   const std::string out = dir.path("exp");
   fs::create_directories(out + "/jobs");
-  // What a writer killed between mkstemp and rename leaves (the name pattern of write_file_atomically).
-  const std::string left = out + "/jobs/edge_b.run0000.json.tmp-Ab12Cd";
+  // What a writer of job 0 (variant SMSF, run 0) killed between mkstemp and rename leaves (the name pattern of
+  // write_file_atomically), and the temporary file of another job (MMMF), which another worker of a scheduler may be writing
+  // right now: `--job 0` removes its own and must leave the other alone.
+  const std::string left = out + "/jobs/SMSF.run0000.json.tmp-Ab12Cd";
+  const std::string other = out + "/jobs/MMMF.run0000.json.tmp-Xy34Zw";
   std::ofstream(left) << "{\"format\":";
+  std::ofstream(other) << "{\"format\":";
   const LimitedRun r = run_limited({"experiment", "run", "edge-cases", "--fast", "--runs", "1", "--episodes", "20",
                                     "--job", "0", "--out", out, "--resume"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("/jobs: removed 1 temporary file left by an interrupted run (edge_b.run0000.json.tmp-Ab12Cd)"),
+  EXPECT_NE(r.err.find("/jobs: removed 1 temporary file left by an interrupted run (SMSF.run0000.json.tmp-Ab12Cd)"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(left));
+  EXPECT_TRUE(fs::exists(other)) << "a --job run removed another job's temporary file";
+  EXPECT_TRUE(fs::exists(out + "/jobs/SMSF.run0000.json"));
+
+  // The whole plan's run owns every job: the other temporary file goes too.
+  const LimitedRun all = run_limited({"experiment", "run", "edge-cases", "--fast", "--runs", "1", "--episodes", "20",
+                                      "--out", out, "--resume"});
+  EXPECT_EQ(all.exit_code, 0) << all.err;
+  EXPECT_NE(all.err.find("removed 1 temporary file left by an interrupted run (MMMF.run0000.json.tmp-Xy34Zw)"),
+            std::string::npos)
+      << all.err;
+  EXPECT_FALSE(fs::exists(other));
 }
 
 TEST(HostileCli, UsageErrorsExitTwo) {
