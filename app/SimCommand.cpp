@@ -119,8 +119,11 @@ int run_sim(const SimArgs& a) {
   match::MatchConfig config;
   config.policy_lookahead = a.lookahead;
   config.strategy = *match::parse_strategy(a.plan.empty() || a.strategy != "auto" ? a.strategy : "plan");
-  // --strategy policy without --policy plays the shipped policy.
-  const std::string policy_path = config.strategy == match::Strategy::Policy && a.policy.empty() ? default_policy_path() : a.policy;
+  // Without --policy, the policy strategy (and auto, which is the default) plays the shipped policy, as the
+  // workbench does: `eurosim sim --map M` is the shipped play, not A* goal by goal.
+  const bool shipped = a.policy.empty() &&
+                       (config.strategy == match::Strategy::Policy || config.strategy == match::Strategy::Auto);
+  const std::string policy_path = shipped ? default_policy_path() : a.policy;
   std::optional<learn::Policy> policy;
   if (!load_policy_reporting(policy_path, policy)) return kExitBadInput;
   if (policy && !policy_fits_map(policy_path, *policy, *map)) return kExitBadInput;
@@ -268,12 +271,12 @@ void add_sim_command(CLI::App& app, Action& action) {
   a->map = default_map_path();
   CLI::App* cmd = app.add_subcommand("sim", "Run full 90 s matches headless: event timeline and score breakdown");
   cmd->add_option("--map", a->map, "Field map")->capture_default_str();
-  cmd->add_option("--policy", a->policy, "Field policy for the planner (--strategy policy without it: the shipped policies/default.json of the data folder)");
+  cmd->add_option("--policy", a->policy, "Field policy for the planner (without it: the shipped policies/default.json of the data folder)");
   cmd->add_option("--strategy", a->strategy,
                   "How our robot plans: policy (the planner ranks actions by the policy's Q), astar (A* goal by goal: "
                   "a stack, a cup, the clapperboards, the carpets), admissible (A* for the most points to the end, "
-                  "within the node budget), plan (play --plan FILE); auto: policy with --policy, plan with --plan, "
-                  "else astar")
+                  "within the node budget), plan (play --plan FILE); auto: plan with --plan, "
+                  "else policy")
       ->check(CLI::IsMember({"auto", "policy", "astar", "admissible", "plan"}))
       ->capture_default_str();
   cmd->add_option("--lookahead", a->lookahead,

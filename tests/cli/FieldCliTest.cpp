@@ -77,6 +77,11 @@ TEST(FieldCli, EveryStrategyPlaysAndWrongCombinationsExitWithTwo) {
   const nlohmann::json shipped = json_of(run_eurosim("sim --map " + kMap + " --strategy policy --json"));
   EXPECT_EQ(shipped["score"], p["score"]);
   EXPECT_EQ(shipped["events"], p["events"]);
+  // And so does the default (auto, no option): `eurosim sim --map M` is the shipped play, not A* goal by goal.
+  const nlohmann::json plain = json_of(run_eurosim("sim --map " + kMap + " --json"));
+  EXPECT_EQ(plain["score"], p["score"]);
+  const nlohmann::json astar = json_of(run_eurosim("sim --map " + kMap + " --strategy astar --json"));
+  EXPECT_LT(astar["score"]["total"].get<int>(), plain["score"]["total"].get<int>());
   const CliRun no_plan = run_eurosim("sim --map " + kMap + " --strategy plan");
   EXPECT_EQ(no_plan.exit_code, 2);
   EXPECT_NE(no_plan.err.find("needs --plan"), std::string::npos) << no_plan.err;
