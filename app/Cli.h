@@ -40,6 +40,7 @@ int solve_field_map(const std::string& path, const Map& map, const FieldSolveOpt
 /// `eurosim train` on a field map (app/FieldTrainCommand.cpp): what the options say, resolved.
 struct FieldTrainRequest {
   std::string map;
+  std::string team;  ///< our colour (empty: the map's); the learner plays in the team's own frame
   std::string features = "Field+Opponent";
   std::string weights = "per-action";
   learn::SarsaParams params;
@@ -87,6 +88,13 @@ bool gui_possible();
 
 /// Loads a map, or prints every problem to stderr as `FILE: WHERE: WHAT` and returns nullopt.
 std::optional<Map> load_map_reporting(const std::string& path);
+
+/// `--team yellow|green` on a command (empty: the colour the map gives our robot).
+void add_team_option(CLI::App* cmd, std::string& team);
+/// The field map loaded with our robot on `team` (play_as; empty keeps the map's colour), or nullopt after
+/// printing `FILE: robots[0].team: why`. A map with parts that have no mirror image gets a warning when
+/// played as the other colour. `as_file`, when given, gets the map as the file has it (its hash names the file).
+std::optional<Map> load_map_for_team(const std::string& path, const std::string& team, Map* as_file = nullptr);
 
 /// As load_map_reporting, and also rejects field maps (`command` names who needs a grid map).
 std::optional<Map> load_grid_map_reporting(const std::string& path, const std::string& command);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Cli.h"
+#include "world/TeamFrame.h"
 #include "ExitCodes.h"
 #include "field/FieldModel.h"
 #include "field/FieldSolver.h"
@@ -59,7 +60,10 @@ void add_field_solve_options(CLI::App* solve, FieldSolveOptions& o) {
   solve->add_option("-o,--out", o.out, "Field maps: write the plan file (eurosim sim --plan plays it)");
 }
 
-int solve_field_map(const std::string& path, const Map& map, const FieldSolveOptions& o) {
+int solve_field_map(const std::string& path, const Map& table, const FieldSolveOptions& o) {
+  // The solver plays our robot as yellow: green is solved on the mirror image (target names stay the table's).
+  const OwnFrame frame = own_frame(table);
+  const Map& map = frame.map;
   if (map.robots.empty()) {
     std::cerr << path << ": robots: the field solver needs a robot\n";
     return kExitBadInput;
@@ -86,9 +90,10 @@ int solve_field_map(const std::string& path, const Map& map, const FieldSolveOpt
   match::NavMeshNavigatorFactory navigators;
   const std::unique_ptr<match::Match> match = play(map, actions, opponent, o.duration_s, navigators);
   const match::Match& played = *match;
-  const Team team = map.robots[0].team;
-  const ScoreBreakdown score = played.score(team);
-  field::PlanFile file = field::make_plan_file(model.domain(), learn::content_hash(serialize_map(map)), s.steps);
+  const Team team = table.robots[0].team;
+  const ScoreBreakdown score = played.score(map.robots[0].team);
+  field::PlanFile file = field::make_plan_file(model.domain(), learn::content_hash(serialize_map(table)), s.steps);
+  file.team = team;
   file.bound = s.bound;
   file.optimal = s.optimal;
   file.method = "beam search, then branch and bound";
@@ -139,7 +144,10 @@ int solve_field_map(const std::string& path, const Map& map, const FieldSolveOpt
   std::cout << "\n  played in the match engine against a " << o.opponent << " opponent: our score " << score.total << " ("
             << std::lround(s.points) << " planned + " << score.bonus << " for not forfeiting), " << played.emergency_stops()
             << " emergency stops\n";
-  if (!o.out.empty()) std::cout << "  plan written to " << o.out << " (eurosim sim --plan " << o.out << ")\n";
+  if (!o.out.empty()) {
+    std::cout << "  plan written to " << o.out << " (eurosim sim --plan " << o.out
+              << (frame.mirrored ? " --team green" : "") << ")\n";
+  }
   return kExitOk;
 }
 

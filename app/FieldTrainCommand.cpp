@@ -16,6 +16,7 @@
 #include "field/FieldTrainer.h"
 #include "learn/PolicyFile.h"
 #include "world/MapFile.h"
+#include "world/TeamFrame.h"
 
 namespace eurosim::app {
 namespace {
@@ -53,8 +54,12 @@ void on_progress(void* user, int, int, double recent) { static_cast<std::pair<Ba
 }  // namespace
 
 int train_field_command(const FieldTrainRequest& r) {
-  std::optional<Map> map = load_map_reporting(r.map);
-  if (!map) return kExitBadInput;
+  Map file_map;  // the map as the file has it: the policy names it by its hash
+  const std::optional<Map> table = load_map_for_team(r.map, r.team, &file_map);
+  if (!table) return kExitBadInput;
+  // The learner plays our robot as yellow: green learns on the mirror image (world/TeamFrame.h), which is the
+  // same as learning green in the team's own frame.
+  const std::optional<Map> map = own_frame(*table).map;
   if (map->robots.empty()) {
     std::cerr << r.map << ": robots: training on the field needs a robot\n";
     return kExitBadInput;
@@ -133,7 +138,7 @@ int train_field_command(const FieldTrainRequest& r) {
     p.params = c.params;
     p.seed = run.seed;
     p.episodes = run.result.episodes_run;
-    p.maps.push_back({map->name, learn::content_hash(serialize_map(*map))});
+    p.maps.push_back({file_map.name, learn::content_hash(serialize_map(file_map))});
     p.curve = run.result.curve;
     p.program_version = version_string();
     p.status = run.result.diverged ? "diverged" : "ok";

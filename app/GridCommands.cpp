@@ -61,6 +61,7 @@ int generate(const GenerateArgs& a) {
 
 struct SolveArgs {
   std::string map;
+  std::string team;  ///< field maps only
   std::string objective = "pf";
   std::string method = "auto";
   grid::SearchOptions search;
@@ -102,7 +103,7 @@ void print_table(const Map& map, const grid::Solution& s, const std::string& obj
 }
 
 int solve(const SolveArgs& a) {
-  std::optional<Map> map = load_map_reporting(a.map);
+  std::optional<Map> map = load_map_for_team(a.map, a.team);
   if (!map) return kExitBadInput;
   if (map->kind == MapKind::Field) {
     FieldSolveOptions f = a.field;
@@ -179,6 +180,7 @@ void add_grid_commands(CLI::App& app, Action& action) {
   auto s = std::make_shared<SolveArgs>();
   CLI::App* solve_cmd = app.add_subcommand("solve", "Optimal (or best-known) plan of a grid map or the field, with its bound");
   solve_cmd->add_option("--map", s->map, "Grid map file, or a field map (maps/eurobot2015.json)")->required();
+  add_team_option(solve_cmd, s->team);
   solve_cmd->add_option("--objective", s->objective, "pf (performance, eq. 5.1) or gs (game score, eq. 5.2)")
       ->check(CLI::IsMember({"pf", "gs"}))
       ->capture_default_str();

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "Cli.h"
+#include "world/TeamFrame.h"
 #include "goap/FieldPolicyRater.h"
 #include "ExitCodes.h"
 #include "world/MapFile.h"
@@ -58,6 +59,34 @@ std::optional<Map> load_map_reporting(const std::string& path) {
     for (const std::string& line : r.problems.format(path)) std::cerr << line << "\n";
   }
   return std::move(r.map);
+}
+
+void add_team_option(CLI::App* cmd, std::string& team) {
+  cmd->add_option("--team", team,
+                  "Our colour, yellow or green (default: the map's robot's); one map serves both: for the other colour "
+                  "the robots change sides and the engine plays the mirror image")
+      ->check(CLI::IsMember({"yellow", "green"}));
+}
+
+std::optional<Map> load_map_for_team(const std::string& path, const std::string& team, Map* as_file) {
+  std::optional<Map> map = load_map_reporting(path);
+  if (map && as_file != nullptr) *as_file = *map;
+  if (!map || team.empty() || map->kind != MapKind::Field || map->robots.empty()) return map;
+  const Team t = *parse_playing_team(team);
+  if (t == map->robots[0].team) return map;
+  std::string error;
+  std::optional<Map> played = play_as(*map, t, error);
+  if (!played) {
+    std::cerr << path << ": robots[0].team: " << error << "\n";
+    return std::nullopt;
+  }
+  const std::vector<std::string> lonely = unmirrored_parts(*map);
+  if (!lonely.empty()) {
+    std::cerr << path << ": warning: " << lonely.size() << " part" << (lonely.size() == 1 ? " has" : "s have")
+              << " no mirror image, so the " << team << " match is not the mirror of the other (" << lonely.front()
+              << (lonely.size() > 1 ? ", ..." : "") << "; eurosim map check lists them)\n";
+  }
+  return played;
 }
 
 bool load_policy_reporting(const std::string& path, std::optional<learn::Policy>& out) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Cli.h"
+#include "world/TeamFrame.h"
 #include "ExitCodes.h"
 #include "goap/Explanation.h"
 #include "goap/FieldDomain.h"
@@ -24,6 +25,7 @@ namespace {
 
 struct PlanArgs {
   std::string map;
+  std::string team;
   std::string policy;
   std::string state;
   std::string heuristic;
@@ -98,8 +100,10 @@ bool set_up(const Map& map, const std::optional<learn::Policy>& policy, Planning
 }
 
 int run_plan(const PlanArgs& a) {
-  std::optional<Map> map = load_map_reporting(a.map);
-  if (!map) return kExitBadInput;
+  std::optional<Map> table = load_map_for_team(a.map, a.team);
+  if (!table) return kExitBadInput;
+  // The planner plays our robot as yellow: green plans on the mirror image (target names stay the table's).
+  std::optional<Map> map = own_frame(*table).map;
   std::optional<learn::Policy> policy;
   if (!load_policy_reporting(a.policy, policy)) return kExitBadInput;
   if (policy && !policy_fits_map(a.policy, *policy, *map)) return kExitBadInput;
@@ -161,6 +165,7 @@ void add_plan_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan with the GOAP planner (grid or field map) and explain the decisions");
   cmd->add_option("--map", a->map, "Map file: a grid map or the field (maps/eurobot2015.json)")->required();
+  add_team_option(cmd, a->team);
   cmd->add_option("--policy", a->policy, "Policy file: rates the actions (Q-values in the table)");
   cmd->add_option("--state", a->state, "Mid-game state file (format eurosim-state) to plan from");
   cmd->add_option("--heuristic", a->heuristic, "policy (rank by Q, as the thesis) or admissible (cost-optimal A*); "

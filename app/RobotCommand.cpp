@@ -18,6 +18,7 @@ namespace {
 
 struct RobotArgs {
   std::string map;
+  std::string team;
   std::string policy;
   net::EmulatorOptions emulator;
   bool allow_remote = false;
@@ -29,7 +30,7 @@ struct RobotArgs {
 
 /// Fills in what the options only name (map, policy, keys); false after printing the problem.
 bool resolve_inputs(RobotArgs& a, std::optional<Map>& map, std::optional<learn::Policy>& policy) {
-  map = load_map_reporting(a.map);
+  map = load_map_for_team(a.map, a.team);
   if (!map) return false;
   if (map->kind != MapKind::Field || map->robots.empty()) {
     std::cerr << a.map << ": kind: the robot emulator needs a field map with a robot\n";
@@ -90,6 +91,7 @@ void add_robot_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "robot", "Robot emulator: serves the MotorController API and publishes telemetry over ZeroMQ until SIGINT/SIGTERM");
   cmd->add_option("--map", a->map, "Field map (its first robot: start pose, speed limits)")->capture_default_str();
+  add_team_option(cmd, a->team);
   cmd->add_option("--bind-telemetry", a->emulator.telemetry.endpoint, "Telemetry PUB endpoint (port * lets the OS choose)")
       ->capture_default_str();
   cmd->add_option("--bind-commands", a->emulator.commands.endpoint, "MotorController REP endpoint")->capture_default_str();

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Cli.h"
+#include "world/TeamFrame.h"
 #include "ExitCodes.h"
 #include "Version.h"
 #include "common/AtomicFile.h"
@@ -28,7 +29,8 @@ namespace eurosim::app {
 namespace {
 
 /// Reads a plan file and resolves its steps on our robot's domain; prints the problems otherwise.
-bool load_plan_reporting(const std::string& path, const Map& map, std::vector<goap::PlanAction>& out) {
+/// `map` is the engine's (own frame), `table` the table's (its hash and our colour).
+bool load_plan_reporting(const std::string& path, const Map& map, const Map& table, std::vector<goap::PlanAction>& out) {
   const field::PlanLoadResult r = field::load_plan_file(path);
   if (!r.ok()) {
     for (const std::string& line : r.problems.format(path)) std::cerr << line << "\n";
@@ -40,12 +42,19 @@ bool load_plan_reporting(const std::string& path, const Map& map, std::vector<go
     problems.add("robot", "the plan is for robot " + describe_json(Json(r.plan->robot)) + ", the map's is " +
                               describe_json(Json(map.robots[0].name)));
   }
+  if (r.plan->team != table.robots[0].team) {
+    problems.add("team", std::string("the plan is for the ") + to_string(r.plan->team) + " robot, this match plays " +
+                             to_string(table.robots[0].team) + " (eurosim solve --team " + to_string(table.robots[0].team) +
+                             " writes one)");
+    for (const std::string& line : problems.format(path)) std::cerr << line << "\n";
+    return false;
+  }
   const auto actions = field::resolve_plan(*r.plan, model.domain(), problems);
   if (!actions || !problems.empty()) {
     for (const std::string& line : problems.format(path)) std::cerr << line << "\n";
     return false;
   }
-  if (!r.plan->map_hash.empty() && r.plan->map_hash != learn::content_hash(serialize_map(map))) {
+  if (!r.plan->map_hash.empty() && r.plan->map_hash != learn::content_hash(serialize_map(table))) {
     std::cerr << path << ": map_hash: made for another version of map " << describe_json(Json(r.plan->map)) << "; playing it anyway\n";
   }
   out = *actions;
@@ -55,6 +64,7 @@ bool load_plan_reporting(const std::string& path, const Map& map, std::vector<go
 struct SimArgs {
   std::string map;
   std::string policy;
+  std::string opponent_policy;
   std::string strategy = "auto";
   int lookahead = match::MatchConfig{}.policy_lookahead;
   std::string plan;               ///< plan file (eurosim solve --out): Strategy::Plan
@@ -63,6 +73,7 @@ struct SimArgs {
   int runs = 1;
   std::string record;
   bool json = false;
+  std::string team;
   bool no_emergency_stop = false;
   std::string robot;              ///< MotorController endpoint: drive a real robot (or the emulator) in real time
   std::string client_key;         ///< CURVE: our secret key file
@@ -70,10 +81,11 @@ struct SimArgs {
   double duration_s = 90.0;
 };
 
-void print_breakdown(const match::Match& m, Team ours) {
+/// `ours` is our engine colour, `label` our table colour (they differ when the engine played the mirror image).
+void print_breakdown(const match::Match& m, Team ours, Team label) {
   const ScoreBreakdown a = m.score(ours);
   const ScoreBreakdown b = m.score(opposite(ours));
-  std::cout << "\n  score            " << std::setw(8) << to_string(ours) << std::setw(8) << to_string(opposite(ours)) << "\n";
+  std::cout << "\n  score            " << std::setw(8) << to_string(label) << std::setw(8) << to_string(opposite(label)) << "\n";
   const auto ra = a.rows();
   const auto rb = b.rows();
   for (std::size_t i = 0; i < ra.size(); ++i) {
@@ -106,8 +118,9 @@ int robot_exit_code(const net::RemoteMotors& remote, const std::string& endpoint
 }
 
 int run_sim(const SimArgs& a) {
-  std::optional<Map> map = load_map_reporting(a.map);
-  if (!map) return kExitBadInput;
+  std::optional<Map> table = load_map_for_team(a.map, a.team);
+  if (!table) return kExitBadInput;
+  const Map* map = &*table;
   if (map->kind != MapKind::Field || map->robots.empty()) {
     std::cerr << a.map << ": kind: a match needs a field map with a robot\n";
     return kExitBadInput;
@@ -116,6 +129,10 @@ int run_sim(const SimArgs& a) {
     std::cerr << a.map << ": opponent.waypoints_mm: a patrolling opponent needs waypoints in the map\n";
     return kExitBadInput;
   }
+  // The engine plays our robot as yellow: green is played on the mirror image (names stay the table's).
+  const OwnFrame frame = own_frame(*table);
+  const Team table_ours = table->robots[0].team;
+  map = &frame.map;
   match::MatchConfig config;
   config.policy_lookahead = a.lookahead;
   config.strategy = *match::parse_strategy(a.plan.empty() || a.strategy != "auto" ? a.strategy : "plan");
@@ -132,11 +149,21 @@ int run_sim(const SimArgs& a) {
       std::cerr << "eurosim sim: --strategy plan needs --plan FILE (eurosim solve --map ... -o FILE writes one)\n";
       return kExitBadInput;
     }
-    if (!load_plan_reporting(a.plan, *map, config.plan)) return kExitBadInput;
+    if (!load_plan_reporting(a.plan, *map, *table, config.plan)) return kExitBadInput;
   }
   config.opponent = *match::parse_opponent_kind(a.opponent);
   config.emergency_stop = !a.no_emergency_stop;
   if (policy) config.policy = {&policy->q, policy->features};
+  std::optional<learn::Policy> opponent_policy;
+  if (!a.opponent_policy.empty()) {
+    if (a.opponent != "rival") {
+      std::cerr << "eurosim sim: --opponent-policy: only the rival plays with a policy (got --opponent " << a.opponent << ")\n";
+      return kExitBadInput;
+    }
+    if (!load_policy_reporting(a.opponent_policy, opponent_policy)) return kExitBadInput;
+    if (!policy_fits_map(a.opponent_policy, *opponent_policy, *map)) return kExitBadInput;
+    config.opponent_policy = {&opponent_policy->q, opponent_policy->features};
+  }
   const Team ours = map->robots[0].team;
   std::vector<int> scores;
   std::vector<std::pair<std::string, std::vector<int>>> rules;  // points per score row, match by match
@@ -160,8 +187,9 @@ int run_sim(const SimArgs& a) {
         return kExitBadInput;
       }
     }
-    remote = std::make_shared<net::RemoteMotors>(o, map->field);
+    remote = std::make_shared<net::RemoteMotors>(o, table->field);
     config.motors = remote;
+    if (frame.mirrored) config.motors = std::make_shared<match::MirroredMotors>(remote, frame.mirror);
     std::cout << "driving the robot at " << a.robot << " in real time for " << a.duration_s << " s\n";
   }
   match::NavMeshNavigatorFactory navigators;  // each mesh is built once for all the matches
@@ -190,14 +218,14 @@ int run_sim(const SimArgs& a) {
     if (a.runs == 1) {
       if (!a.record.empty()) {
         const WriteResult w = write_file_atomically(
-            a.record, match::record_to_jsonl(m, {map->name, config.seed, a.opponent, version_string()}));
+            a.record, match::record_to_jsonl(m, {map->name, config.seed, a.opponent, version_string(), to_string(table_ours), &frame}));
         if (!w.ok) {
           std::cerr << w.error << "\n";
           return kExitFailure;
         }
       }
       if (a.json) {
-        nlohmann::ordered_json j{{"seed", config.seed}, {"opponent", a.opponent}, {"emergency_stops", m.emergency_stops()},
+        nlohmann::ordered_json j{{"seed", config.seed}, {"team", to_string(table_ours)}, {"opponent", a.opponent}, {"emergency_stops", m.emergency_stops()},
                                  {"collisions", m.collisions()}, {"events", nlohmann::ordered_json::array()}};
         for (const auto& [name, pts] : m.score(ours).rows()) j["score"][name] = pts;
         for (const auto& [name, pts] : m.score(opposite(ours)).rows()) j["opponent_score"][name] = pts;
@@ -210,7 +238,7 @@ int run_sim(const SimArgs& a) {
         std::cout << dump_json(j, 2) << "\n";
       } else {
         print_timeline(m);
-        print_breakdown(m, ours);
+        print_breakdown(m, ours, table_ours);
         std::cout << "\n  emergency stops " << m.emergency_stops() << ", collisions " << m.collisions() << "\n";
         if (!a.record.empty()) std::cout << "  record written to " << a.record << "\n";
       }
@@ -239,7 +267,7 @@ int run_sim(const SimArgs& a) {
       per_rule.push_back({name, st});
     }
     if (a.json) {
-      nlohmann::ordered_json j{{"runs", a.runs}, {"opponent", a.opponent}, {"duration_s", a.duration_s}, {"first_seed", a.seed},
+      nlohmann::ordered_json j{{"runs", a.runs}, {"team", to_string(table_ours)}, {"opponent", a.opponent}, {"duration_s", a.duration_s}, {"first_seed", a.seed},
                                {"mean_score", mean}, {"min_score", *mn}, {"max_score", *mx}, {"emergency_stops", stops},
                                {"collisions", collisions}};
       for (const auto& [name, st] : per_rule) {
@@ -271,7 +299,10 @@ void add_sim_command(CLI::App& app, Action& action) {
   a->map = default_map_path();
   CLI::App* cmd = app.add_subcommand("sim", "Run full 90 s matches headless: event timeline and score breakdown");
   cmd->add_option("--map", a->map, "Field map")->capture_default_str();
+  add_team_option(cmd, a->team);
   cmd->add_option("--policy", a->policy, "Field policy for the planner (without it: the shipped policies/default.json of the data folder)");
+  cmd->add_option("--opponent-policy", a->opponent_policy,
+                  "The rival's field policy (it plays the other colour; default: the same as ours)");
   cmd->add_option("--strategy", a->strategy,
                   "How our robot plans: policy (the planner ranks actions by the policy's Q), astar (A* goal by goal: "
                   "a stack, a cup, the clapperboards, the carpets), admissible (A* for the most points to the end, "

@@ -23,6 +23,7 @@ namespace {
 
 struct TrainArgs {
   std::vector<std::string> maps;
+  std::string team;  ///< field maps only
   // Set by the recipe (--params) unless given: only options the user gave override it (`given`).
   std::string features;
   std::string weights;
@@ -81,6 +82,7 @@ FieldTrainRequest field_request(const TrainArgs& a) {
   r.durations = a.durations;
   if (given("--episodes")) r.episodes = a.episodes;
   r.seed = a.seed;
+  r.team = a.team;
   r.runs = a.runs;
   r.jobs = a.jobs;
   r.select_every = a.select_every;
@@ -291,6 +293,7 @@ void add_train_commands(CLI::App& app, Action& action) {
   auto t = std::make_shared<TrainArgs>();
   CLI::App* train_cmd = app.add_subcommand("train", "Train a SARSA(lambda) policy with a linear or neural value function");
   train_cmd->add_option("--map", t->maps, "Grid maps (several: a random one per episode), or one field map")->required();
+  add_team_option(train_cmd, t->team);
   train_cmd->add_option("--opponent", t->opponents, "Field maps: the training opponents, one per match in turn "
                                                     "(static, patrol, random, rival; several allowed)")
       ->check(CLI::IsMember({"static", "patrol", "random", "rival"}))

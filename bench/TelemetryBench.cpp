@@ -23,7 +23,7 @@ const std::vector<Frame>& mix() {
       out.push_back(encode(PoseMsg{"opponent", {{2700.0 - p.x * 0.5, 1000.0}, 3.14}, false}, t));
       out.push_back(encode(ControllerMsg{"main", "MoveToTarget", "stand.yellow.3", true, 2, false, false, false}, t));
       out.push_back(encode(SensorsMsg{"main", 800.0, 412.5 + tick % 7, 400.0}, t));
-      out.push_back(encode(MatchMsg{t, tick / 100, tick / 150}, t));
+      out.push_back(encode(MatchMsg{t, tick / 100, tick / 150, ""}, t));
       out.push_back(encode(ActuatorsMsg{"main", tick % 2 == 0, false, {{"arm_left", 0.5}, {"arm_right", -0.5}}}, t));
       if (tick % 2 == 0) out.push_back(encode(OpponentMsg{{2200.0, 1300.0}, 160.0, "lidar"}, t));
       if (tick % 10 == 0) {

@@ -12,6 +12,7 @@ add_library(eurosim_core
   world/MapSummary.cpp
   world/MapValidation.cpp
   world/Scoring.cpp
+  world/TeamFrame.cpp
   grid/GridEnv.cpp
   grid/GridSolver.cpp
   grid/GridBeam.cpp

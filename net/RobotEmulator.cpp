@@ -28,6 +28,7 @@ telemetry::Reply error_reply(std::optional<std::int64_t> id, std::string message
 
 RobotEmulator::RobotEmulator(const Map& map, EmulatorOptions options)
     : map_(map),
+      frame_(own_frame(map)),
       options_(std::move(options)),
       motors_(motion::MotionParams::from(map.robots.at(0)), map.robots.at(0).start),
       rng_(options_.seed) {}
@@ -39,7 +40,7 @@ bool RobotEmulator::start(std::string& error) {
     match::MatchConfig config;
     config.seed = options_.seed;
     config.policy = options_.policy;
-    match_ = std::make_unique<match::Match>(map_, config, std::ref(navigators_));
+    match_ = std::make_unique<match::Match>(frame_.map, config, std::ref(navigators_));
   }
   publisher_ = TelemetryPublisher::bind(options_.telemetry, error);
   if (!publisher_) return false;
@@ -79,7 +80,7 @@ std::string RobotEmulator::true_log_text() const {
 
 Pose RobotEmulator::pose() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (match_ && !match_->record().empty()) return match_->record().back().ours.pose;
+  if (match_ && !match_->record().empty()) return frame_.pose(match_->record().back().ours.pose);
   return match_ ? map_.robots[0].start : motors_.pose();
 }
 
@@ -93,7 +94,7 @@ std::string RobotEmulator::handle_command(const std::string& text) {
     telemetry::Reply r;
     r.id = d.id;
     r.state = telemetry::MotorState{};
-    if (!match_->record().empty()) r.state->pose = match_->record().back().ours.pose;
+    if (!match_->record().empty()) r.state->pose = frame_.pose(match_->record().back().ours.pose);
     return telemetry::encode_reply(r);
   }
   return telemetry::encode_reply(motors_.handle(*d.request, steady_s() - start_wall_s_));
@@ -163,16 +164,20 @@ void RobotEmulator::sample_match(double t_s, double wall_s) {
   if (match_->record().empty()) return;
   // 2. Publish its latest tick and the events since the last sample.
   const match::TickRecord& r = match_->record().back();
-  if (options_.keep_log) log_.push_back({wall_s, r.ours.pose});
-  queue_frame(telemetry::PoseMsg{r.ours.name, r.ours.pose, r.ours.moving}, wall_s);
-  queue_frame(telemetry::PoseMsg{r.opponent.name, r.opponent.pose, r.opponent.moving}, wall_s);
-  queue_frame(telemetry::SensorsMsg{r.ours.name, r.sensors[0], r.sensors[1], r.sensors[2]}, wall_s);
+  // In table coordinates: mirrored back when the engine played the mirror image (left and right swap too).
+  const Pose ours = frame_.pose(r.ours.pose);
+  const Pose theirs = frame_.pose(r.opponent.pose);
+  const bool swap = frame_.mirrored;
+  if (options_.keep_log) log_.push_back({wall_s, ours});
+  queue_frame(telemetry::PoseMsg{r.ours.name, ours, r.ours.moving}, wall_s);
+  queue_frame(telemetry::PoseMsg{r.opponent.name, theirs, r.opponent.moving}, wall_s);
+  queue_frame(telemetry::SensorsMsg{r.ours.name, r.sensors[0], r.sensors[swap ? 2 : 1], r.sensors[swap ? 1 : 2]}, wall_s);
   queue_frame(telemetry::ControllerMsg{r.ours.name, match::to_string(r.ours.state), r.ours.target, r.ours.moving,
                                        static_cast<int>(r.ours.path.size()), r.ours.gripper_closed, r.ours.arm_out,
                                        r.ours.final_drive},
               wall_s);
-  queue_frame(telemetry::OpponentMsg{r.opponent.pose.position_mm, r.opponent.radius_mm, "sim"}, wall_s);
-  queue_frame(telemetry::MatchMsg{r.t, r.score_ours, r.score_opponent}, wall_s);
+  queue_frame(telemetry::OpponentMsg{theirs.position_mm, r.opponent.radius_mm, "sim"}, wall_s);
+  queue_frame(telemetry::MatchMsg{r.t, r.score_ours, r.score_opponent, to_string(map_.robots[0].team)}, wall_s);
   const auto& events = match_->events();
   for (; events_sent_ < events.size(); ++events_sent_) {
     const match::MatchEvent& e = events[events_sent_];

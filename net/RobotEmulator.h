@@ -16,6 +16,7 @@
 #include "EmulatedMotors.h"
 #include "TelemetryPublisher.h"
 #include "match/Match.h"
+#include "world/TeamFrame.h"
 #include "match/NavMeshNavigator.h"
 #include "world/Map.h"
 
@@ -81,6 +82,7 @@ class RobotEmulator {
   void flush_due(double t_s);
 
   const Map& map_;
+  OwnFrame frame_;  // the autonomous match plays the mirror image when our robot is green
   EmulatorOptions options_;
   std::unique_ptr<TelemetryPublisher> publisher_;
   std::unique_ptr<CommandServer> server_;

@@ -93,13 +93,12 @@ std::optional<OpponentKind> parse_opponent_kind(const std::string& name) {
 /// paths with the motion model, acts on the board, and stops when the opponent is in the way.
 class Match::Robot {
  public:
-  Robot(Match& m, const RobotSpec& spec, std::unique_ptr<Navigator> nav, Strategy strategy, Motors* motors = nullptr)
+  Robot(Match& m, const RobotSpec& spec, std::unique_ptr<Navigator> nav, Strategy strategy, const PolicyRef& policy,
+        Motors* motors = nullptr)
       : m_(m), spec_(spec), motion_(motion::MotionParams::from(spec)), travel_(std::move(nav), motion_), motors_(motors),
         pose_(spec.start) {
     domain_ = std::make_unique<goap::FieldDomain>(m.map_, spec_, planning_config(motion_, m.config_.duration_s), &travel_);
-    if (m.config_.policy.q != nullptr) {
-      rater_ = std::make_unique<goap::FieldPolicyRater>(*domain_, *m.config_.policy.q, m.config_.policy.features);
-    }
+    if (policy.q != nullptr) rater_ = std::make_unique<goap::FieldPolicyRater>(*domain_, *policy.q, policy.features);
     strategy_ = strategy == Strategy::Auto ? (rater_ ? Strategy::Policy : Strategy::AStar) : strategy;
     if (strategy_ == Strategy::Policy && !rater_) strategy_ = Strategy::AStar;  // documented: no policy, no values
     ws_ = domain_->initial_state();
@@ -585,12 +584,13 @@ Match::Match(const Map& map, MatchConfig config, const NavigatorFactory& navigat
   const RobotSpec& our_spec = map.robots.at(0);
   record_.reserve(static_cast<std::size_t>(config_.duration_s / config_.tick_s) + 2);
   ours_ = std::make_unique<Robot>(*this, our_spec, navigators(map, our_spec.radius_mm, our_spec.team), config_.strategy,
-                                  config_.motors.get());
+                                  config_.policy, config_.motors.get());
   const OpponentSpec opp = map.opponent.value_or(OpponentSpec{});
   opp_pose_ = opp.start;
   if (config_.opponent == OpponentKind::Rival) {
     const RobotSpec spec = rival_spec(opp, our_spec);
-    rival_ = std::make_unique<Robot>(*this, spec, navigators(map, spec.radius_mm, spec.team), Strategy::Auto);
+    const PolicyRef& policy = config_.opponent_policy.q != nullptr ? config_.opponent_policy : config_.policy;
+    rival_ = std::make_unique<Robot>(*this, spec, navigators(map, spec.radius_mm, spec.team), Strategy::Auto, policy);
   } else if (config_.opponent != OpponentKind::Static) {
     opp_nav_ = navigators(map, opp.radius_mm, opp.team);
   }

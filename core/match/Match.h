@@ -75,7 +75,8 @@ struct MatchConfig {
   double opponent_margin_mm = 250.0;    ///< added around the opponent on the NavMesh after an emergency stop: its
                                         ///< clearance, at least the stop distance so that driving round it does not stop again
   SensorConfig sensors;
-  PolicyRef policy;                     ///< our robot's policy; the rival uses the same
+  PolicyRef policy;                     ///< our robot's policy
+  PolicyRef opponent_policy;            ///< the rival's (it plays the other colour); none: the same as ours
   Strategy strategy = Strategy::Auto;   ///< ours; the rival plays Auto
   std::vector<goap::PlanAction> plan;   ///< the fixed plan of Strategy::Plan
   Decider* decider = nullptr;           ///< Strategy::External; must outlive the match

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "match/Match.h"
+#include "world/TeamFrame.h"
 
 namespace eurosim::match {
 
@@ -16,6 +17,10 @@ struct RecordHeader {
   std::uint64_t seed = 0;
   std::string opponent;
   std::string program_version;
+  /// Our colour on the table. With `frame` mirrored (our robot green: the engine played the mirror image),
+  /// poses are written in table coordinates and the rear left/right sensors swap sides.
+  std::string team = "yellow";
+  OwnFrame const* frame = nullptr;
 };
 
 /// Every tick as "pose" (both robots), "controller", "sensors" and "match" messages, plus every event as an

@@ -51,7 +51,9 @@ OJson to_json(const PlanMsg& m) {
   return {{"robot", m.robot}, {"target", m.target}, {"steps", m.steps}, {"path_mm", points_json(m.path_mm)}};
 }
 OJson to_json(const MatchMsg& m) {
-  return {{"time_s", m.time_s}, {"score", m.score}, {"opponent_score", m.opponent_score}};
+  OJson j = {{"time_s", m.time_s}, {"score", m.score}, {"opponent_score", m.opponent_score}};
+  if (!m.team.empty()) j["team"] = m.team;
+  return j;
 }
 OJson to_json(const OpponentMsg& m) {
   OJson j = {{"x_mm", m.position_mm.x}, {"y_mm", m.position_mm.y}, {"radius_mm", m.radius_mm}};
@@ -122,6 +124,10 @@ Message read_match(PayloadReader& r) {
   m.time_s = r.number("time_s", 0.0, kMaxMatchTimeS);
   m.score = static_cast<int>(r.integer("score", -kMaxScore, kMaxScore));
   m.opponent_score = static_cast<int>(r.integer("opponent_score", -kMaxScore, kMaxScore));
+  m.team = r.string("team", false);
+  if (r.ok() && !m.team.empty() && m.team != "yellow" && m.team != "green") {
+    r.fail(Problem::BadField, "team", quote_for_message(m.team) + " is not a team (expected \"yellow\" or \"green\")");
+  }
   return m;
 }
 

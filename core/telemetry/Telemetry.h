@@ -76,6 +76,7 @@ struct MatchMsg {
   double time_s = 0.0;
   int score = 0;
   int opponent_score = 0;
+  std::string team;  ///< our colour, "yellow" or "green"; empty when not given (older senders)
 };
 struct OpponentMsg {
   Vec2 position_mm;

@@ -116,3 +116,45 @@ TEST(FieldCli, TrainsOnTheFieldAndRejectsGridPoliciesThere) {
   std::filesystem::remove(out);
   std::filesystem::remove(grid);
 }
+
+TEST(FieldCli, EitherColourPlaysTheSameMatchAndPlansRefuseTheOtherColour) {
+  const nlohmann::json y = json_of(run_eurosim("sim --map " + kMap + " --opponent random --seed 5 --json"));
+  const nlohmann::json g = json_of(run_eurosim("sim --map " + kMap + " --team green --opponent random --seed 5 --json"));
+  EXPECT_EQ(y["team"], "yellow");
+  EXPECT_EQ(g["team"], "green");
+  EXPECT_EQ(g["score"], y["score"]);
+  ASSERT_EQ(g["events"].size(), y["events"].size());
+  EXPECT_EQ(g["events"][3]["t"], y["events"][3]["t"]);
+  EXPECT_EQ(y["events"][3]["detail"], "walkway.yellow.2");
+  EXPECT_EQ(g["events"][3]["detail"], "walkway.green.2");
+  // The plan of one colour is refused by the other, naming the fix.
+  const std::string plan = temp_path("green30.json");
+  const nlohmann::json s = json_of(run_eurosim("solve --map " + kMap + " --team green --duration 30 --json -o " + plan));
+  EXPECT_EQ(s["team"], "green");
+  const nlohmann::json played = json_of(run_eurosim("sim --map " + kMap + " --team green --plan " + plan + " --duration 30 --json"));
+  EXPECT_EQ(played["score"]["total"], s["match"]["score"]);
+  const CliRun wrong = run_eurosim("sim --map " + kMap + " --plan " + plan + " --duration 30");
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_NE(wrong.err.find("team: the plan is for the green robot, this match plays yellow (eurosim solve --team yellow"),
+            std::string::npos)
+      << wrong.err;
+  std::filesystem::remove(plan);
+  const CliRun bad = run_eurosim("sim --map " + kMap + " --team blue");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--team"), std::string::npos) << bad.err;
+  for (const char* cmd : {"plan", "solve", "train", "robot"}) {
+    EXPECT_EQ(run_eurosim(std::string(cmd) + " --map " + kMap + " --team purple").exit_code, 2) << cmd;
+  }
+}
+
+TEST(FieldCli, TheRivalPlaysItsOwnPolicyWhenGiven) {
+  const std::string weak = temp_path("weak_policy.json");
+  ASSERT_EQ(run_eurosim("train --map " + kMap + " --episodes 5 --seed 2 -o " + weak).exit_code, 0);
+  const nlohmann::json same = json_of(run_eurosim("sim --map " + kMap + " --opponent rival --json"));
+  const nlohmann::json own = json_of(run_eurosim("sim --map " + kMap + " --opponent rival --opponent-policy " + weak + " --json"));
+  EXPECT_NE(own["opponent_score"], same["opponent_score"]);  // the rival played differently
+  const CliRun scripted = run_eurosim("sim --map " + kMap + " --opponent static --opponent-policy " + weak);
+  EXPECT_EQ(scripted.exit_code, 2);
+  EXPECT_NE(scripted.err.find("only the rival plays with a policy"), std::string::npos) << scripted.err;
+  std::filesystem::remove(weak);
+}

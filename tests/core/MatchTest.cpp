@@ -234,7 +234,8 @@ TEST(Match, GoldenHashOfAReferenceMatch) {
   Match m(field(), c, make_navmesh_navigator);
   m.run();
   const std::string hash = record_hash(record_to_jsonl(m, {"eurobot2015", 7, "rival", "golden"}));
-  EXPECT_EQ(hash, "7c7bdf7063030f34") << hash;  // pinned: any change of the engine, planner or NavMesh shows here
+  // pinned: any change of the engine, planner or NavMesh shows here (re-pinned when records gained the team)
+  EXPECT_EQ(hash, "e9d7a9835b13f0d4") << hash;
 }
 
 TEST(Match, MatchesSharingAFactoryAreTheMatchesOfFreshOnes) {

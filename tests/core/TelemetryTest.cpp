@@ -35,7 +35,7 @@ std::vector<Message> one_of_each() {
           a,
           c,
           p,
-          MatchMsg{42.06, 17, 9},
+          MatchMsg{42.06, 17, 9, "green"},
           OpponentMsg{{2100.0, 1300.0}, 175.0, "lidar"},
           EventMsg{"main", "pick", "stand.yellow.1"}};
 }
@@ -181,7 +181,7 @@ struct Stream {
       case 1: return ActuatorsMsg{robot, below(2) == 0, below(2) == 0, {{"arm", uniform(-3, 3)}}};
       case 2: return ControllerMsg{robot, "Moving", "cup.1", below(2) == 0, static_cast<int>(below(10)), false, false, false};
       case 3: return PlanMsg{robot, "cup.1", {"goto", "pick"}, {p, {1500, 1000}}};
-      case 4: return MatchMsg{uniform(0, 90), static_cast<int>(below(100)), static_cast<int>(below(100))};
+      case 4: return MatchMsg{uniform(0, 90), static_cast<int>(below(100)), static_cast<int>(below(100)), below(2) ? "yellow" : "green"};
       case 5: return OpponentMsg{p, uniform(50, 300), "lidar"};
       case 6: return EventMsg{robot, "pick", "cup.1"};
       default: return PoseMsg{robot, {p, uniform(-4, 4)}, below(2) == 0};
@@ -277,7 +277,7 @@ TEST(LiveState, StatusFollowsTheAgeOfTheLastValidMessage) {
   LiveState live;
   EXPECT_EQ(live.status(0.0), LinkStatus::Disconnected);  // never received anything
   EXPECT_FALSE(live.age_s(0.0));
-  live.apply(10.0, decode_frame(encode(MatchMsg{1, 0, 0}, 1.0)));
+  live.apply(10.0, decode_frame(encode(MatchMsg{1, 0, 0, ""}, 1.0)));
   EXPECT_EQ(live.status(10.0), LinkStatus::Connected);
   EXPECT_EQ(live.status(10.5), LinkStatus::Connected);
   EXPECT_EQ(live.status(10.6), LinkStatus::Stale);
@@ -286,7 +286,7 @@ TEST(LiveState, StatusFollowsTheAgeOfTheLastValidMessage) {
   live.apply(13.2, decode("match", "garbage", "1", kField));  // an invalid message does not reconnect
   EXPECT_EQ(live.status(13.2), LinkStatus::Disconnected);
   EXPECT_EQ(live.last_error().rfind("match: invalid JSON", 0), 0u) << live.last_error();
-  live.apply(14.0, decode_frame(encode(MatchMsg{2, 0, 0}, 2.0)));
+  live.apply(14.0, decode_frame(encode(MatchMsg{2, 0, 0, ""}, 2.0)));
   EXPECT_EQ(live.status(14.1), LinkStatus::Connected);
   EXPECT_DOUBLE_EQ(*live.age_s(14.25), 0.25);
   EXPECT_EQ(std::string(to_string(LinkStatus::Stale)), "stale");
@@ -299,7 +299,7 @@ TEST(LiveState, RateLatencyVersionsAndDrops) {
   // 50 messages over 0.5 s, with latencies 1, 2, 3, ... ms plus a 100 s clock offset.
   for (int i = 0; i < 50; ++i) {
     const double rx = 200.0 + 0.01 * i;
-    live.apply(rx, decode_frame(encode(MatchMsg{1, 0, 0}, rx - 100.0 - 0.001 * (i + 1))));
+    live.apply(rx, decode_frame(encode(MatchMsg{1, 0, 0, ""}, rx - 100.0 - 0.001 * (i + 1))));
   }
   EXPECT_EQ(live.counters().valid, 50u);
   EXPECT_NEAR(live.message_rate_hz(200.49), 50.0, 1e-9);
@@ -319,7 +319,7 @@ TEST(LiveState, EvenLatencyWindowTakesTheMeanOfTheMiddlePair) {
   LiveConfig config;
   config.latency_window = 4;
   LiveState live(config);
-  for (double lat : {0.4, 0.1, 0.3, 0.2}) live.apply(10.0, decode_frame(encode(MatchMsg{1, 0, 0}, 10.0 - lat)));
+  for (double lat : {0.4, 0.1, 0.3, 0.2}) live.apply(10.0, decode_frame(encode(MatchMsg{1, 0, 0, ""}, 10.0 - lat)));
   EXPECT_NEAR(*live.latency_median_s(), 0.25, 1e-9);
 }
 
