@@ -17,6 +17,12 @@ int check(const std::vector<std::string>& files, bool quiet) {
     MapLoadResult r = load_map_file(f);
     if (r.ok()) {
       if (!quiet) std::cout << f << ": ok (" << to_string(r.map->kind) << " map \"" << r.map->name << "\")\n";
+      // A warning, not an error: such a map plays, but not the same for both colours.
+      const std::vector<std::string> lonely = unmirrored_parts(*r.map);
+      for (const std::string& part : lonely) {
+        std::cerr << f << ": warning: " << part << " has no mirror image for the other team (x -> "
+                  << r.map->field.width_mm << " - x, the colours swapped)\n";
+      }
       continue;
     }
     ++invalid;

@@ -26,7 +26,7 @@ class PolicyParser {
   std::optional<Policy> parse(const Json& root) {
     if (!r_.object(root, "", {"format", "version", "program_version", "features", "feature_names", "weights_mode",
                               "weights", "params", "rewards", "seed", "episodes", "maps", "learning_curve",
-                              "status", "message", "approximator", "network", "selection", "training"})) {
+                              "status", "message", "approximator", "network", "selection", "training", "frame"})) {
       return std::nullopt;
     }
     if (!r_.header(root, kPolicyFormat, kPolicyVersion, "policy")) return std::nullopt;
@@ -179,6 +179,14 @@ class PolicyParser {
   }
 
   void metadata(const Json& root, Policy& p) {
+    p.frame = "yellow";  // files from before team frames
+    if (const Json* f = JsonReader::optional(root, "frame")) {
+      if (!is_field_set(p.features)) {
+        r_.error("frame", "only field policies have a frame");
+      } else if (auto i = r_.choice(*f, "frame", {"team", "yellow"})) {
+        p.frame = *i == 0 ? "team" : "yellow";
+      }
+    }
     if (const Json* s = r_.required(root, "", "seed")) {
       if (s->is_number_unsigned() || (s->is_number_integer() && s->get<long long>() >= 0)) {
         p.seed = s->get<std::uint64_t>();
@@ -286,6 +294,7 @@ std::string serialize_policy(const Policy& p) {
     j["selection"] = {{"every", p.select_every}, {"episode", p.selected_episode}, {field ? "score" : "pf", p.selected_pf}};
   }
   if (field && !p.opponents.empty()) j["training"] = {{"opponents", p.opponents}, {"match_s", p.match_s}};
+  if (field) j["frame"] = p.frame;
   return j.dump(2) + "\n";
 }
 

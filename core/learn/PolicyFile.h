@@ -40,6 +40,10 @@ struct Policy {
   // Field policies ("training" in the file):
   std::vector<std::string> opponents;  ///< the opponents it was trained against ("static", "rival", ...)
   double match_s = 0.0;                ///< the match length it was trained for [Units: s]
+  /// Field policies: the frame its features are in. "team": the robot's own (x → W − x and headings mirrored
+  /// for green), so one policy plays both colours — what every trainer writes. "yellow": files without the key
+  /// (older ones), trained as yellow, where the two frames agree.
+  std::string frame = "team";
 };
 
 struct PolicyLoadResult {

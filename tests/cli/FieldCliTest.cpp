@@ -158,3 +158,20 @@ TEST(FieldCli, TheRivalPlaysItsOwnPolicyWhenGiven) {
   EXPECT_NE(scripted.err.find("only the rival plays with a policy"), std::string::npos) << scripted.err;
   std::filesystem::remove(weak);
 }
+
+TEST(FieldCli, MapCheckWarnsOfPartsWithoutAMirrorImageAndStillAccepts) {
+  EXPECT_EQ(run_eurosim("map check " + kMap).err, "");  // the shipped field: every part has its image
+  std::ifstream in(kMap);
+  nlohmann::json m = nlohmann::json::parse(in);
+  m["elements"][0]["x_mm"] = 130;  // stand.yellow.1 moved 40 mm
+  const std::string moved = temp_path("asymmetric.json");
+  std::ofstream(moved) << m.dump();
+  const CliRun r = run_eurosim("map check " + moved);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: element stand.yellow.1 has no mirror image for the other team"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: element stand.green.1 has no mirror image"), std::string::npos) << r.err;
+  const CliRun green = run_eurosim("sim --map " + moved + " --team green --json");
+  EXPECT_EQ(green.exit_code, 0) << green.err;
+  EXPECT_NE(green.err.find("2 parts have no mirror image"), std::string::npos) << green.err;
+  std::filesystem::remove(moved);
+}

@@ -107,3 +107,30 @@ TEST(PolicyFile, SarsaLambdaParametersRoundTripAndSarsaZeroFilesStayAsTheyWere) 
   EXPECT_NE(all(rb).find("params.traces"), std::string::npos) << all(rb);
   EXPECT_NE(all(rb).find("params.lambda"), std::string::npos) << all(rb);
 }
+
+TEST(PolicyFile, FieldPoliciesSayTheirFrameAndOlderFilesLoadAsYellowFrame) {
+  const PolicyLoadResult shipped =
+      load_policy_file(std::string(EUROSIM_TEST_DATA_DIR) + "/../../assets/policies/default.json");
+  ASSERT_TRUE(shipped.ok()) << all(shipped);
+  EXPECT_EQ(shipped.policy->frame, "team");
+  const std::string text = serialize_policy(*shipped.policy);
+  ASSERT_NE(text.find("\"frame\": \"team\""), std::string::npos);
+  // Without the key (a file written before frames): the yellow frame, and written back as such.
+  std::string older = text;
+  older.replace(older.find(",\n  \"frame\": \"team\""), std::string(",\n  \"frame\": \"team\"").size(), "");
+  const PolicyLoadResult old = parse_policy(older);
+  ASSERT_TRUE(old.ok()) << all(old);
+  EXPECT_EQ(old.policy->frame, "yellow");
+  EXPECT_NE(serialize_policy(*old.policy).find("\"frame\": \"yellow\""), std::string::npos);
+  std::string bad = text;
+  bad.replace(bad.find("\"frame\": \"team\""), std::string("\"frame\": \"team\"").size(), "\"frame\": \"blue\"");
+  const PolicyLoadResult wrong = parse_policy(bad);
+  EXPECT_FALSE(wrong.ok());
+  EXPECT_NE(all(wrong).find("frame"), std::string::npos) << all(wrong);
+  // Grid policies have no frame.
+  std::string grid = serialize_policy(sample(WeightsMode::Single));
+  grid.insert(grid.rfind('}'), ",\n  \"frame\": \"team\"\n");
+  const PolicyLoadResult g = parse_policy(grid);
+  EXPECT_FALSE(g.ok());
+  EXPECT_NE(all(g).find("frame: only field policies have a frame"), std::string::npos) << all(g);
+}
