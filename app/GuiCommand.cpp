@@ -35,6 +35,7 @@ struct GuiArgs {
   int frame_stats = 0;
   std::string size = "1280x800";
   std::string inline_script;  ///< commands run before any --script (eurosim replay)
+  std::string team;
 };
 
 [[maybe_unused]] bool parse_size(const std::string& text, int& w, int& h) {
@@ -62,6 +63,7 @@ int run(const GuiArgs& args) {
   options.frames = args.frames;
   options.measure_frames = args.frame_stats;
   options.policy_path = args.policy_path == "none" ? std::string() : args.policy_path;
+  options.team = args.team;
   options.script = args.inline_script;
   options.theme_path = data_dirs().file("assets/theme/board.json");
   options.template_map_path = data_dirs().file("maps/eurobot2015.json");
@@ -211,6 +213,7 @@ void add_gui_command(CLI::App& app, Action& action) {
   CLI::App* gui = app.add_subcommand("gui", "Open the workbench window (or render a screenshot headless)");
   gui->add_option("--map", args->map_path, "Map file to open")->capture_default_str();
   gui->add_option("--policy", args->policy_path, "Policy our robot plans with (none: A* goal by goal)")->capture_default_str();
+  add_team_option(gui, args->team);
   gui->add_option("--script", args->script_path,
                   "Commands run before the first frame (play 12, step, next-decision, select-candidate 2, layer navmesh on, "
                   "panel plan, edit move ID X Y, undo, save ...; see docs/workbench.md)");

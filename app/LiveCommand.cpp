@@ -22,6 +22,7 @@ namespace {
 struct LiveArgs {
   std::string endpoint = "tcp://127.0.0.1:5556";
   std::string map;
+  std::string team;
   double duration_s = 0.0;
   std::string record;
   bool json = false;
@@ -74,7 +75,7 @@ void track(Session& session, telemetry::LinkStatus now) {
 }
 
 int run_live(const LiveArgs& a) {
-  std::optional<Map> map = load_map_reporting(a.map);
+  std::optional<Map> map = load_map_for_team(a.map, a.team);
   if (!map) return kExitBadInput;
   std::string error;
   std::unique_ptr<telemetry::RecordingWriter> recorder;
@@ -95,6 +96,8 @@ int run_live(const LiveArgs& a) {
   install_stop_signals();
   telemetry::LiveState state;
   Session session;
+  const std::string our_team = to_string(map->robots.empty() ? Team::Yellow : map->robots[0].team);
+  bool warned_team = false;
   std::vector<net::ReceivedFrame> frames;
   std::uint64_t dropped_seen = 0;
   std::uint64_t bad_framing_seen = 0;
@@ -119,6 +122,12 @@ int run_live(const LiveArgs& a) {
     bad_framing_seen = counters.bad_framing;
     const double now = net::wall_clock_s();
     track(session, state.status(now));
+    // The robot says its colour in its match messages: a robot set up for the other colour is told at once.
+    if (state.match() && !state.match()->team.empty() && state.match()->team != our_team && !warned_team) {
+      std::cerr << "warning: the robot plays " << state.match()->team << ", this session expects " << our_team
+                << " (--team)\n";
+      warned_team = true;
+    }
     if (now >= next_line) {
       print_status(state, now, a.json);
       next_line += 1.0;
@@ -128,6 +137,8 @@ int run_live(const LiveArgs& a) {
   const double now = net::wall_clock_s();
   OJson summary = status_json(state, now);
   summary["ever_connected"] = session.ever_connected;
+  summary["team"] = our_team;
+  if (state.match() && !state.match()->team.empty()) summary["robot_team"] = state.match()->team;
   summary["losses"] = session.losses;
   summary["robots"] = OJson::array();
   for (const telemetry::RobotView& r : state.robots()) summary["robots"].push_back(r.name);
@@ -145,6 +156,7 @@ void add_live_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("live", "Headless live view of a robot's telemetry: a status line per second");
   cmd->add_option("--endpoint", a->endpoint, "Telemetry endpoint to connect to")->capture_default_str();
   cmd->add_option("--map", a->map, "Field map (positions outside it are rejected)")->capture_default_str();
+  add_team_option(cmd, a->team);
   cmd->add_option("--duration", a->duration_s, "Stop after this many seconds (0: until SIGINT/SIGTERM)")
       ->check(CLI::Range(0.0, 1e6))->capture_default_str();
   cmd->add_option("--record", a->record, "Record every received frame (JSON Lines, eurosim-recording)");

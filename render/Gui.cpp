@@ -280,6 +280,13 @@ int main_loop(const GuiOptions& options, const Theme& theme, SDL_Window* window,
       return 2;
     }
   }
+  if (!options.team.empty()) {
+    const std::string failed = model.command("team " + options.team);
+    if (!failed.empty()) {
+      error = "--team: " + failed;
+      return 2;
+    }
+  }
   if (!options.script.empty()) {
     const std::string failed = model.run_script(options.script, options.script_source);
     if (!failed.empty()) {

@@ -19,6 +19,7 @@ struct GuiOptions {
   std::string template_map_path;  ///< File > New field map starts from this map (the shipped real field)
   std::string maps_dir;           ///< the shipped maps, for the forms' starting values ("": relative paths)
   std::string default_policy_path;  ///< the comparison form's starting policy ("": assets/policies/default.json)
+  std::string team;               ///< our colour, "yellow" or "green" ("": the map's)
   std::string script;             ///< commands run before the first frame (WorkbenchModel::run_script)
   std::string script_source = "script";  ///< the script's name in error messages
   /// When > 0: render this many workbench frames headless, then as many empty frames, print the p50/p99

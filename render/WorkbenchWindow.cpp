@@ -423,6 +423,12 @@ void WorkbenchWindow::match_tab() {
     model_.restart(static_cast<std::uint64_t>(std::max(0, ui_->seed)), s->config().opponent);
   }
   s = model_.session();
+  // Our colour: the map serves both; green plays the mirror image (the board shows the table as it is).
+  static const char* kTeams[] = {"yellow", "green"};
+  int team = model_.team() == Team::Green ? 1 : 0;
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::Combo("team", &team, kTeams, 2)) model_.command(std::string("team ") + kTeams[team]);
+  s = model_.session();
   // How our robot plans: the policy's planner, A* goal by goal, A* to the end, or a solver's plan file.
   static const char* kStrategies[] = {"auto", "policy", "astar", "admissible", "plan"};
   int strategy = static_cast<int>(model_.strategy());
@@ -446,8 +452,8 @@ void WorkbenchWindow::match_tab() {
   const ScoreBreakdown theirs = s->score(s->tick().opponent.team);
   if (ImGui::BeginTable("score", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
     ImGui::TableSetupColumn("score");
-    ImGui::TableSetupColumn(to_string(s->tick().ours.team));
-    ImGui::TableSetupColumn(to_string(s->tick().opponent.team));
+    ImGui::TableSetupColumn(to_string(s->table_team(s->tick().ours.team)));
+    ImGui::TableSetupColumn(to_string(s->table_team(s->tick().opponent.team)));
     ImGui::TableHeadersRow();
     const auto a = ours.rows();
     const auto b = theirs.rows();
@@ -708,6 +714,8 @@ void WorkbenchWindow::editor_tab() {
         const Element& e = map.element(id);
         ImGui::Text("%s, %s, at (%.0f, %.0f) mm", to_string(e.type), to_string(e.team), e.position_mm.x, e.position_mm.y);
       }
+      if (ImGui::Button("Mirror to the other team")) model_.command("edit mirror " + h.name);
+      ImGui::SameLine();
       if (ImGui::Button("Delete (Del)")) {
         model_.command("edit delete " + h.name);
         model_.selection.reset();
@@ -716,6 +724,8 @@ void WorkbenchWindow::editor_tab() {
                ImGui::Button(h.kind == workbench::PickKind::Obstacle ? "Delete obstacle" : "Delete zone")) {
       model_.command((h.kind == workbench::PickKind::Obstacle ? "edit obstacle-delete " : "edit zone-delete ") + h.name);
       model_.selection.reset();
+    } else if (h.kind == workbench::PickKind::Zone && ImGui::Button("Mirror zone to the other team")) {
+      model_.command("edit mirror " + h.name);
     } else if (h.kind == workbench::PickKind::RobotStart || h.kind == workbench::PickKind::Opponent) {
       // The start heading, in degrees.
       Pose start = map.opponent && h.kind == workbench::PickKind::Opponent ? map.opponent->start : Pose{};
@@ -1141,16 +1151,7 @@ void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
   // positions, made only while the cursor is over the board.
   const bool hovering = interactive && board_.cursor_field().has_value();
   Map shown;
-  if (hovering) {
-    shown = s->map();
-    const BoardState& board = s->board();
-    for (std::size_t i = 0; i < shown.elements.size() && i < board.elements.size(); ++i) {
-      shown.elements[i].position_mm = board.elements[i].position_mm;
-      shown.elements[i].held_by = board.elements[i].held_by;
-    }
-    if (!shown.robots.empty()) shown.robots[0].start = s->tick().ours.pose;
-    if (shown.opponent) shown.opponent->start = s->tick().opponent.pose;
-  }
+  if (hovering) shown = s->shown_map();
   board_.frame(hovering ? shown : map, area, interactive, [&](DrawSink& sink) {
     // The field, the elements and the NavMesh overlay change only when a robot acts or the view moves: they
     // are drawn into a texture then and shown as one quad (see OverlayTexture); the rest is drawn each frame.
@@ -1168,8 +1169,7 @@ void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
       ui_->board_cache.draw(*ImGui::GetBackgroundDrawList(), table, version, [&](ImDrawList& list) {
         DrawListSink inner(list, view, table, theme_);
         inner.set_table_cleared(true);
-        draw_board(s->map(), s->board(), inner);
-        if (model_.layers.navmesh) s->draw_navmesh(inner);
+        s->draw_board_layer(model_.layers.navmesh, inner);
       });
     }
     workbench::MatchLayers dynamic = model_.layers;

@@ -8,6 +8,7 @@
 #include "common/JsonReader.h"
 #include "grid/MapGenerator.h"
 #include "world/MapFile.h"
+#include "world/TeamFrame.h"
 
 namespace eurosim::workbench {
 namespace {
@@ -437,6 +438,87 @@ EditResult MapEditor::move_zone(const std::string& name, Vec2 centre_mm) {
     Shape* shapes = z->shapes.data();
     return move_shapes("zone", name, shapes, shapes + z->shapes.size(), snap(centre_mm), m.field);
   });
+}
+
+namespace {
+
+/// `name` with "yellow" and "green" swapped; empty when it names no colour.
+std::string other_colour_name(const std::string& name) {
+  std::string out;
+  bool swapped = false;
+  for (std::size_t i = 0; i < name.size();) {
+    if (name.compare(i, 6, "yellow") == 0) {
+      out += "green";
+      i += 6;
+      swapped = true;
+    } else if (name.compare(i, 5, "green") == 0) {
+      out += "yellow";
+      i += 5;
+      swapped = true;
+    } else {
+      out += name[i++];
+    }
+  }
+  return swapped ? out : std::string();
+}
+
+}  // namespace
+
+EditResult MapEditor::mirror_to_other_team(const std::string& name) {
+  std::string image_name;
+  EditResult r = apply(MapKind::Field, "mirror " + name, [&](Map& m) -> std::string {
+    const Mirror mirror{m.field.width_mm};
+    const std::string other = other_colour_name(name);
+    for (std::size_t i = 0; i < m.elements.size(); ++i) {
+      if (m.elements[i].name != name) continue;
+      Element image = m.elements[i];
+      image.team = opposite(image.team);
+      image.position_mm = mirror.point(image.position_mm);
+      image.held_by.clear();
+      if (!other.empty()) {
+        image.name = other;
+        for (Element& e : m.elements) {
+          if (e.name != other) continue;
+          if (e.type != image.type) return "element " + other + " is a " + eurosim::to_string(e.type) + ", not a " +
+                                            eurosim::to_string(image.type) + " like " + name;
+          image.held_by = e.held_by;
+          e = image;
+          image_name = other;
+          return {};
+        }
+      } else {
+        const std::vector<int> images = element_mirrors(m);
+        if (images[i] >= 0) {  // already there (or on the axis: its own image)
+          image_name = m.elements[static_cast<std::size_t>(images[i])].name;
+          return {};
+        }
+        image.name = next_element_id(m, image.type, image.team);
+      }
+      image_name = image.name;
+      m.elements.push_back(image);
+      return {};
+    }
+    for (const Zone& z : m.zones) {
+      if (z.name != name) continue;
+      Zone image = z;
+      image.team = opposite(image.team);
+      if (image.forbidden_to) image.forbidden_to = opposite(*image.forbidden_to);
+      for (Shape& sh : image.shapes) sh = mirror.shape(sh);
+      image.name = other.empty() ? name + ".mirror" : other;
+      image_name = image.name;
+      for (Zone& existing : m.zones) {
+        if (existing.name == image.name) {
+          existing = image;
+          return {};
+        }
+      }
+      m.zones.push_back(image);
+      return {};
+    }
+    return "no element or zone called \"" + name + "\"";
+  });
+  if (r.ok) r.created = image_name;
+  return r;
 }
 
 EditResult MapEditor::set_robot_start(const std::string& robot, Pose start) {

@@ -113,6 +113,12 @@ class MapEditor {
   EditResult delete_zone(const std::string& name);
   /// Translates every shape of the zone so that the centre of the zone's bounding box lands on `centre_mm`.
   EditResult move_zone(const std::string& name, Vec2 centre_mm);
+  /// "Mirror to the other team": the element or zone `name` gets its mirror image for the other team
+  /// (x → W − x, the other colour; common parts stay common). The image is the part whose name has the other
+  /// colour (stand.yellow.3 → stand.green.3), moved or reshaped to the mirror place, or added under that name
+  /// when missing; a part without a colour in its name gets a new id, unless its image is already there. The
+  /// image's name is in `EditResult::created`.
+  EditResult mirror_to_other_team(const std::string& name);
   /// [Limit: theta_rad in [-2π, 2π]]
   EditResult set_robot_start(const std::string& robot, Pose start);
   EditResult set_opponent_start(Pose start);

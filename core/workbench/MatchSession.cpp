@@ -46,7 +46,10 @@ void draw_robot(const match::RobotSnapshot& r, DrawRole role, DrawSink& sink) {
 
 }  // namespace
 
-MatchSession::MatchSession(const Map& map, match::MatchConfig config) : Playback(true), map_(map) { restart(std::move(config)); }
+MatchSession::MatchSession(const Map& map, match::MatchConfig config, std::optional<Mirror> table)
+    : Playback(true), map_(map), table_(table) {
+  restart(std::move(config));
+}
 
 MatchSession::~MatchSession() = default;
 
@@ -270,7 +273,36 @@ const std::vector<std::pair<Vec2, Vec2>>& MatchSession::navmesh_edges() const {
   return edges_;
 }
 
-void MatchSession::draw_navmesh(DrawSink& sink) const {
+Map MatchSession::shown_map() const {
+  Map shown = map_;
+  const BoardState& b = board();
+  for (std::size_t i = 0; i < shown.elements.size() && i < b.elements.size(); ++i) {
+    shown.elements[i].position_mm = b.elements[i].position_mm;
+    shown.elements[i].held_by = b.elements[i].held_by;
+  }
+  if (!shown.robots.empty()) shown.robots[0].start = tick().ours.pose;
+  if (shown.opponent) shown.opponent->start = tick().opponent.pose;
+  return table_ ? mirrored_geometry(shown, *table_) : shown;
+}
+
+void MatchSession::draw_board_layer(bool navmesh_layer, DrawSink& table) const {
+  std::optional<MirroredSink> mirrored;
+  if (table_) mirrored.emplace(table, *table_);
+  DrawSink& sink = mirrored ? static_cast<DrawSink&>(*mirrored) : table;
+  draw_board(map_, board(), sink);
+  if (navmesh_layer) navmesh_into(sink);
+}
+
+void MatchSession::draw_navmesh(DrawSink& table) const {
+  if (!table_) {
+    navmesh_into(table);
+    return;
+  }
+  MirroredSink mirrored(table, *table_);
+  navmesh_into(mirrored);
+}
+
+void MatchSession::navmesh_into(DrawSink& sink) const {
   const nav::NavMesh& mesh = navmesh();
   for (const auto& [a, b] : navmesh_edges()) sink.segment(a, b, DrawRole::NavRect, Team::Common);
   // Portals as a dot at their middle: the rectangles' outlines already show the shared edges.
@@ -284,15 +316,25 @@ std::uint64_t MatchSession::navmesh_version() const {
   return static_cast<std::uint64_t>(board_of_tick_[cursor_]) * 1000003u + restarts_;
 }
 
-void MatchSession::draw(const MatchLayers& layers, const std::vector<Vec2>& preview_path, DrawSink& sink,
+void MatchSession::draw(const MatchLayers& layers, const std::vector<Vec2>& preview_path, DrawSink& table,
                         const std::function<void()>& navmesh_layer) const {
+  if (!table_) {
+    draw_engine(layers, preview_path, table, navmesh_layer);
+    return;
+  }
+  MirroredSink mirrored(table, *table_);
+  draw_engine(layers, preview_path, mirrored, navmesh_layer);
+}
+
+void MatchSession::draw_engine(const MatchLayers& layers, const std::vector<Vec2>& preview_path, DrawSink& sink,
+                               const std::function<void()>& navmesh_layer) const {
   const match::TickRecord& now = tick();
   if (layers.board) draw_board(map_, board(), sink);
   if (layers.navmesh) {
     if (navmesh_layer) {
       navmesh_layer();
     } else {
-      draw_navmesh(sink);
+      navmesh_into(sink);
     }
   }
   if (layers.trails) {

@@ -30,8 +30,10 @@ struct MatchLayers {
 
 class MatchSession : public Playback {
  public:
-  /// Plays `map` (a field map; it must outlive the session) with `config`; the match starts at t = 0.
-  MatchSession(const Map& map, match::MatchConfig config);
+  /// Plays `map` (a field map; it must outlive the session) with `config`; the match starts at t = 0. With
+  /// `table` set, `map` is the engine's mirror image of the table (our robot green, world/TeamFrame.h): what the
+  /// session draws and describes is mirrored back to table coordinates and colours.
+  MatchSession(const Map& map, match::MatchConfig config, std::optional<Mirror> table = std::nullopt);
   ~MatchSession();
   MatchSession(const MatchSession&) = delete;
   MatchSession& operator=(const MatchSession&) = delete;
@@ -71,8 +73,18 @@ class MatchSession : public Playback {
   const std::vector<match::MatchDecision>& decisions() const { return match_->decisions(); }
   /// The decision our robot is carrying out at the shown tick (or its last one), -1 before the first.
   int current_decision() const;
+  /// The engine's map (the mirror image of the table when mirrored()).
   const Map& map() const { return map_; }
   const match::Match& match() const { return *match_; }
+  bool mirrored() const { return table_.has_value(); }
+  /// A colour as the table shows it, from the engine's.
+  Team table_team(Team engine) const { return mirrored() ? opposite(engine) : engine; }
+  /// The map in table coordinates with the elements and both robots where they are at the shown tick (for
+  /// tooltips: what is under the cursor now).
+  Map shown_map() const;
+  /// The field and the elements at the shown tick, and the NavMesh overlay when asked, in table coordinates
+  /// (the GUI caches this picture).
+  void draw_board_layer(bool navmesh, DrawSink& sink) const;
 
   /// The rest of decision `d`'s plan from step `from_step`, as the points the robot drives to (each step's
   /// approach and finish points, in order).
@@ -102,7 +114,11 @@ class MatchSession : public Playback {
   bool simulate_one();
   void keep_board();
 
+  void navmesh_into(DrawSink& sink) const;  // in the engine's frame
+  void draw_engine(const MatchLayers& layers, const std::vector<Vec2>& preview, DrawSink& sink,
+                   const std::function<void()>& navmesh_layer) const;
   const Map& map_;
+  std::optional<Mirror> table_;
   match::MatchConfig config_;
   match::NavMeshNavigatorFactory navigators_;
   std::unique_ptr<match::Match> match_;

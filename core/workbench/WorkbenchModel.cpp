@@ -1,5 +1,7 @@
 #include "workbench/WorkbenchModel.h"
 
+#include "world/TeamFrame.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +11,7 @@
 #include "field/PlanFile.h"
 #include "goap/FieldPolicyRater.h"
 #include "world/MapFile.h"
+#include "world/TeamFrame.h"
 
 namespace eurosim::workbench {
 namespace {
@@ -161,7 +164,9 @@ void WorkbenchModel::start_session(const match::MatchConfig& config) {
   if (session_) {
     session_->restart(config);
   } else {
-    session_ = std::make_unique<MatchSession>(match_map_, config);
+    std::optional<Mirror> table;
+    if (mirrored_) table = Mirror{table_map_.field.width_mm};
+    session_ = std::make_unique<MatchSession>(match_map_, config, table);
   }
 }
 
@@ -173,9 +178,37 @@ void WorkbenchModel::sync() {
   // The session refers to match_map_: drop it before the map changes under it.
   const match::MatchConfig config = base_config();
   session_.reset();
-  match_map_ = editor_.map();
+  table_map_ = editor_.map();
+  if (team_ && table_map_.kind == MapKind::Field && !table_map_.robots.empty() && table_map_.robots[0].team != *team_) {
+    std::string error;
+    if (std::optional<Map> played = play_as(table_map_, *team_, error)) {
+      table_map_ = std::move(*played);
+    } else {
+      report(true, std::string("team ") + to_string(*team_) + ": " + error);
+      team_.reset();
+    }
+  }
+  OwnFrame frame = own_frame(table_map_);
+  match_map_ = std::move(frame.map);
+  mirrored_ = frame.mirrored;
   match_text_ = text;
   start_session(config);
+}
+
+bool WorkbenchModel::set_team(Team team) {
+  if (match_map_.kind != MapKind::Field || editor_.map().robots.empty()) {
+    report(true, "team: matches are played on field maps with a robot");
+    return false;
+  }
+  if (team == this->team()) return true;
+  team_ = team;
+  match_text_.clear();  // play the map again, from the other side
+  sync();
+  return team_.has_value();
+}
+
+Team WorkbenchModel::team() const {
+  return table_map_.robots.empty() ? Team::Yellow : table_map_.robots[0].team;
 }
 
 bool WorkbenchModel::open_map(const std::string& path) {
@@ -360,7 +393,7 @@ bool WorkbenchModel::connect_live(const std::string& endpoint) {
     return false;
   }
   live_.reset();
-  live_map_ = match_map_;
+  live_map_ = table_map_;
   live_ = std::make_unique<LiveView>(live_map_, std::move(source));
   board_mode = BoardMode::Live;
   return true;
@@ -379,7 +412,7 @@ bool WorkbenchModel::open_replay(const std::string& path) {
   }
   if (!rec.truncated.empty()) report(false, rec.truncated + " (the frames before it are replayed)");
   replay_.reset();
-  live_map_ = match_map_.kind == MapKind::Field ? match_map_ : Map{};
+  live_map_ = match_map_.kind == MapKind::Field ? table_map_ : Map{};
   replay_ = std::make_unique<ReplaySession>(live_map_, std::move(rec));
   replay_path_ = path;
   board_mode = BoardMode::Replay;
@@ -426,6 +459,11 @@ std::string WorkbenchModel::command(const std::string& line) {
     }
     const std::string file = a.ok() && parsed == match::Strategy::Plan ? a.word("plan file") : std::string();
     if (a.ok() && !set_strategy(*parsed, file)) a.fail(messages_.back().text);
+  } else if (cmd == "team") {
+    const std::string name = a.word("team (yellow or green)");
+    const auto team = parse_playing_team(name);
+    if (a.ok() && !team) a.fail("team: expected yellow or green, got \"" + name + "\"");
+    if (a.ok() && !set_team(*team)) a.fail(messages_.back().text);
   } else if (cmd == "seed" || cmd == "opponent" || cmd == "restart") {
     std::uint64_t seed = session_ ? session_->config().seed : 1;
     match::OpponentKind kind = session_ ? session_->config().opponent : match::OpponentKind::Static;
@@ -711,6 +749,13 @@ std::string WorkbenchModel::command(const std::string& line) {
     } else if (what == "delete") {
       const std::string id = a.word("element id");
       if (a.ok()) failed = edit_result(editor_.delete_element(id));
+    } else if (what == "mirror") {
+      const std::string name = a.word("element or zone name");
+      if (a.ok()) {
+        const EditResult r = editor_.mirror_to_other_team(name);
+        failed = edit_result(r);
+        if (r.ok) report(false, "mirrored " + name + " to " + r.created);
+      }
     } else if (what == "obstacle-move" || what == "zone-move") {
       const std::string name = a.word("name");
       const Vec2 p = xy();

@@ -56,6 +56,11 @@ class WorkbenchModel {
   /// false with a message otherwise. The match restarts.
   bool set_strategy(match::Strategy strategy, const std::string& plan_path = "");
   match::Strategy strategy() const { return strategy_; }
+  /// Our colour: the match restarts with our robot on `team` (the map's robot and opponent change sides; the
+  /// engine plays the mirror image, world/TeamFrame.h). False with a message when the map cannot be played so.
+  bool set_team(Team team);
+  /// Our colour in the match (the map's, unless set_team chose the other).
+  Team team() const;
   const std::string& plan_path() const { return plan_path_; }
   /// Call once per frame (and after edits): restarts the match when the edited map changed and is valid.
   void sync();
@@ -139,7 +144,11 @@ class WorkbenchModel {
   match::Strategy strategy_ = match::Strategy::Auto;
   std::string plan_path_;
   std::vector<goap::PlanAction> plan_;
-  Map match_map_;                     ///< the map the session plays (a copy: editing does not disturb it)
+  Map match_map_;                     ///< the map the session plays (a copy: editing does not disturb it); the
+                                      ///< mirror image of table_map_ when our robot is green
+  Map table_map_;                     ///< the edited map with our robot on team_ (table coordinates)
+  std::optional<Team> team_;          ///< chosen colour; none: the map's
+  bool mirrored_ = false;
   std::string match_text_;            ///< its canonical text
   std::unique_ptr<MatchSession> session_;
   std::unique_ptr<GridEpisode> grid_episode_;

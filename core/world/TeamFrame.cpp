@@ -178,6 +178,33 @@ OwnFrame own_frame(const Map& table) {
   return f;
 }
 
+void MirroredSink::polygon(const Polygon& poly, DrawRole role, Team team, bool filled) {
+  table_.polygon(std::get<Polygon>(mirror_.shape(poly)), role, opposite(team), filled);
+}
+void MirroredSink::circle(Vec2 centre, double radius, DrawRole role, Team team, bool filled) {
+  table_.circle(mirror_.point(centre), radius, role, opposite(team), filled);
+}
+void MirroredSink::segment(Vec2 a, Vec2 b, DrawRole role, Team team) {
+  table_.segment(mirror_.point(a), mirror_.point(b), role, opposite(team));
+}
+void MirroredSink::text(Vec2 at, const std::string& s, DrawRole role) { table_.text(mirror_.point(at), s, role); }
+
+Map mirrored_geometry(const Map& map, const Mirror& mirror) {
+  Map out = map;
+  for (Obstacle& o : out.obstacles) o.shape = mirror.shape(o.shape);
+  for (Zone& z : out.zones) {
+    z.team = opposite(z.team);
+    if (z.forbidden_to) z.forbidden_to = opposite(*z.forbidden_to);
+    for (Shape& s : z.shapes) s = mirror.shape(s);
+  }
+  for (Element& e : out.elements) {
+    e.team = opposite(e.team);
+    e.position_mm = mirror.point(e.position_mm);
+  }
+  swap_robots(out, mirror);
+  return out;
+}
+
 std::optional<Team> parse_playing_team(const std::string& name) {
   if (name == "yellow") return Team::Yellow;
   if (name == "green") return Team::Green;

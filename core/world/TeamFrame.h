@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "world/DrawSink.h"
 #include "world/Map.h"
 
 namespace eurosim {
@@ -54,6 +55,24 @@ struct OwnFrame {
   Pose pose(const Pose& p) const { return mirrored ? mirror.pose(p) : p; }
 };
 OwnFrame own_frame(const Map& table);
+
+/// Draws the engine's mirror image in table coordinates: every point mirrored, every colour swapped.
+class MirroredSink final : public DrawSink {
+ public:
+  MirroredSink(DrawSink& table, Mirror mirror) : table_(table), mirror_(mirror) {}
+  void polygon(const Polygon& poly, DrawRole role, Team team, bool filled) override;
+  void circle(Vec2 centre, double radius, DrawRole role, Team team, bool filled) override;
+  void segment(Vec2 a, Vec2 b, DrawRole role, Team team) override;
+  void text(Vec2 at, const std::string& s, DrawRole role) override;
+
+ private:
+  DrawSink& table_;
+  Mirror mirror_;
+};
+
+/// The geometry of `map` mirrored in place (no reordering, no renaming): what the engine's frame map looks like
+/// in table coordinates, e.g. to pick what is under the cursor.
+Map mirrored_geometry(const Map& map, const Mirror& mirror);
 
 /// "yellow"/"green" to a playing team.
 std::optional<Team> parse_playing_team(const std::string& name);

@@ -10,6 +10,7 @@
 #include "common/Random.h"
 #include "workbench/MapEditor.h"
 #include "world/MapFile.h"
+#include "world/TeamFrame.h"
 
 using namespace eurosim;
 using eurosim::workbench::EditResult;
@@ -597,4 +598,40 @@ TEST(MapEditorPick, GridCells) {
   EXPECT_EQ(hits[0].cell, (Cell{26, 9}));
   EXPECT_EQ(hits[0].index, 0);
   EXPECT_TRUE(ed.pick({-0.5, 1}, 0.0).empty());
+}
+
+TEST(MapEditor, MirrorPutsTheImageOfAnElementOrZoneForTheOtherTeam) {
+  MapEditor ed = opened(kEurobot);
+  ASSERT_TRUE(ed.move_element("stand.yellow.6", {1200, 1300}).ok);
+  const EditResult r = ed.mirror_to_other_team("stand.yellow.6");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.created, "stand.green.6");  // the existing counterpart is moved, not copied
+  const Element& image = ed.map().element(ed.map().find_element("stand.green.6"));
+  EXPECT_EQ(image.position_mm, (Vec2{1800, 1300}));
+  EXPECT_EQ(image.team, Team::Green);
+  EXPECT_TRUE(unmirrored_parts(ed.map()).empty());
+  // A common element without a colour in its name: a new one, unless its image is already there.
+  EXPECT_EQ(ed.mirror_to_other_team("cup.2").created, "cup.4");
+  const std::size_t cups = ed.map().elements.size();
+  ASSERT_TRUE(ed.move_element("cup.3", {1400, 1650}).ok);
+  const EditResult cup = ed.mirror_to_other_team("cup.3");
+  ASSERT_TRUE(cup.ok) << cup.message;
+  EXPECT_EQ(cup.created, "cup.6");
+  EXPECT_EQ(ed.map().elements.size(), cups + 1);
+  EXPECT_EQ(ed.map().element(ed.map().find_element("cup.6")).position_mm, (Vec2{1600, 1650}));
+  // A zone: its counterpart reshaped to the mirror image.
+  ASSERT_TRUE(ed.move_zone("cinema.yellow.front", {2750, 1500}).ok);
+  ASSERT_TRUE(ed.mirror_to_other_team("cinema.yellow.front").ok);
+  for (const Zone& z : ed.map().zones) {
+    if (z.name == "cinema.green.front") {
+      EXPECT_EQ(std::get<Rect>(z.shapes[0]).min.x, 3000.0 - 2750.0 - 200.0);
+    }
+  }
+  // One undo step each; an unknown name changes nothing.
+  EXPECT_EQ(ed.undo_labels().back(), "mirror cinema.yellow.front");
+  const std::string before = ed.text();
+  const EditResult missing = ed.mirror_to_other_team("stand.blue.1");
+  EXPECT_FALSE(missing.ok);
+  EXPECT_EQ(missing.message, "no element or zone called \"stand.blue.1\"");
+  EXPECT_EQ(ed.text(), before);
 }

@@ -236,3 +236,40 @@ TEST(TeamFrame, GoldenHashesOfBothColours) {
   EXPECT_EQ(match::record_hash(g.record), "46304ff5fd5e4ccb") << match::record_hash(g.record);
   EXPECT_EQ(y.ours, g.ours);
 }
+
+namespace {
+
+/// Drives that remember what they were told and report a fixed pose.
+class RecordingMotors final : public match::Motors {
+ public:
+  bool drive(const std::vector<Vec2>& waypoints) override {
+    driven = waypoints;
+    return true;
+  }
+  bool stop() override { return true; }
+  bool poll(Pose& pose, bool& moving) override {
+    pose = reported;
+    moving = false;
+    return true;
+  }
+  const std::string& error() const override { return error_; }
+  std::vector<Vec2> driven;
+  Pose reported{{2600.0, 700.0}, 0.25};
+
+ private:
+  std::string error_;
+};
+
+}  // namespace
+
+TEST(TeamFrame, AGreenEnginesDrivesAreCommandedAndReadInTableCoordinates) {
+  auto table = std::make_shared<RecordingMotors>();
+  match::MirroredMotors motors(table, Mirror{3000.0});
+  ASSERT_TRUE(motors.drive({{400.0, 700.0}, {1000.0, 1500.0}}));
+  EXPECT_EQ(table->driven, (std::vector<Vec2>{{2600.0, 700.0}, {2000.0, 1500.0}}));
+  Pose engine;
+  bool moving = true;
+  ASSERT_TRUE(motors.poll(engine, moving));
+  EXPECT_EQ(engine.position_mm, (Vec2{400.0, 700.0}));
+  EXPECT_DOUBLE_EQ(engine.theta_rad, M_PI - 0.25);
+}

@@ -249,3 +249,21 @@ TEST(WorkbenchModel, GridMapsShowThePolicysGreedyEpisode) {
   ASSERT_EQ(w.command("policy none"), "");
   EXPECT_EQ(w.grid_episode(), nullptr);
 }
+
+TEST(WorkbenchModel, TheTeamCommandPlaysTheMatchFromTheOtherSide) {
+  WorkbenchModel w = open_field();
+  EXPECT_EQ(w.team(), Team::Yellow);
+  ASSERT_EQ(w.command("team green"), "");
+  EXPECT_EQ(w.team(), Team::Green);
+  ASSERT_NE(w.session(), nullptr);
+  EXPECT_TRUE(w.session()->mirrored());
+  EXPECT_EQ(w.session()->table_team(w.session()->tick().ours.team), Team::Green);
+  ASSERT_EQ(w.command("play 12"), "");
+  // In table coordinates our robot is on the green side, where the shown map has it too.
+  const Map shown = w.session()->shown_map();
+  EXPECT_GT(shown.robots[0].start.position_mm.x, 1500.0);
+  EXPECT_EQ(shown.robots[0].team, Team::Green);
+  EXPECT_EQ(w.command("team blue"), "team: expected yellow or green, got \"blue\"");
+  ASSERT_EQ(w.command("team yellow"), "");
+  EXPECT_FALSE(w.session()->mirrored());
+}

@@ -235,3 +235,38 @@ TEST(WorkbenchScreenshot, ABadScriptLineIsAnErrorWithItsLine) {
 
 }  // namespace
 }  // namespace eurosim::render
+
+namespace eurosim::render {
+
+TEST(WorkbenchScreenshot, AGreenMatchIsDrawnAsTheMirrorImageOfTheYellowOne) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const double t = 20.0;  // two carpets laid, the first stand being fetched
+  const Shot shot("team green\nplay " + std::to_string(t) + "\n", "green.png");
+  ASSERT_SHOT(shot);
+  const match::TickRecord r = simulated(t);  // the yellow match: the green one is its mirror image
+  const Mirror mirror{shot.map.field.width_mm};
+  const Pose yellow = r.ours.pose;
+  const Pose green = mirror.pose(yellow);
+  const auto inside = [&](const Pose& p) {  // half a radius to the side of the heading
+    const double side = p.theta_rad + 1.5707963267948966;
+    return Vec2{p.position_mm.x + 0.5 * r.ours.radius_mm * std::cos(side), p.position_mm.y + 0.5 * r.ours.radius_mm * std::sin(side)};
+  };
+  EXPECT_TRUE(pixel_is(shot.image, shot.view(), inside(green), themed(DrawRole::Robot, Team::Green)));
+  EXPECT_FALSE(pixel_is(shot.image, shot.view(), inside(yellow), themed(DrawRole::Robot, Team::Yellow)));
+  // The opponent is yellow now and waits at the yellow start.
+  EXPECT_TRUE(pixel_is(shot.image, shot.view(), {250, 1060}, themed(DrawRole::Opponent, Team::Yellow)));
+  // The green carpets lie on the green walkways (x 1500..2033), none on the yellow ones.
+  EXPECT_TRUE(pixel_is(shot.image, shot.view(), {1900, 300}, themed(DrawRole::Carpet)));
+  EXPECT_FALSE(pixel_is(shot.image, shot.view(), {1100, 300}, themed(DrawRole::Carpet)));
+}
+
+TEST(WorkbenchScreenshot, TheEditorsMirrorCommandPutsTheImageForTheOtherTeam) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Shot shot("panel editor\nedit move stand.yellow.6 1200 1300\nedit mirror stand.yellow.6\n", "mirror.png");
+  ASSERT_SHOT(shot);
+  const Rgba green_stand = themed(DrawRole::Stand, Team::Green);
+  EXPECT_TRUE(pixel_is(shot.image, shot.view(), {1800, 1300}, green_stand)) << "the image is at x = 3000 - 1200";
+  EXPECT_FALSE(pixel_is(shot.image, shot.view(), {1700, 1400}, green_stand)) << "stand.green.6 moved, not copied";
+}
+
+}  // namespace eurosim::render

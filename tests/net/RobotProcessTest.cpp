@@ -119,5 +119,44 @@ TEST(RobotProcess, KillingTheRecorderMidStreamKeepsEveryCompleteLine) {
   std::filesystem::remove(record);
 }
 
+TEST(RobotProcess, AGreenRobotPublishesTableCoordinatesAndItsColour) {
+  // The emulator plays green (the engine's mirror image): its telemetry is in table coordinates, on the green
+  // side, and its match messages say green; a viewer expecting yellow reports the robot's colour.
+  Child robot({"robot", "--team", "green", "--bind-telemetry", kAnyLoopbackPort, "--bind-commands", kAnyLoopbackPort,
+               "--rate", "50", "--autonomous"});
+  const std::string endpoint = endpoint_in(robot.line());
+  ASSERT_FALSE(endpoint.empty());
+  net::SubscriberOptions so;
+  so.endpoint = endpoint;
+  std::string error;
+  auto sub = net::TelemetrySubscriber::start(so, error);
+  ASSERT_NE(sub, nullptr) << error;
+  std::optional<Pose> ours;
+  std::string team;
+  std::vector<net::ReceivedFrame> frames;
+  ASSERT_TRUE(wait_until([&] {
+    frames.clear();
+    sub->drain(frames);
+    for (const net::ReceivedFrame& f : frames) {
+      const telemetry::Decoded d = telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, FieldSpec{});
+      if (!d.message) continue;
+      if (const auto* p = std::get_if<telemetry::PoseMsg>(&*d.message); p && p->robot == "main") ours = p->pose;
+      if (const auto* m = std::get_if<telemetry::MatchMsg>(&*d.message)) team = m->team;
+    }
+    return ours.has_value() && !team.empty();
+  }));
+  sub->stop();
+  EXPECT_GT(ours->position_mm.x, 2000.0) << "the green start is on the right";
+  EXPECT_EQ(team, "green");
+  Child live({"live", "--endpoint", endpoint, "--duration", "1.5", "--json"});
+  std::string summary, line;
+  while (!(line = live.line()).empty()) summary = line;
+  EXPECT_EQ(live.wait(), 0);
+  EXPECT_NE(summary.find("\"team\":\"yellow\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"robot_team\":\"green\""), std::string::npos) << summary;
+  robot.signal(SIGTERM);
+  EXPECT_EQ(robot.wait(), 0);
+}
+
 }  // namespace
 }  // namespace eurosim::test
