@@ -25,6 +25,7 @@ ImVec2 im(double x, double y) { return ImVec2(static_cast<float>(x), static_cast
 ImVec4 im4(Rgba c) { return ImVec4(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f); }
 
 constexpr Rgba kErrorText{255, 110, 100};
+constexpr Rgba kWarningText{240, 200, 90};
 constexpr Rgba kOkText{120, 220, 120};
 /// Fill of the Q-value bars in the plan stepper; the screenshot tests count its rows by this colour.
 constexpr Rgba kQBar{86, 156, 214};
@@ -754,6 +755,12 @@ void WorkbenchWindow::editor_tab() {
   } else {
     ImGui::TextColored(im4(kErrorText), "map check: %zu problem(s)", problems.size());
     for (const std::string& p : problems) ImGui::TextWrapped("%s", p.c_str());
+  }
+  // Not errors: such a map plays, but not the same for both colours (Mirror to the other team fixes a part).
+  const std::vector<std::string> lonely = ed.mirror_warnings();
+  if (!lonely.empty()) {
+    ImGui::TextColored(im4(kWarningText), "mirror check: %zu warning(s)", lonely.size());
+    for (const std::string& w : lonely) ImGui::TextWrapped("%s", w.c_str());
   }
   ImGui::Separator();
   const auto labels = ed.undo_labels();

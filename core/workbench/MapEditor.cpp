@@ -298,6 +298,12 @@ std::vector<std::string> MapEditor::diagnostic_lines() const {
   return diagnostics().format(path_.empty() ? "untitled" : path_);
 }
 
+std::vector<std::string> MapEditor::mirror_warnings() const {
+  std::vector<std::string> out;
+  for (const std::string& part : unmirrored_parts(map_)) out.push_back(part + " has no mirror image for the other team");
+  return out;
+}
+
 // ---- Commands -------------------------------------------------------------------------------------------------
 
 template <typename Edit>

@@ -86,6 +86,9 @@ class MapEditor {
   /// The same problems as `map check` prints them: `SOURCE: WHERE: WHAT`, the source being the path (or
   /// "untitled").
   std::vector<std::string> diagnostic_lines() const;
+  /// Warnings, not errors: the parts of a field map without a mirror image for the other team ("element
+  /// stand.yellow.9 has no mirror image"), as `map check` warns (world/TeamFrame.h).
+  std::vector<std::string> mirror_warnings() const;
 
   // ---- Settings -----------------------------------------------------------------------------------------------
 

@@ -602,7 +602,11 @@ TEST(MapEditorPick, GridCells) {
 
 TEST(MapEditor, MirrorPutsTheImageOfAnElementOrZoneForTheOtherTeam) {
   MapEditor ed = opened(kEurobot);
+  EXPECT_TRUE(ed.mirror_warnings().empty());
   ASSERT_TRUE(ed.move_element("stand.yellow.6", {1200, 1300}).ok);
+  EXPECT_EQ(ed.mirror_warnings(), (std::vector<std::string>{"element stand.yellow.6 has no mirror image for the other team",
+                                                            "element stand.green.6 has no mirror image for the other team"}));
+  EXPECT_TRUE(ed.diagnostic_lines().empty());  // a warning, not a problem
   const EditResult r = ed.mirror_to_other_team("stand.yellow.6");
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.created, "stand.green.6");  // the existing counterpart is moved, not copied

@@ -167,8 +167,12 @@ TEST(TeamFrame, TheGreenEnginesMapIsTheYellowMapUnderTheImagesNames) {
   EXPECT_FALSE(own_frame(field()).mirrored);
 }
 
+// Seeds per opponent behaviour; the records (slow to read back) are compared on the first few.
 #ifndef EUROSIM_MIRROR_SEEDS
 #define EUROSIM_MIRROR_SEEDS 20
+#endif
+#ifndef EUROSIM_MIRROR_RECORD_SEEDS
+#define EUROSIM_MIRROR_RECORD_SEEDS 3
 #endif
 
 TEST(TeamFrame, TheGreenMatchIsTheMirrorImageOfTheYellowMatchForEveryOpponent) {
@@ -187,8 +191,9 @@ TEST(TeamFrame, TheGreenMatchIsTheMirrorImageOfTheYellowMatchForEveryOpponent) {
     int stops = 0;
     for (std::uint64_t seed = 1; seed <= EUROSIM_MIRROR_SEEDS; ++seed) {
       // The records are compared on the first seeds: reading one back costs more than playing the match.
-      const Played y = play(yellow_map, kind, seed, seed <= 3);
-      const Played g = play(green_map, kind, seed, seed <= 3);
+      const bool records = seed <= EUROSIM_MIRROR_RECORD_SEEDS;
+      const Played y = play(yellow_map, kind, seed, records);
+      const Played g = play(green_map, kind, seed, records);
       const std::string at = std::string(match::to_string(kind)) + " seed " + std::to_string(seed);
       EXPECT_EQ(g.ours, y.ours) << at;
       EXPECT_EQ(g.theirs, y.theirs) << at;
@@ -200,7 +205,7 @@ TEST(TeamFrame, TheGreenMatchIsTheMirrorImageOfTheYellowMatchForEveryOpponent) {
         stops += y.events[i].kind == "emergency_stop";
       }
       // The records in table coordinates: every pose mirrored, the rear sensors swapped, the same scores.
-      if (seed > 3) continue;
+      if (!records) continue;
       const auto ly = lines(y.record), lg = lines(g.record);
       ASSERT_EQ(lg.size(), ly.size()) << at;
       EXPECT_EQ(ly[0]["team"], "yellow");
