@@ -103,6 +103,9 @@ void print_timeline(const match::Match& m) {
 }
 
 /// A match on a robot that never answered, or stopped answering, is not a match: exit 3 or 4 as `live` does.
+/// How long `sim --robot` waits for the robot's first answer before it gives up (exit 3).
+constexpr std::chrono::milliseconds kConnectTimeout{2000};
+
 int robot_exit_code(const net::RemoteMotors& remote, const std::string& endpoint) {
   if (remote.answered() == 0) {
     std::cerr << "eurosim sim: never reached the robot at " << endpoint << " (" << remote.error()
@@ -203,6 +206,13 @@ int run_sim(const SimArgs& a) {
       for (int k = 1; !m.finished(); ++k) {
         std::this_thread::sleep_until(start + std::chrono::duration<double>(k * config.tick_s));
         m.step();
+        // A robot that never answered within the connect timeout is not coming: stop (exit 3) instead of
+        // waiting out the match one unanswered request per tick.
+        if (remote->answered() == 0 && std::chrono::steady_clock::now() - start > kConnectTimeout) {
+          std::cerr << "eurosim sim: no answer from " << a.robot << " within "
+                    << std::chrono::duration<double>(kConnectTimeout).count() << " s: giving up\n";
+          break;
+        }
       }
     } else {
       m.run();

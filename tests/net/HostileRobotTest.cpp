@@ -216,8 +216,9 @@ TEST(HostileRobot, ReplaySummaryOfARecordingWithABinaryTopicIsValidJson) {
 }
 
 TEST(HostileRobot, AMatchThatNeverReachedItsRobotExitsThreeAndOneThatLostItFour) {
-  // Nobody listens: every request times out.
-  Child never({"sim", "--robot", "tcp://127.0.0.1:1", "--duration", "0.3"});
+  // Nobody listens: every request times out, and the match gives up after its connect timeout (2 s) instead
+  // of waiting out 60 s of match at 500 ms per unanswered tick (which would exceed the test's timeout).
+  Child never({"sim", "--robot", "tcp://127.0.0.1:1", "--duration", "60"});
   EXPECT_EQ(never.wait(), 3);
   // A robot that goes away during the match (it runs for 3 s; the match lasts 6 s). The robot's 3 s must
   // cover the match's start: 1 s did not in the sanitizer build on a loaded machine (the match first reached
