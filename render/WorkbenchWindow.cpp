@@ -1049,6 +1049,16 @@ void WorkbenchWindow::live_tab() {
     ImGui::TextColored(im4(colour), "%s", live->status_line().c_str());
     ImGui::PopTextWrapPos();
     if (!live->state().last_error().empty()) ImGui::TextDisabled("last rejected: %s", live->state().last_error().c_str());
+    // The robot says its colour in its match messages: one set up for the other colour shows at once.
+    if (const auto& m = live->state().match(); m && !m->team.empty()) {
+      const std::string ours = to_string(model_.team());
+      if (m->team == ours) {
+        ImGui::TextColored(im4(kOkText), "the robot plays %s", m->team.c_str());
+      } else {
+        ImGui::TextColored(im4(kWarningText), "the robot plays %s, the workbench %s (Match tab: team)", m->team.c_str(),
+                           ours.c_str());
+      }
+    }
     ImGui::SetNextItemWidth(240);
     ImGui::InputText("##recordpath", &u.record_path);
     ImGui::SameLine();
