@@ -175,10 +175,16 @@ void WorkbenchModel::sync() {
   if (text == match_text_) return;
   stale_ = !editor_.diagnostics().items().empty();
   if (stale_ && !match_text_.empty()) return;  // keep playing the last valid map
+  valid_map_ = editor_.map();
+  match_text_ = text;
+  play_valid_map();
+}
+
+void WorkbenchModel::play_valid_map() {
   // The session refers to match_map_: drop it before the map changes under it.
   const match::MatchConfig config = base_config();
   session_.reset();
-  table_map_ = editor_.map();
+  table_map_ = valid_map_;
   if (team_ && table_map_.kind == MapKind::Field && !table_map_.robots.empty() && table_map_.robots[0].team != *team_) {
     std::string error;
     if (std::optional<Map> played = play_as(table_map_, *team_, error)) {
@@ -191,19 +197,17 @@ void WorkbenchModel::sync() {
   OwnFrame frame = own_frame(table_map_);
   match_map_ = std::move(frame.map);
   mirrored_ = frame.mirrored;
-  match_text_ = text;
   start_session(config);
 }
 
 bool WorkbenchModel::set_team(Team team) {
-  if (match_map_.kind != MapKind::Field || editor_.map().robots.empty()) {
+  if (match_map_.kind != MapKind::Field || valid_map_.robots.empty()) {
     report(true, "team: matches are played on field maps with a robot");
     return false;
   }
   if (team == this->team()) return true;
   team_ = team;
-  match_text_.clear();  // play the map again, from the other side
-  sync();
+  play_valid_map();  // the last valid map again, from the other side (an edit in progress stays in the editor)
   return team_.has_value();
 }
 

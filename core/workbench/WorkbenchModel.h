@@ -135,6 +135,8 @@ class WorkbenchModel {
   std::string run_script(const std::string& text, const std::string& source);
 
  private:
+  /// Plays valid_map_ anew with our robot on team_ (the match restarts with the current configuration).
+  void play_valid_map();
   void start_session(const match::MatchConfig& config);
   match::MatchConfig base_config() const;
 
@@ -146,7 +148,8 @@ class WorkbenchModel {
   std::vector<goap::PlanAction> plan_;
   Map match_map_;                     ///< the map the session plays (a copy: editing does not disturb it); the
                                       ///< mirror image of table_map_ when our robot is green
-  Map table_map_;                     ///< the edited map with our robot on team_ (table coordinates)
+  Map valid_map_;                     ///< the edited map as it last was valid
+  Map table_map_;                     ///< valid_map_ with our robot on team_ (table coordinates)
   std::optional<Team> team_;          ///< chosen colour; none: the map's
   bool mirrored_ = false;
   std::string match_text_;            ///< its canonical text

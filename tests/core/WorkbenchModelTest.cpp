@@ -266,4 +266,15 @@ TEST(WorkbenchModel, TheTeamCommandPlaysTheMatchFromTheOtherSide) {
   EXPECT_EQ(w.command("team blue"), "team: expected yellow or green, got \"blue\"");
   ASSERT_EQ(w.command("team yellow"), "");
   EXPECT_FALSE(w.session()->mirrored());
+  // With an edit in progress that makes the map invalid, the other colour plays the last valid map.
+  ASSERT_EQ(w.command("edit move stand.yellow.6 1500 1700"), "");  // onto cup.3: the map has a problem
+  w.sync();
+  ASSERT_TRUE(w.match_is_stale());
+  ASSERT_EQ(w.command("team green"), "");
+  ASSERT_NE(w.session(), nullptr);
+  EXPECT_TRUE(w.session()->mirrored());
+  const Map shown_green = w.session()->shown_map();
+  EXPECT_EQ(shown_green.robots[0].start.position_mm.x, 2750.0);
+  const Element& moved = shown_green.element(shown_green.find_element("stand.yellow.6"));
+  EXPECT_EQ(moved.position_mm, (Vec2{1300, 1400})) << "the invalid edit must not be played";
 }
