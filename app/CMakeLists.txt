@@ -21,7 +21,7 @@ add_executable(eurosim
   ClusterScripts.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(eurosim PRIVATE eurosim::core eurosim::plot eurosim::net CLI11::CLI11 Threads::Threads)
+target_link_libraries(eurosim PRIVATE eurosim::core eurosim::workbench eurosim::plot eurosim::net CLI11::CLI11 Threads::Threads)
 # No path of the source or build tree goes into the program: only where its data lies relative to itself
 # (../share/eurosim; DataPaths.h). tests/install checks the installed binary for both trees' paths.
 target_compile_definitions(eurosim PRIVATE EUROSIM_DATA_RELATIVE="${EUROSIM_DATA_RELATIVE}")

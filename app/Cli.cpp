@@ -1,11 +1,11 @@
-#include "Cli.h"
+#include "app/Cli.h"
 
 #include <cstdlib>
 #include <iostream>
 
-#include "DataPaths.h"
-#include "ExitCodes.h"
-#include "Version.h"
+#include "app/DataPaths.h"
+#include "app/ExitCodes.h"
+#include "core/Version.h"
 
 namespace eurosim::app {
 namespace {

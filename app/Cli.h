@@ -7,8 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "learn/PolicyFile.h"
-#include "world/Map.h"
+#include "core/learn/PolicyFile.h"
+#include "core/world/Map.h"
 
 namespace eurosim::app {
 

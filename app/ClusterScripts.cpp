@@ -1,4 +1,4 @@
-#include "ClusterScripts.h"
+#include "app/ClusterScripts.h"
 
 #include <sys/stat.h>
 
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "common/AtomicFile.h"
+#include "core/common/AtomicFile.h"
 
 namespace eurosim::app {
 namespace {

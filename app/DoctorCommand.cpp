@@ -6,17 +6,18 @@
 #include <iostream>
 #include <system_error>
 
-#include "Cli.h"
-#include "DataPaths.h"
-#include "ExitCodes.h"
-#include "Version.h"
+#include "app/Cli.h"
+#include "app/DataPaths.h"
+#include "app/ExitCodes.h"
+#include "core/Version.h"
 #include "plot/Font.h"
 #include "workbench/Settings.h"
-#include "workbench/TrainingJob.h"
-#include "world/MapFile.h"
+#include "core/learn/Evaluation.h"
+#include "core/learn/Training.h"
+#include "core/world/MapFile.h"
 
 #ifdef EUROSIM_HAS_GUI
-#include "Theme.h"
+#include "render/Theme.h"
 #endif
 
 namespace eurosim::app {
@@ -50,7 +51,7 @@ Check map_check(const std::string& path, const char* env) {
 Check policy_check(const std::string& path) {
   Check c = file_check("default policy", path);
   if (c.ok) {
-    const workbench::Loaded<learn::Policy> p = workbench::load_policy(path);
+    const Loaded<learn::Policy> p = learn::load_policy(path);
     c.ok = p.ok();
     c.status = c.ok ? "ok" : "invalid: " + p.error;
   }
@@ -72,7 +73,7 @@ Check theme_check(const std::string& path) {
   Check c = file_check("board theme", path);
 #ifdef EUROSIM_HAS_GUI
   if (c.ok) {
-    const workbench::Loaded<render::Theme> t = render::load_theme_file(path);
+    const Loaded<render::Theme> t = render::load_theme_file(path);
     c.ok = t.ok();
     c.status = c.ok ? "ok (" + t.value->name + ")" : "invalid: " + t.error;
   }

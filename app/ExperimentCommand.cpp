@@ -13,15 +13,15 @@
 
 #include <unistd.h>
 
-#include "Cli.h"
-#include "ClusterScripts.h"
-#include "DataPaths.h"
-#include "ExitCodes.h"
-#include "ExperimentFigures.h"
-#include "StopSignal.h"
-#include "common/AtomicFile.h"
-#include "common/InputLimits.h"
-#include "experiment/Report.h"
+#include "app/Cli.h"
+#include "app/ClusterScripts.h"
+#include "app/DataPaths.h"
+#include "app/ExitCodes.h"
+#include "app/ExperimentFigures.h"
+#include "app/StopSignal.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/InputLimits.h"
+#include "core/experiment/Report.h"
 
 namespace eurosim::app {
 namespace {
@@ -126,7 +126,7 @@ class JobProgress {
 };
 
 bool load_maps(const ExperimentArgs& a, const ExperimentSpec& e, experiment::MapSet& maps) {
-  workbench::Loaded<experiment::MapSet> m = experiment::load_maps(e, a.maps);
+  Loaded<experiment::MapSet> m = experiment::load_maps(e, a.maps);
   if (!m.ok()) {
     std::cerr << m.error << "\n";
     return false;
@@ -137,7 +137,7 @@ bool load_maps(const ExperimentArgs& a, const ExperimentSpec& e, experiment::Map
 
 /// Builds the report from the job files in `dirs` and writes it, with its figures, into `out`.
 int write_report(const ExperimentArgs& a, const std::vector<std::string>& dirs, const std::string& out) {
-  workbench::Loaded<std::vector<JobResult>> jobs = experiment::load_job_dirs(dirs);
+  Loaded<std::vector<JobResult>> jobs = experiment::load_job_dirs(dirs);
   if (!jobs.ok()) {
     std::cerr << jobs.error << "\n";
     return kExitBadInput;
@@ -196,7 +196,7 @@ bool jobs_to_run(const ExperimentArgs& a, const ExperimentSpec& e, const Setting
     const std::string file = (fs::path(dir) / experiment::job_file_name(j)).string();
     bool done = false;
     if (read_whole_file(file, text, why, kMaxJobFileBytes)) {
-      workbench::Loaded<JobResult> r = experiment::parse_job(text, file);
+      Loaded<JobResult> r = experiment::parse_job(text, file);
       done = r.ok() && r.value->job.seed == j.seed && r.value->job.index == j.index &&
              r.value->job.episodes == j.episodes && r.value->experiment == e.name;
     }

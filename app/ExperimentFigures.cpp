@@ -1,4 +1,4 @@
-#include "ExperimentFigures.h"
+#include "app/ExperimentFigures.h"
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 /// Draws an experiment report's figures (core/experiment computes them, plot/ draws them).
 #include <string>
 
-#include "experiment/Report.h"
+#include "core/experiment/Report.h"
 
 namespace eurosim::app {
 

@@ -10,16 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "Cli.h"
-#include "world/TeamFrame.h"
-#include "ExitCodes.h"
-#include "field/FieldModel.h"
-#include "field/FieldSolver.h"
-#include "field/PlanFile.h"
-#include "learn/PolicyFile.h"
-#include "match/Match.h"
-#include "match/NavMeshNavigator.h"
-#include "world/MapFile.h"
+#include "app/Cli.h"
+#include "core/world/TeamFrame.h"
+#include "app/ExitCodes.h"
+#include "core/field/FieldModel.h"
+#include "core/field/FieldSolver.h"
+#include "core/field/PlanFile.h"
+#include "core/learn/PolicyFile.h"
+#include "core/match/Match.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/world/MapFile.h"
 
 namespace eurosim::app {
 namespace {

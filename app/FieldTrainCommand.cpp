@@ -9,14 +9,14 @@
 #include <mutex>
 #include <thread>
 
-#include "Cli.h"
-#include "ExitCodes.h"
-#include "Version.h"
-#include "common/Random.h"
-#include "field/FieldTrainer.h"
-#include "learn/PolicyFile.h"
-#include "world/MapFile.h"
-#include "world/TeamFrame.h"
+#include "app/Cli.h"
+#include "app/ExitCodes.h"
+#include "core/Version.h"
+#include "core/common/Random.h"
+#include "core/field/FieldTrainer.h"
+#include "core/learn/PolicyFile.h"
+#include "core/world/MapFile.h"
+#include "core/world/TeamFrame.h"
 
 namespace eurosim::app {
 namespace {
@@ -131,24 +131,9 @@ int train_field_command(const FieldTrainRequest& r) {
   std::cout << "trained " << r.runs << " run(s) x " << r.episodes << " matches on " << map->name << " in " << std::fixed << std::setprecision(1)
             << secs << " s with " << jobs << " job(s); greedy score: mean over 5 matches per opponent and match length (seeds 1-5)\n" << std::defaultfloat;
   const auto policy = [&](const Run& run) {
-    learn::Policy p;
-    p.features = c.features;
-    p.q = run.result.q;
-    p.params_name = c.params_name;
-    p.params = c.params;
-    p.seed = run.seed;
-    p.episodes = run.result.episodes_run;
-    p.maps.push_back({file_map.name, learn::content_hash(serialize_map(file_map))});
-    p.curve = run.result.curve;
-    p.program_version = version_string();
-    p.status = run.result.diverged ? "diverged" : "ok";
-    p.message = run.result.message;
-    p.select_every = c.select_every;
-    p.selected_episode = run.result.selected_episode;
-    p.selected_pf = run.result.selected_score;
-    p.opponents = r.opponents;
-    p.match_s = *std::max_element(c.durations.begin(), c.durations.end());
-    return p;
+    field::FieldTrainConfig mine = c;
+    mine.seed = run.seed;
+    return learn::make_policy(field::field_recipe(mine, file_map), run.result);
   };
   const auto save = [](const std::string& path, const learn::Policy& p) {
     const WriteResult w = learn::save_policy_file(path, p);

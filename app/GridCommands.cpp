@@ -5,13 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "Cli.h"
-#include "ExitCodes.h"
-#include "grid/GridSolver.h"
-#include "grid/MapGenerator.h"
-#include "learn/PolicyFile.h"
-#include "learn/SarsaTrainer.h"
-#include "world/MapFile.h"
+#include "app/Cli.h"
+#include "app/ExitCodes.h"
+#include "core/grid/GridSolver.h"
+#include "core/grid/MapGenerator.h"
+#include "core/learn/PolicyFile.h"
+#include "core/learn/SarsaTrainer.h"
+#include "core/world/MapFile.h"
 
 namespace eurosim::app {
 namespace {

@@ -3,16 +3,16 @@
 #include <iostream>
 #include <regex>
 
-#include "Cli.h"
-#include "DataPaths.h"
-#include "ExitCodes.h"
-#include "common/AtomicFile.h"
+#include "app/Cli.h"
+#include "app/DataPaths.h"
+#include "app/ExitCodes.h"
+#include "core/common/AtomicFile.h"
 #include "workbench/Settings.h"
-#include "common/JsonReader.h"
-#include "common/Text.h"
-#include "telemetry/LiveState.h"
-#include "telemetry/Recording.h"
-#include "world/MapFile.h"
+#include "core/common/JsonReader.h"
+#include "core/common/Text.h"
+#include "core/telemetry/LiveState.h"
+#include "core/telemetry/Recording.h"
+#include "core/world/MapFile.h"
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -20,7 +20,9 @@
 #include <filesystem>
 
 #ifdef EUROSIM_HAS_GUI
-#include "Gui.h"
+#include "net/LiveSource.h"
+#include "net/TelemetrySubscriber.h"
+#include "render/Gui.h"
 #endif
 
 namespace eurosim::app {
@@ -69,6 +71,8 @@ int run(const GuiArgs& args) {
   options.template_map_path = data_dirs().file("maps/eurobot2015.json");
   options.maps_dir = data_dirs().maps();
   options.default_policy_path = default_policy_path();
+  options.live_connector = net::connect_live;
+  options.live_clock = net::wall_clock_s;
   if (!args.script_path.empty()) {
     std::string error;
     std::string text;

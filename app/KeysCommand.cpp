@@ -5,9 +5,9 @@
 #include <vector>
 #include <memory>
 
-#include "Cli.h"
-#include "CurveKeys.h"
-#include "ExitCodes.h"
+#include "app/Cli.h"
+#include "net/CurveKeys.h"
+#include "app/ExitCodes.h"
 
 namespace eurosim::app {
 namespace {

@@ -8,13 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "Cli.h"
-#include "ExitCodes.h"
-#include "StopSignal.h"
-#include "common/JsonReader.h"
-#include "TelemetrySubscriber.h"
-#include "telemetry/LiveState.h"
-#include "telemetry/Recording.h"
+#include "app/Cli.h"
+#include "app/ExitCodes.h"
+#include "app/StopSignal.h"
+#include "core/common/JsonReader.h"
+#include "net/TelemetrySubscriber.h"
+#include "core/telemetry/LiveState.h"
+#include "core/telemetry/Recording.h"
 
 namespace eurosim::app {
 namespace {

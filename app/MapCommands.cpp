@@ -1,12 +1,12 @@
 // `eurosim map check|show`: validating and summarising map files.
 #include <iostream>
 
-#include "Cli.h"
-#include "world/TeamFrame.h"
-#include "goap/FieldPolicyRater.h"
-#include "ExitCodes.h"
-#include "world/MapFile.h"
-#include "world/MapSummary.h"
+#include "app/Cli.h"
+#include "core/world/TeamFrame.h"
+#include "core/goap/FieldPolicyRater.h"
+#include "app/ExitCodes.h"
+#include "core/world/MapFile.h"
+#include "core/world/MapSummary.h"
 
 namespace eurosim::app {
 namespace {

@@ -8,17 +8,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "Cli.h"
-#include "world/TeamFrame.h"
-#include "ExitCodes.h"
-#include "goap/Explanation.h"
-#include "goap/FieldDomain.h"
-#include "goap/FieldPolicyRater.h"
-#include "goap/GridDomain.h"
-#include "goap/GridPolicyRater.h"
-#include "goap/StateFile.h"
-#include "learn/PolicyFile.h"
-#include "world/MapFile.h"
+#include "app/Cli.h"
+#include "core/world/TeamFrame.h"
+#include "app/ExitCodes.h"
+#include "core/goap/Explanation.h"
+#include "core/goap/FieldDomain.h"
+#include "core/goap/FieldPolicyRater.h"
+#include "core/goap/GridDomain.h"
+#include "core/goap/GridPolicyRater.h"
+#include "core/goap/StateFile.h"
+#include "core/learn/PolicyFile.h"
+#include "core/world/MapFile.h"
 
 namespace eurosim::app {
 namespace {

@@ -5,13 +5,13 @@
 #include <memory>
 #include <thread>
 
-#include "Cli.h"
-#include "CurveKeys.h"
-#include "Endpoint.h"
-#include "ExitCodes.h"
-#include "RobotEmulator.h"
-#include "StopSignal.h"
-#include "common/AtomicFile.h"
+#include "app/Cli.h"
+#include "net/CurveKeys.h"
+#include "net/Endpoint.h"
+#include "app/ExitCodes.h"
+#include "net/RobotEmulator.h"
+#include "app/StopSignal.h"
+#include "core/common/AtomicFile.h"
 
 namespace eurosim::app {
 namespace {

@@ -8,20 +8,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "Cli.h"
-#include "world/TeamFrame.h"
-#include "ExitCodes.h"
-#include "Version.h"
-#include "common/AtomicFile.h"
-#include "common/JsonReader.h"
-#include "field/FieldModel.h"
-#include "field/PlanFile.h"
-#include "world/MapFile.h"
-#include "learn/PolicyFile.h"
-#include "match/Match.h"
-#include "match/MatchRecord.h"
-#include "match/NavMeshNavigator.h"
-#include "RemoteMotors.h"
+#include "app/Cli.h"
+#include "core/world/TeamFrame.h"
+#include "app/ExitCodes.h"
+#include "core/Version.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/JsonReader.h"
+#include "core/field/FieldModel.h"
+#include "core/field/PlanFile.h"
+#include "core/world/MapFile.h"
+#include "core/learn/PolicyFile.h"
+#include "core/match/Match.h"
+#include "core/match/MatchRecord.h"
+#include "core/match/NavMeshNavigator.h"
+#include "net/RemoteMotors.h"
 
 #include <thread>
 

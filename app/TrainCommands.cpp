@@ -10,13 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "Cli.h"
-#include "ExitCodes.h"
-#include "field/FieldTrainer.h"
-#include "grid/GridSolver.h"
-#include "learn/PolicyFile.h"
-#include "learn/Recipes.h"
-#include "workbench/TrainingJob.h"
+#include "app/Cli.h"
+#include "app/ExitCodes.h"
+#include "core/field/FieldTrainer.h"
+#include "core/grid/GridSolver.h"
+#include "core/learn/PolicyFile.h"
+#include "core/learn/Recipes.h"
+#include "core/learn/Evaluation.h"
+#include "core/learn/Training.h"
 
 namespace eurosim::app {
 namespace {
@@ -138,7 +139,7 @@ std::string recipes_help() {
 
 bool load_grid_maps(const std::vector<std::string>& paths, std::vector<learn::TrainMap>& out) {
   for (const std::string& path : paths) {
-    workbench::Loaded<learn::TrainMap> map = workbench::load_train_map(path);
+    Loaded<learn::TrainMap> map = learn::load_train_map(path);
     if (!map.ok()) {
       std::cerr << map.error << "\n";
       return false;
@@ -192,17 +193,17 @@ int train(const TrainArgs& a) {
   ProgressBar bar(a.runs * a.episodes);
   // The trainer reports every `every` episodes; the bar counts episodes over all runs.
   std::atomic<std::uint64_t> done{0};
-  workbench::RunCallbacks callbacks;
+  learn::RunCallbacks callbacks;
   callbacks.every = std::max(1, a.episodes / 50);
   callbacks.on_progress = [&](int, int, double recent_pf) {
     const std::uint64_t now = done += static_cast<std::uint64_t>(callbacks.every);
     bar.update(static_cast<int>(now), recent_pf, now);
   };
-  callbacks.on_finished = [&](const workbench::RunResult& r) {
+  callbacks.on_finished = [&](const learn::RunResult& r) {
     done += static_cast<std::uint64_t>(r.result.episodes_run % callbacks.every);
   };
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<workbench::RunResult> outcomes = workbench::train_runs(maps, config, a.runs, jobs, callbacks);
+  const std::vector<learn::RunResult> outcomes = learn::train_runs(maps, config, a.runs, jobs, callbacks);
   bar.update(static_cast<int>(done.load()), outcomes.empty() ? 0.0 : outcomes[0].greedy_pf, done.load());
   bar.finish();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -210,7 +211,7 @@ int train(const TrainArgs& a) {
   std::cout << "run  seed                   episodes  greedy Pf  status\n";
   std::size_t best = 0;
   for (std::size_t r = 0; r < outcomes.size(); ++r) {
-    const workbench::RunResult& o = outcomes[r];
+    const learn::RunResult& o = outcomes[r];
     std::cout << std::setw(3) << r << "  " << std::setw(20) << o.seed << "  " << std::setw(9) << o.result.episodes_run
               << "  " << std::setw(9) << std::fixed << std::setprecision(1) << o.greedy_pf << std::defaultfloat << "  "
               << (o.result.diverged ? "diverged: " + o.result.message : std::string("ok")) << "\n";
@@ -219,13 +220,13 @@ int train(const TrainArgs& a) {
   std::cout << "trained " << a.runs << " run(s) x " << a.episodes << " episodes in " << std::fixed
             << std::setprecision(2) << secs << " s with " << jobs << " job(s)\n" << std::defaultfloat;
 
-  const auto to_policy = [&](const workbench::RunResult& o) {
+  const auto to_policy = [&](const learn::RunResult& o) {
     learn::TrainConfig c = config;
     c.seed = o.seed;
-    return workbench::make_policy(c, maps, o.result);
+    return learn::make_policy(learn::grid_recipe(c, maps), o.result);
   };
   const auto save = [](const std::string& path, const learn::Policy& p) {
-    const WriteResult w = workbench::save_policy(path, p);
+    const WriteResult w = learn::save_policy(path, p);
     if (!w.ok) std::cerr << w.error << "\n";
     return w.ok;
   };
@@ -258,10 +259,10 @@ int eval(const EvalArgs& a) {
               << std::setw(9) << "updates" << std::setw(8) << "picked" << std::setw(11) << "delivered" << std::setw(7)
               << "crash" << std::setw(12) << "optimum Pf" << std::setw(9) << "ratio" << "\n";
   }
-  const workbench::Evaluation evaluation = workbench::evaluate_policies({*loaded}, maps);
+  const learn::Evaluation evaluation = learn::evaluate_policies({*loaded}, maps);
   for (std::size_t j = 0; j < maps.size(); ++j) {
     const learn::TrainMap& m = maps[j];
-    const workbench::PolicyOnMap& cell = evaluation.policies[0].maps[j];
+    const learn::PolicyOnMap& cell = evaluation.policies[0].maps[j];
     const grid::GridState& s = cell.final_state;
     const grid::Solution& best = cell.optimum;
     const double pf = cell.score;

@@ -11,7 +11,6 @@ add_executable(eurosim_bench
   HostileBench.cpp
 )
 target_link_libraries(eurosim_bench PRIVATE eurosim::core benchmark::benchmark_main)
-target_include_directories(eurosim_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/hostile)  # HostileInputs.h
 target_compile_definitions(eurosim_bench PRIVATE EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}" EUROSIM_ASSETS_DIR="${EUROSIM_ASSETS_DIR}")
 eurosim_warnings(eurosim_bench)
 

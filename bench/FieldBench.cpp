@@ -7,13 +7,13 @@
 
 #include <functional>
 
-#include "field/FieldModel.h"
-#include "field/FieldSolver.h"
-#include "field/FieldTrainer.h"
-#include "learn/PolicyFile.h"
-#include "match/Match.h"
-#include "match/NavMeshNavigator.h"
-#include "world/MapFile.h"
+#include "core/field/FieldModel.h"
+#include "core/field/FieldSolver.h"
+#include "core/field/FieldTrainer.h"
+#include "core/learn/PolicyFile.h"
+#include "core/match/Match.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/world/MapFile.h"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "HostileInputs.h"
-#include "learn/PolicyFile.h"
-#include "world/MapFile.h"
+#include "tests/hostile/HostileInputs.h"
+#include "core/learn/PolicyFile.h"
+#include "core/world/MapFile.h"
 
 namespace {
 

@@ -2,10 +2,10 @@
 // environment (no features, no learning), so "training episodes/s ÷ random episodes/s" is what learning costs.
 #include <benchmark/benchmark.h>
 
-#include "grid/GridSolver.h"
-#include "learn/Recipes.h"
-#include "learn/SarsaTrainer.h"
-#include "world/MapFile.h"
+#include "core/grid/GridSolver.h"
+#include "core/learn/Recipes.h"
+#include "core/learn/SarsaTrainer.h"
+#include "core/world/MapFile.h"
 
 namespace {
 

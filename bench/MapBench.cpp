@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/AtomicFile.h"
-#include "world/MapFile.h"
-#include "world/MapValidation.h"
+#include "core/common/AtomicFile.h"
+#include "core/world/MapFile.h"
+#include "core/world/MapValidation.h"
 
 namespace {
 

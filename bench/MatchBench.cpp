@@ -6,10 +6,10 @@
 
 #include <functional>
 
-#include "learn/PolicyFile.h"
-#include "match/Match.h"
-#include "match/NavMeshNavigator.h"
-#include "world/MapFile.h"
+#include "core/learn/PolicyFile.h"
+#include "core/match/Match.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/world/MapFile.h"
 
 namespace {
 

@@ -11,10 +11,10 @@
 #include <functional>
 #include <vector>
 
-#include "common/Random.h"
-#include "nav/NavMesh.h"
-#include "nav/PathQuery.h"
-#include "world/MapFile.h"
+#include "core/common/Random.h"
+#include "core/nav/NavMesh.h"
+#include "core/nav/PathQuery.h"
+#include "core/world/MapFile.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 
 #include <zmq.hpp>
 
-#include "TelemetryPublisher.h"
-#include "TelemetrySubscriber.h"
+#include "net/TelemetryPublisher.h"
+#include "net/TelemetrySubscriber.h"
 
 namespace {
 

@@ -8,17 +8,17 @@
 #include <ctime>
 #include <deque>
 
-#include "common/Random.h"
-#include "field/FieldModel.h"
-#include "field/FieldTrainer.h"
-#include "goap/FieldDomain.h"
-#include "goap/FieldPolicyRater.h"
-#include "goap/GridDomain.h"
-#include "goap/GridPolicyRater.h"
-#include "goap/Planner.h"
-#include "learn/SarsaTrainer.h"
-#include "match/Match.h"
-#include "world/MapFile.h"
+#include "core/common/Random.h"
+#include "core/field/FieldModel.h"
+#include "core/field/FieldTrainer.h"
+#include "core/goap/FieldDomain.h"
+#include "core/goap/FieldPolicyRater.h"
+#include "core/goap/GridDomain.h"
+#include "core/goap/GridPolicyRater.h"
+#include "core/goap/Planner.h"
+#include "core/learn/SarsaTrainer.h"
+#include "core/match/Match.h"
+#include "core/world/MapFile.h"
 
 namespace {
 

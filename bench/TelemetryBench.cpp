@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "telemetry/Telemetry.h"
+#include "core/telemetry/Telemetry.h"
 
 namespace {
 

@@ -4,6 +4,7 @@ add_library(eurosim_core
   common/AtomicFile.cpp
   common/JsonReader.cpp
   common/Text.cpp
+  common/Statistics.cpp
   world/BoardState.cpp
   world/Geometry.cpp
   world/Map.cpp
@@ -26,6 +27,8 @@ add_library(eurosim_core
   learn/SarsaTrainer.cpp
   learn/Recipes.cpp
   learn/PolicyFile.cpp
+  learn/Training.cpp
+  learn/Evaluation.cpp
   goap/Domain.cpp
   goap/GridDomain.cpp
   goap/Planner.cpp
@@ -55,17 +58,10 @@ add_library(eurosim_core
   field/FieldSolver.cpp
   field/FieldTrainer.cpp
   field/PlanFile.cpp
-  workbench/MapEditor.cpp
-  workbench/TrainingJob.cpp
-  workbench/MatchSession.cpp
-  workbench/WorkbenchModel.cpp
-  workbench/GridEpisode.cpp
-  workbench/LiveView.cpp
-  workbench/Settings.cpp
 )
 add_library(eurosim::core ALIAS eurosim_core)
-target_include_directories(eurosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(Threads REQUIRED)  # background jobs (workbench/TrainingJob)
+target_include_directories(eurosim_core PUBLIC ${PROJECT_SOURCE_DIR})  # includes are paths from the repository root
+find_package(Threads REQUIRED)  # training runs on two threads (learn/Training)
 target_link_libraries(eurosim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(eurosim_core PRIVATE EUROSIM_VERSION="${PROJECT_VERSION}")
 eurosim_warnings(eurosim_core)

@@ -1,4 +1,4 @@
-#include "Version.h"
+#include "core/Version.h"
 
 #ifndef EUROSIM_VERSION
 #define EUROSIM_VERSION "0.0.0"

@@ -15,6 +15,6 @@ add_library(eurosim_net
   RemoteMotors.cpp
 )
 add_library(eurosim::net ALIAS eurosim_net)
-target_include_directories(eurosim_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(eurosim_net PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eurosim_net PUBLIC eurosim::core PkgConfig::ZMQ)
 eurosim_warnings(eurosim_net)

@@ -1,4 +1,4 @@
-#include "CommandClient.h"
+#include "net/CommandClient.h"
 
 #include <chrono>
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "CurveKeys.h"
+#include "net/CurveKeys.h"
 
 namespace eurosim::net {
 

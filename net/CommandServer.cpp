@@ -1,4 +1,4 @@
-#include "CommandServer.h"
+#include "net/CommandServer.h"
 
 #include <algorithm>
 #include <array>
@@ -7,10 +7,10 @@
 
 #include <zmq.hpp>
 
-#include "Endpoint.h"
-#include "TelemetrySubscriber.h"
-#include "common/Text.h"
-#include "telemetry/Commands.h"
+#include "net/Endpoint.h"
+#include "net/TelemetrySubscriber.h"
+#include "core/common/Text.h"
+#include "core/telemetry/Commands.h"
 
 namespace eurosim::net {
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "CurveKeys.h"
+#include "net/CurveKeys.h"
 
 namespace eurosim::net {
 

@@ -1,4 +1,4 @@
-#include "CurveKeys.h"
+#include "net/CurveKeys.h"
 
 #include <cerrno>
 #include <cstring>
@@ -6,8 +6,8 @@
 #include <sys/stat.h>
 #include <zmq.h>
 
-#include "common/AtomicFile.h"
-#include "common/InputLimits.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/InputLimits.h"
 
 namespace eurosim::net {
 namespace {

@@ -1,4 +1,4 @@
-#include "EmulatedMotors.h"
+#include "net/EmulatedMotors.h"
 
 #include <cmath>
 

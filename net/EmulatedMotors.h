@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "motion/MotionModel.h"
-#include "telemetry/Commands.h"
+#include "core/motion/MotionModel.h"
+#include "core/telemetry/Commands.h"
 
 namespace eurosim::net {
 

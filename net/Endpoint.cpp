@@ -1,4 +1,4 @@
-#include "Endpoint.h"
+#include "net/Endpoint.h"
 
 namespace eurosim::net {
 namespace {

@@ -1,11 +1,11 @@
-#include "LiveSource.h"
+#include "net/LiveSource.h"
 
-#include "TelemetrySubscriber.h"
+#include "net/TelemetrySubscriber.h"
 
 namespace eurosim::net {
 namespace {
 
-class SubscriberSource final : public workbench::FrameSource {
+class SubscriberSource final : public telemetry::FrameSource {
  public:
   SubscriberSource(std::unique_ptr<TelemetrySubscriber> sub, std::string endpoint)
       : sub_(std::move(sub)), endpoint_(std::move(endpoint)) {}
@@ -27,7 +27,7 @@ class SubscriberSource final : public workbench::FrameSource {
 
 }  // namespace
 
-std::unique_ptr<workbench::FrameSource> connect_live(const std::string& endpoint, std::string& error) {
+std::unique_ptr<telemetry::FrameSource> connect_live(const std::string& endpoint, std::string& error) {
   SubscriberOptions o;
   o.endpoint = endpoint;
   std::unique_ptr<TelemetrySubscriber> sub = TelemetrySubscriber::start(o, error);

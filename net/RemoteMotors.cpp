@@ -1,6 +1,6 @@
-#include "RemoteMotors.h"
+#include "net/RemoteMotors.h"
 
-#include "telemetry/Commands.h"
+#include "core/telemetry/Commands.h"
 
 namespace eurosim::net {
 

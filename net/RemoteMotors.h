@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
-#include "CommandClient.h"
-#include "match/Motors.h"
-#include "telemetry/Commands.h"
-#include "world/Map.h"
+#include "net/CommandClient.h"
+#include "core/match/Motors.h"
+#include "core/telemetry/Commands.h"
+#include "core/world/Map.h"
 
 namespace eurosim::net {
 

@@ -1,4 +1,4 @@
-#include "RobotEmulator.h"
+#include "net/RobotEmulator.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <functional>
 
-#include "TelemetrySubscriber.h"
-#include "telemetry/Commands.h"
+#include "net/TelemetrySubscriber.h"
+#include "core/telemetry/Commands.h"
 
 namespace eurosim::net {
 namespace {

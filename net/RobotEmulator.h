@@ -12,13 +12,13 @@
 #include <thread>
 #include <vector>
 
-#include "CommandServer.h"
-#include "EmulatedMotors.h"
-#include "TelemetryPublisher.h"
-#include "match/Match.h"
-#include "world/TeamFrame.h"
-#include "match/NavMeshNavigator.h"
-#include "world/Map.h"
+#include "net/CommandServer.h"
+#include "net/EmulatedMotors.h"
+#include "net/TelemetryPublisher.h"
+#include "core/match/Match.h"
+#include "core/world/TeamFrame.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/world/Map.h"
 
 namespace eurosim::net {
 

@@ -1,8 +1,8 @@
-#include "TelemetryPublisher.h"
+#include "net/TelemetryPublisher.h"
 
 #include <zmq.hpp>
 
-#include "Endpoint.h"
+#include "net/Endpoint.h"
 
 namespace eurosim::net {
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "telemetry/Telemetry.h"
+#include "core/telemetry/Telemetry.h"
 
 namespace eurosim::net {
 

@@ -1,4 +1,4 @@
-#include "TelemetrySubscriber.h"
+#include "net/TelemetrySubscriber.h"
 
 #include <chrono>
 

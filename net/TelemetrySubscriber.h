@@ -16,8 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "FrameQueue.h"
-#include "telemetry/Telemetry.h"
+#include "net/FrameQueue.h"
+#include "core/telemetry/Telemetry.h"
 
 namespace eurosim::net {
 

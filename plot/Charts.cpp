@@ -1,6 +1,6 @@
 #include "plot/Charts.h"
 
-#include "common/AtomicFile.h"
+#include "core/common/AtomicFile.h"
 
 #include <algorithm>
 #include <array>

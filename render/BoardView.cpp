@@ -1,4 +1,4 @@
-#include "BoardView.h"
+#include "render/BoardView.h"
 
 #include <imgui.h>
 
@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "Layout.h"
-#include "PolygonFill.h"
-#include "Theme.h"
+#include "render/Layout.h"
+#include "render/PolygonFill.h"
+#include "render/Theme.h"
 
 namespace eurosim::render {
 namespace {

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "ViewTransform.h"
-#include "world/DrawSink.h"
+#include "render/ViewTransform.h"
+#include "core/world/DrawSink.h"
 
 struct ImDrawList;
 

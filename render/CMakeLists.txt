@@ -16,10 +16,10 @@ add_library(eurosim_render
   WorkbenchWindow.cpp
 )
 add_library(eurosim::render ALIAS eurosim_render)
-target_include_directories(eurosim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(eurosim_render PUBLIC ${PROJECT_SOURCE_DIR})
 # Third-party headers are SYSTEM so that the project's warning flags apply to our code only.
 target_include_directories(eurosim_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(eurosim_render
-  PUBLIC eurosim::core eurosim::net
+  PUBLIC eurosim::workbench
   PRIVATE SDL2::SDL2 PkgConfig::IMGUI OpenGL::GL ${CMAKE_DL_LIBS})
 eurosim_warnings(eurosim_render)

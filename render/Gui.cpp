@@ -1,4 +1,4 @@
-#include "Gui.h"
+#include "render/Gui.h"
 
 #include <SDL.h>
 #include <SDL_opengl.h>
@@ -13,13 +13,11 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "Layout.h"
-#include "Theme.h"
-#include "WorkbenchWindow.h"
-#include "LiveSource.h"
-#include "TelemetrySubscriber.h"
-#include "common/AtomicFile.h"
-#include "common/InputLimits.h"
+#include "render/Layout.h"
+#include "render/Theme.h"
+#include "render/WorkbenchWindow.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/InputLimits.h"
 
 namespace eurosim::render {
 namespace {
@@ -272,8 +270,8 @@ double timed_frame(SDL_Window* window, Rgba clear, bool interactive, Ui&& ui, do
 int main_loop(const GuiOptions& options, const Theme& theme, SDL_Window* window, std::string& error) {
   const bool interactive = options.screenshot_path.empty() && options.measure_frames == 0;
   workbench::WorkbenchModel model(options.map, options.map_path, options.policy_path);
-  model.set_live_connector(net::connect_live);
-  model.set_live_clock(net::wall_clock_s);
+  if (options.live_connector) model.set_live_connector(options.live_connector);
+  if (options.live_clock) model.set_live_clock(options.live_clock);
   for (const workbench::UserMessage& m : model.messages()) {
     if (m.error && !interactive) {
       error = m.text;
@@ -354,7 +352,7 @@ bool display_available() {
 int run_gui(const GuiOptions& options, std::string& error) {
   const bool interactive = options.screenshot_path.empty() && options.measure_frames == 0;
   if (!check_options(options, error)) return 1;
-  const workbench::Loaded<Theme> theme = load_theme_file(options.theme_path);
+  const Loaded<Theme> theme = load_theme_file(options.theme_path);
   if (!theme.ok()) {
     error = theme.error;
     return 2;

@@ -1,9 +1,11 @@
 #pragma once
 /// Entry point of the workbench window (SDL2 + OpenGL3 + Dear ImGui 1.86).
+#include <functional>
 #include <string>
 
-#include "Layout.h"  // board_view_for(): where a screenshot puts the field
-#include "world/Map.h"
+#include "render/Layout.h"  // board_view_for(): where a screenshot puts the field
+#include "core/world/Map.h"
+#include "workbench/WorkbenchModel.h"
 
 namespace eurosim::render {
 
@@ -27,6 +29,10 @@ struct GuiOptions {
   int measure_frames = 0;
   std::string settings_path;      ///< interactive runs: workbench.json to load and save ("" for none)
   std::string imgui_ini_path;     ///< interactive runs: ImGui's window layout ("" for none)
+  /// Live mode's network: app passes net::connect_live and net::wall_clock_s (render links no network
+  /// code). Without a connector the Live tab's Connect reports that live mode is unavailable.
+  workbench::WorkbenchModel::LiveConnector live_connector;
+  std::function<double()> live_clock;
   int width_px = 1280;            ///< window size [Limit: 320..8192]
   int height_px = 800;            ///< [Limit: 240..8192]
 };

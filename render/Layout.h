@@ -3,9 +3,9 @@
 /// and tests use it to compute where a field point lands in a screenshot.
 #include <algorithm>
 
-#include "ViewTransform.h"
-#include "world/DrawSink.h"
-#include "world/Map.h"
+#include "render/ViewTransform.h"
+#include "core/world/DrawSink.h"
+#include "core/world/Map.h"
 
 namespace eurosim::render {
 

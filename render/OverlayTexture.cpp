@@ -1,4 +1,4 @@
-#include "OverlayTexture.h"
+#include "render/OverlayTexture.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <SDL_opengl.h>

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "ViewTransform.h"
+#include "render/ViewTransform.h"
 
 struct ImDrawList;
 

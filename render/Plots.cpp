@@ -1,4 +1,4 @@
-#include "Plots.h"
+#include "render/Plots.h"
 
 #include <imgui.h>
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "Theme.h"
+#include "render/Theme.h"
 
 namespace eurosim::render {
 

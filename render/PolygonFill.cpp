@@ -1,4 +1,4 @@
-#include "PolygonFill.h"
+#include "render/PolygonFill.h"
 
 #include <algorithm>
 #include <cmath>

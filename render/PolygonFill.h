@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "world/Geometry.h"
+#include "core/world/Geometry.h"
 
 namespace eurosim::render {
 

@@ -1,10 +1,10 @@
-#include "Theme.h"
+#include "render/Theme.h"
 
 #include <filesystem>
 #include <system_error>
 
-#include "common/AtomicFile.h"
-#include "common/JsonReader.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/JsonReader.h"
 
 namespace eurosim::render {
 namespace {
@@ -105,8 +105,8 @@ void read_window(JsonReader& r, const Json& window, Theme& theme) {
   if (const auto s = r.required_number(window, "window", "hatch_spacing_px", 2.0, 200.0)) theme.hatch_spacing_px = *s;
 }
 
-workbench::Loaded<Theme> failed(const Diagnostics& diag, const std::string& source) {
-  workbench::Loaded<Theme> out;
+Loaded<Theme> failed(const Diagnostics& diag, const std::string& source) {
+  Loaded<Theme> out;
   for (const std::string& line : diag.format(source)) out.error += (out.error.empty() ? "" : "\n") + line;
   return out;
 }
@@ -115,7 +115,7 @@ workbench::Loaded<Theme> failed(const Diagnostics& diag, const std::string& sour
 
 const char* theme_role_name(DrawRole role) { return kRoleNames[static_cast<std::size_t>(role)]; }
 
-workbench::Loaded<Theme> parse_theme(const std::string& text, const std::string& source) {
+Loaded<Theme> parse_theme(const std::string& text, const std::string& source) {
   Diagnostics diag;
   const std::optional<Json> root = parse_json_strict(text, diag);
   if (!root) return failed(diag, source);
@@ -127,17 +127,17 @@ workbench::Loaded<Theme> parse_theme(const std::string& text, const std::string&
   if (const Json* window = r.required(*root, "", "window")) read_window(r, *window, theme);
   if (const Json* roles = r.required(*root, "", "roles")) read_roles(r, *roles, theme);
   if (!diag.empty()) return failed(diag, source);
-  workbench::Loaded<Theme> out;
+  Loaded<Theme> out;
   out.value = std::move(theme);
   return out;
 }
 
-workbench::Loaded<Theme> load_theme_file(const std::string& path) {
+Loaded<Theme> load_theme_file(const std::string& path) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
   Diagnostics diag;
   if (path.empty()) {
-    workbench::Loaded<Theme> out;
+    Loaded<Theme> out;
     out.error = "no board theme file given (the data folder's assets/theme/board.json; see `eurosim doctor`)";
     return out;
   }

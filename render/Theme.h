@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
-#include "workbench/TrainingJob.h"  // Loaded<T>
-#include "world/DrawSink.h"
-#include "world/Map.h"
+#include "core/common/Loaded.h"
+#include "core/world/DrawSink.h"
+#include "core/world/Map.h"
 
 namespace eurosim::render {
 
@@ -68,8 +68,8 @@ const char* theme_role_name(DrawRole role);
 
 /// Parses a theme file's text; every problem as `SOURCE: WHERE: WHAT` (an unknown or missing role, a colour
 /// that is not "#rrggbb" or "#rrggbbaa", a line width out of range, ...).
-workbench::Loaded<Theme> parse_theme(const std::string& text, const std::string& source);
+Loaded<Theme> parse_theme(const std::string& text, const std::string& source);
 /// Reads and parses a theme file (regular files of at most 1 MiB).
-workbench::Loaded<Theme> load_theme_file(const std::string& path);
+Loaded<Theme> load_theme_file(const std::string& path);
 
 }  // namespace eurosim::render

@@ -7,7 +7,7 @@
 ///   screen = offset_px + scale_px_per_unit · field
 #include <algorithm>
 
-#include "world/Geometry.h"
+#include "core/world/Geometry.h"
 
 namespace eurosim::render {
 

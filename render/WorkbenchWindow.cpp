@@ -1,4 +1,4 @@
-#include "WorkbenchWindow.h"
+#include "render/WorkbenchWindow.h"
 
 #include <SDL.h>
 #include <imgui.h>
@@ -10,11 +10,11 @@
 #include <limits>
 #include <sstream>
 
-#include "Layout.h"
-#include "OverlayTexture.h"
-#include "Plots.h"
-#include "Theme.h"
-#include "world/MapSummary.h"
+#include "render/Layout.h"
+#include "render/OverlayTexture.h"
+#include "render/Plots.h"
+#include "render/Theme.h"
+#include "core/world/MapSummary.h"
 
 namespace eurosim::render {
 namespace {
@@ -990,7 +990,7 @@ void WorkbenchWindow::training_tab() {
     const auto& names = model_.evaluation_names();
     std::vector<Box> boxes;
     for (std::size_t i = 0; i < evaluation->policies.size(); ++i) {
-      const workbench::FiveNumberSummary& g = evaluation->policies[i].gap;
+      const FiveNumberSummary& g = evaluation->policies[i].gap;
       boxes.push_back({names[i], g.min, g.q1, g.median, g.q3, g.max});
     }
     ImGui::TextUnformatted("gap to the optimum per policy, across maps (figure 5.2)");
@@ -1000,7 +1000,7 @@ void WorkbenchWindow::training_tab() {
       ImGui::TableHeadersRow();
       for (std::size_t i = 0; i < evaluation->policies.size(); ++i) {
         for (std::size_t m = 0; m < evaluation->map_names.size(); ++m) {
-          const workbench::PolicyOnMap& r = evaluation->policies[i].maps[m];
+          const learn::PolicyOnMap& r = evaluation->policies[i].maps[m];
           ImGui::TableNextRow();
           ImGui::TableNextColumn();
           ImGui::TextUnformatted(names[i].c_str());

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "BoardView.h"
+#include "render/BoardView.h"
 #include "workbench/Settings.h"
 #include "workbench/TrainingJob.h"
 #include "workbench/WorkbenchModel.h"

@@ -19,6 +19,8 @@ add_executable(eurosim_tests
   core/SarsaTest.cpp
   core/StableLearningTest.cpp
   core/PolicyFileTest.cpp
+  core/TrainingTest.cpp
+  core/IncludeGraphTest.cpp
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp
   core/FieldActionsTest.cpp
@@ -27,11 +29,11 @@ add_executable(eurosim_tests
   core/NavMeshTest.cpp
   core/MotionTest.cpp
   core/MatchTest.cpp
-  core/MapEditorTest.cpp
-  core/TrainingJobTest.cpp
-  core/MatchSessionTest.cpp
-  core/WorkbenchModelTest.cpp
-  core/LiveViewTest.cpp
+  workbench/MapEditorTest.cpp
+  workbench/TrainingJobTest.cpp
+  workbench/MatchSessionTest.cpp
+  workbench/WorkbenchModelTest.cpp
+  workbench/LiveViewTest.cpp
   core/TelemetryTest.cpp
   core/ExperimentTest.cpp
   cli/CliTest.cpp
@@ -40,10 +42,11 @@ add_executable(eurosim_tests
   cli/TrainCliTest.cpp
   fuzz/FuzzCorpusTest.cpp
 )
-target_link_libraries(eurosim_tests PRIVATE eurosim::core eurosim_fuzz_targets GTest::gtest_main)
+target_link_libraries(eurosim_tests PRIVATE eurosim::core eurosim::workbench eurosim_fuzz_targets GTest::gtest_main)
 # Test data is found through compile definitions, never through paths relative to the working directory.
 target_compile_definitions(eurosim_tests PRIVATE
   EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
+  EUROSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   EUROSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   EUROSIM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
   EUROSIM_BINARY="$<TARGET_FILE:eurosim>")

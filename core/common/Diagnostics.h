@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "common/Text.h"
+#include "core/common/Text.h"
 
 namespace eurosim {
 

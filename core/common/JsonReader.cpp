@@ -1,13 +1,13 @@
-#include "common/JsonReader.h"
+#include "core/common/JsonReader.h"
 
-#include "common/AtomicFile.h"
+#include "core/common/AtomicFile.h"
 
 #include <cmath>
 #include <deque>
 #include <sstream>
 #include <unordered_set>
 
-#include "common/Text.h"
+#include "core/common/Text.h"
 
 namespace eurosim {
 namespace {

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/Diagnostics.h"
-#include "common/InputLimits.h"
+#include "core/common/Diagnostics.h"
+#include "core/common/InputLimits.h"
 
 namespace eurosim {
 

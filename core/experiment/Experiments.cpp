@@ -1,9 +1,9 @@
-#include "experiment/Experiments.h"
+#include "core/experiment/Experiments.h"
 
 #include <algorithm>
 #include <set>
 
-#include "learn/Recipes.h"
+#include "core/learn/Recipes.h"
 
 namespace eurosim::experiment {
 namespace {

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "learn/QFunction.h"
+#include "core/learn/QFunction.h"
 
 namespace eurosim::experiment {
 

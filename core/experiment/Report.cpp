@@ -1,4 +1,4 @@
-#include "experiment/Report.h"
+#include "core/experiment/Report.h"
 
 #include <algorithm>
 #include <cassert>
@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <set>
 
-#include "Version.h"
-#include "common/JsonReader.h"
-#include "grid/GridSolver.h"
+#include "core/Version.h"
+#include "core/common/JsonReader.h"
+#include "core/grid/GridSolver.h"
 
 namespace eurosim::experiment {
 namespace fs = std::filesystem;
@@ -560,7 +560,7 @@ class ReportWriter {
       policies.push_back(j->policy);
       columns.push_back(j->job.run);
     }
-    f.weights = workbench::weight_matrix(policies, columns);
+    f.weights = learn::weight_matrix(policies, columns);
     return f;
   }
 
@@ -577,7 +577,7 @@ CellStats cell_stats(std::vector<double> scores) {
   CellStats st;
   st.scores = std::move(scores);
   if (st.scores.empty()) return st;
-  st.five = workbench::five_number_summary(st.scores);
+  st.five = five_number_summary(st.scores);
   double sum = 0.0;
   for (const double v : st.scores) sum += v;
   st.mean = sum / static_cast<double>(st.scores.size());

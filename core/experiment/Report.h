@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "common/AtomicFile.h"
-#include "experiment/Runner.h"
-#include "grid/GridSolver.h"
+#include "core/common/AtomicFile.h"
+#include "core/experiment/Runner.h"
+#include "core/grid/GridSolver.h"
 
 namespace eurosim::experiment {
 
@@ -37,7 +37,7 @@ std::string check_training_maps(const std::vector<JobResult>& jobs, const MapSet
 
 struct BoxItem {
   std::string label;
-  workbench::FiveNumberSummary stats;
+  FiveNumberSummary stats;
   double mean = 0.0;
 };
 struct BoxPanel {
@@ -70,7 +70,7 @@ struct FigureData {
   std::string caption;    ///< one line under the figure in the report
   std::string y_label;
   std::vector<BoxPanel> boxes;        ///< BoxPlot
-  workbench::WeightMatrix weights;    ///< WeightHeatMap: features × runs
+  learn::WeightMatrix weights;    ///< WeightHeatMap: features × runs
   std::vector<CurvePanel> curves;     ///< LearningCurves
   std::vector<StackPanel> stacks;     ///< ChoiceBars
 };
@@ -92,7 +92,7 @@ WriteResult write_report_files(const std::string& dir, const Report& r);
 /// Statistics of one table cell over the runs.
 struct CellStats {
   std::vector<double> scores;          ///< per run, in run order
-  workbench::FiveNumberSummary five;
+  FiveNumberSummary five;
   double mean = 0.0;
   double best = 0.0;
   int within_5_percent = 0;            ///< runs scoring at least best − 5% of |best|

@@ -1,4 +1,4 @@
-#include "experiment/Runner.h"
+#include "core/experiment/Runner.h"
 
 #include <algorithm>
 #include <cassert>
@@ -10,9 +10,9 @@
 #include <mutex>
 #include <thread>
 
-#include "common/JsonReader.h"
-#include "common/Random.h"
-#include "grid/MapGenerator.h"
+#include "core/common/JsonReader.h"
+#include "core/common/Random.h"
+#include "core/grid/MapGenerator.h"
 
 namespace eurosim::experiment {
 namespace fs = std::filesystem;
@@ -79,7 +79,7 @@ std::optional<learn::TrainMap> generated_map(const std::string& name) {
   }
   Map m = grid::generate_grid_map({*preset, std::stoull(seed), std::nullopt, false, 0});
   m.name = name;
-  return workbench::to_train_map(m);
+  return learn::to_train_map(m);
 }
 
 MapResult evaluate(const learn::QFunction& q, const learn::FeatureSet& features, const learn::TrainMap& m,
@@ -237,14 +237,14 @@ std::vector<JobSpec> plan_jobs(const ExperimentSpec& e, const Settings& s) {
     const double scaled = std::round(static_cast<double>(s.episodes) * v.thesis_episodes / kThesisEpisodes);
     const int episodes = v.thesis_episodes == 0 ? 0 : static_cast<int>(std::clamp(scaled, 1.0, 1e9));
     for (int r = 0; r < s.runs; ++r) {
-      jobs.push_back({static_cast<int>(jobs.size()), v.id, r, workbench::run_seed(base, r), episodes});
+      jobs.push_back({static_cast<int>(jobs.size()), v.id, r, learn::run_seed(base, r), episodes});
     }
   }
   return jobs;
 }
 
-workbench::Loaded<MapSet> load_maps(const ExperimentSpec& e, const std::string& maps_dir) {
-  workbench::Loaded<MapSet> out;
+Loaded<MapSet> load_maps(const ExperimentSpec& e, const std::string& maps_dir) {
+  Loaded<MapSet> out;
   MapSet maps;
   std::vector<std::string> errors;
   for (const std::string& name : maps_of(e)) {
@@ -256,7 +256,7 @@ workbench::Loaded<MapSet> load_maps(const ExperimentSpec& e, const std::string& 
       }
       continue;
     }
-    workbench::Loaded<learn::TrainMap> m = workbench::load_train_map((fs::path(maps_dir) / (name + ".json")).string());
+    Loaded<learn::TrainMap> m = learn::load_train_map((fs::path(maps_dir) / (name + ".json")).string());
     if (m.ok()) {
       maps.emplace(name, std::move(*m.value));
     } else {
@@ -299,7 +299,7 @@ JobResult run_job(const ExperimentSpec& e, const Settings& s, const JobSpec& job
   r.experiment = e.name;
   r.settings = s;
   r.job = job;
-  r.policy = workbench::make_policy(config, train, trained);
+  r.policy = learn::make_policy(learn::grid_recipe(config, train), trained);
   r.decisions = trained.decisions;
   r.train_seconds = took.count();
   for (const std::string& name : v->eval_maps) {
@@ -369,8 +369,8 @@ std::string serialize_job(const JobResult& r) {
   return j.dump(1) + "\n";
 }
 
-workbench::Loaded<JobResult> parse_job(const std::string& text, const std::string& source) {
-  workbench::Loaded<JobResult> out;
+Loaded<JobResult> parse_job(const std::string& text, const std::string& source) {
+  Loaded<JobResult> out;
   Diagnostics diag;
   if (std::optional<Json> root = parse_json_strict(text, diag)) {
     JsonReader reader(diag);
@@ -392,8 +392,8 @@ WriteResult write_job_file(const std::string& out_dir, const JobResult& r) {
   return write_file_atomically(path.string(), serialize_job(r));
 }
 
-workbench::Loaded<std::vector<JobResult>> load_job_dirs(const std::vector<std::string>& dirs) {
-  workbench::Loaded<std::vector<JobResult>> out;
+Loaded<std::vector<JobResult>> load_job_dirs(const std::vector<std::string>& dirs) {
+  Loaded<std::vector<JobResult>> out;
   std::vector<std::string> errors;
   std::vector<std::pair<std::string, JobResult>> found;  // file, job
   for (const std::string& dir : dirs) {
@@ -414,7 +414,7 @@ workbench::Loaded<std::vector<JobResult>> load_job_dirs(const std::vector<std::s
         errors.push_back(f.string() + ": " + why);
         continue;
       }
-      workbench::Loaded<JobResult> j = parse_job(text, f.string());
+      Loaded<JobResult> j = parse_job(text, f.string());
       if (j.ok()) {
         found.emplace_back(f.string(), std::move(*j.value));
       } else {

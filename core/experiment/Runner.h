@@ -10,9 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "experiment/Experiments.h"
-#include "learn/PolicyFile.h"
-#include "workbench/TrainingJob.h"
+#include "core/experiment/Experiments.h"
+#include "core/learn/PolicyFile.h"
+#include "core/learn/Evaluation.h"
+#include "core/learn/Training.h"
 
 namespace eurosim::experiment {
 
@@ -49,7 +50,7 @@ std::vector<JobSpec> plan_jobs(const ExperimentSpec& e, const Settings& s);
 using MapSet = std::map<std::string, learn::TrainMap>;
 
 /// Loads every map of `e` from `maps_dir`/NAME.json; the error names each file that fails.
-workbench::Loaded<MapSet> load_maps(const ExperimentSpec& e, const std::string& maps_dir);
+Loaded<MapSet> load_maps(const ExperimentSpec& e, const std::string& maps_dir);
 
 /// One greedy episode of a job's policy on one evaluation map.
 struct MapResult {
@@ -101,12 +102,12 @@ std::vector<JobResult> run_jobs(const ExperimentSpec& e, const Settings& s, cons
 std::string job_file_name(const JobSpec& job);
 std::string serialize_job(const JobResult& r);
 /// Parses and validates a job file's text; problems name the JSON path.
-workbench::Loaded<JobResult> parse_job(const std::string& text, const std::string& source);
+Loaded<JobResult> parse_job(const std::string& text, const std::string& source);
 WriteResult write_job_file(const std::string& out_dir, const JobResult& r);
 
 /// Reads the job files of every folder in `dirs` (each folder's `jobs/` subfolder), checks that they belong
 /// to one experiment with one set of settings, and returns them in job order. Every planned job must be
 /// present; a job found twice must have the same results. Errors name the files and the missing jobs.
-workbench::Loaded<std::vector<JobResult>> load_job_dirs(const std::vector<std::string>& dirs);
+Loaded<std::vector<JobResult>> load_job_dirs(const std::vector<std::string>& dirs);
 
 }  // namespace eurosim::experiment

@@ -1,7 +1,7 @@
-#include "field/FieldModel.h"
+#include "core/field/FieldModel.h"
 
-#include "match/Match.h"
-#include "match/NavMeshNavigator.h"
+#include "core/match/Match.h"
+#include "core/match/NavMeshNavigator.h"
 
 namespace eurosim::field {
 

@@ -5,9 +5,9 @@
 /// in the match engine.
 #include <memory>
 
-#include "goap/FieldDomain.h"
-#include "match/NavTravel.h"
-#include "world/Map.h"
+#include "core/goap/FieldDomain.h"
+#include "core/match/NavTravel.h"
+#include "core/world/Map.h"
 
 namespace eurosim::field {
 

@@ -1,4 +1,4 @@
-#include "field/FieldSolver.h"
+#include "core/field/FieldSolver.h"
 
 #include <algorithm>
 #include <cmath>

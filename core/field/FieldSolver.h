@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "goap/FieldDomain.h"
-#include "goap/Planner.h"
+#include "core/goap/FieldDomain.h"
+#include "core/goap/Planner.h"
 
 namespace eurosim::field {
 

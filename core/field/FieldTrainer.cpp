@@ -1,13 +1,14 @@
-#include "field/FieldTrainer.h"
+#include "core/field/FieldTrainer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "common/Random.h"
-#include "goap/FieldFeatures.h"
-#include "learn/EligibilityTraces.h"
-#include "match/NavMeshNavigator.h"
+#include "core/common/Random.h"
+#include "core/goap/FieldFeatures.h"
+#include "core/learn/EligibilityTraces.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/world/MapFile.h"
 
 namespace eurosim::field {
 namespace {
@@ -151,7 +152,7 @@ FieldTrainResult train_field(const Map& map, const FieldTrainConfig& config, lea
       best_score = score;
       best = result.q.parameters();
       result.selected_episode = episodes_done;
-      result.selected_score = score;
+      result.selected_pf = score;
     }
   };
   const learn::SarsaParams& p = config.params;
@@ -202,6 +203,19 @@ FieldTrainResult train_field(const Map& map, const FieldTrainConfig& config, lea
     result.q.parameters() = best;
   }
   return result;
+}
+
+learn::PolicyRecipe field_recipe(const FieldTrainConfig& config, const Map& file_map) {
+  learn::PolicyRecipe r;
+  r.features = config.features;
+  r.params_name = config.params_name;
+  r.params = config.params;
+  r.seed = config.seed;
+  r.select_every = config.select_every;
+  r.maps.push_back({file_map.name, learn::content_hash(serialize_map(file_map))});
+  for (match::OpponentKind o : config.opponents) r.opponents.push_back(match::to_string(o));
+  r.match_s = config.durations.empty() ? 0.0 : *std::max_element(config.durations.begin(), config.durations.end());
+  return r;
 }
 
 }  // namespace eurosim::field

@@ -14,11 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "learn/Features.h"
-#include "learn/QFunction.h"
-#include "learn/SarsaTrainer.h"
-#include "match/Match.h"
-#include "world/Map.h"
+#include "core/learn/Features.h"
+#include "core/learn/QFunction.h"
+#include "core/learn/SarsaTrainer.h"
+#include "core/learn/Training.h"
+#include "core/match/Match.h"
+#include "core/world/Map.h"
 
 namespace eurosim::field {
 
@@ -44,20 +45,16 @@ struct FieldTrainConfig {
   int select_matches = 2;
 };
 
-struct FieldTrainResult {
-  learn::QFunction q;
-  std::vector<double> curve;    ///< mean match score of the episodes in each learning-curve bucket
-  int episodes_run = 0;
-  std::uint64_t decisions = 0;
-  bool diverged = false;
-  bool cancelled = false;
-  std::string message;
-  int selected_episode = 0;     ///< with select_every: episodes trained by the kept snapshot
-  double selected_score = 0.0;  ///< with select_every: its mean greedy match score
-};
+/// A field run's result is a grid run's: q, the learning curve (mean match score per bucket), episodes and
+/// decisions, divergence and cancellation, and the kept snapshot (selected_pf: its mean greedy match score).
+using FieldTrainResult = learn::TrainResult;
 
 /// Trains one policy on `map` (a field map with a robot; patrol needs the map's waypoints).
 FieldTrainResult train_field(const Map& map, const FieldTrainConfig& config, learn::TrainProgress progress = {});
+
+/// The policy-file recipe of a field run on `file_map` (the map as the file has it: its hash is recorded),
+/// `config.seed` being the run's own seed; learn::make_policy turns it and the result into the file.
+learn::PolicyRecipe field_recipe(const FieldTrainConfig& config, const Map& file_map);
 
 /// "field": the default field recipe (α 0.1 on a normalised step, γ 1, ρ 0.1, λ 0.5 accumulating traces).
 learn::SarsaParams field_params();

@@ -1,7 +1,7 @@
-#include "field/PlanFile.h"
+#include "core/field/PlanFile.h"
 
-#include "common/JsonReader.h"
-#include "learn/LinearQ.h"
+#include "core/common/JsonReader.h"
+#include "core/learn/LinearQ.h"
 
 namespace eurosim::field {
 namespace {

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "common/AtomicFile.h"
-#include "common/Diagnostics.h"
-#include "goap/FieldDomain.h"
-#include "goap/Planner.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/Diagnostics.h"
+#include "core/goap/FieldDomain.h"
+#include "core/goap/Planner.h"
 
 namespace eurosim::field {
 

@@ -1,4 +1,4 @@
-#include "goap/Domain.h"
+#include "core/goap/Domain.h"
 
 #include <algorithm>
 #include <cmath>

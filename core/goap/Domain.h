@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "goap/WorldState.h"
+#include "core/goap/WorldState.h"
 
 namespace eurosim::goap {
 

@@ -1,4 +1,4 @@
-#include "goap/Explanation.h"
+#include "core/goap/Explanation.h"
 
 namespace eurosim::goap {
 

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "goap/Planner.h"
+#include "core/goap/Planner.h"
 
 namespace eurosim::goap {
 

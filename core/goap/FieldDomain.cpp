@@ -1,4 +1,4 @@
-#include "goap/FieldDomain.h"
+#include "core/goap/FieldDomain.h"
 
 #include <algorithm>
 #include <cmath>

@@ -29,9 +29,9 @@
 #include <string>
 #include <vector>
 
-#include "goap/Domain.h"
-#include "world/BoardState.h"
-#include "world/Map.h"
+#include "core/goap/Domain.h"
+#include "core/world/BoardState.h"
+#include "core/world/Map.h"
 
 namespace eurosim::goap {
 

@@ -1,4 +1,4 @@
-#include "goap/FieldFeatures.h"
+#include "core/goap/FieldFeatures.h"
 
 #include <algorithm>
 #include <cmath>

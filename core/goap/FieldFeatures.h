@@ -5,8 +5,8 @@
 /// headings mirrored), so that one policy plays both colours.
 #include <optional>
 
-#include "goap/FieldDomain.h"
-#include "learn/Features.h"
+#include "core/goap/FieldDomain.h"
+#include "core/learn/Features.h"
 
 namespace eurosim::goap {
 

@@ -1,4 +1,4 @@
-#include "goap/FieldPolicyRater.h"
+#include "core/goap/FieldPolicyRater.h"
 
 #include <cassert>
 

@@ -5,10 +5,10 @@
 #include <optional>
 #include <string>
 
-#include "goap/FieldDomain.h"
-#include "goap/FieldFeatures.h"
-#include "goap/Planner.h"
-#include "learn/QFunction.h"
+#include "core/goap/FieldDomain.h"
+#include "core/goap/FieldFeatures.h"
+#include "core/goap/Planner.h"
+#include "core/learn/QFunction.h"
 
 namespace eurosim::goap {
 

@@ -1,10 +1,10 @@
-#include "goap/GridDomain.h"
+#include "core/goap/GridDomain.h"
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
 
-#include "grid/GridSolver.h"
+#include "core/grid/GridSolver.h"
 
 namespace eurosim::goap {
 

@@ -2,8 +2,8 @@
 /// The thesis's grid experiment as a planning domain: PickBox(b) and DeliverGoods(s) with the durations,
 /// rewards and end conditions of GridEnv. Cost of an action = −(its reward), so a cost-optimal plan to
 /// the end of the episode is a Pf-optimal one.
-#include "goap/Domain.h"
-#include "grid/GridEnv.h"
+#include "core/goap/Domain.h"
+#include "core/grid/GridEnv.h"
 
 namespace eurosim::goap {
 

@@ -1,4 +1,4 @@
-#include "goap/GridPolicyRater.h"
+#include "core/goap/GridPolicyRater.h"
 
 namespace eurosim::goap {
 

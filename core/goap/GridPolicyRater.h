@@ -1,10 +1,10 @@
 #pragma once
 /// A trained policy rating grid actions with its features: Q(s, a) of the linear function or the network;
 /// terms explain it by feature (weights, or gradient × input for the network).
-#include "goap/GridDomain.h"
-#include "goap/Planner.h"
-#include "learn/Features.h"
-#include "learn/QFunction.h"
+#include "core/goap/GridDomain.h"
+#include "core/goap/Planner.h"
+#include "core/learn/Features.h"
+#include "core/learn/QFunction.h"
 
 namespace eurosim::goap {
 

@@ -1,4 +1,4 @@
-#include "goap/Planner.h"
+#include "core/goap/Planner.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "goap/Domain.h"
+#include "core/goap/Domain.h"
 
 namespace eurosim::goap {
 

@@ -1,8 +1,8 @@
-#include "goap/StateFile.h"
+#include "core/goap/StateFile.h"
 
 #include <algorithm>
 
-#include "common/JsonReader.h"
+#include "core/common/JsonReader.h"
 
 namespace eurosim::goap {
 namespace {

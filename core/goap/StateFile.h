@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "common/Diagnostics.h"
-#include "goap/WorldState.h"
-#include "world/Map.h"
+#include "core/common/Diagnostics.h"
+#include "core/goap/WorldState.h"
+#include "core/world/Map.h"
 
 namespace eurosim::goap {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "world/Geometry.h"
+#include "core/world/Geometry.h"
 
 namespace eurosim::goap {
 

@@ -1,9 +1,9 @@
-#include "grid/GreedyCompletion.h"
+#include "core/grid/GreedyCompletion.h"
 
 #include <algorithm>
 #include <climits>
 
-#include "grid/GridSolver.h"
+#include "core/grid/GridSolver.h"
 
 namespace eurosim::grid {
 namespace {

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "grid/GridEnv.h"
+#include "core/grid/GridEnv.h"
 
 namespace eurosim::grid {
 

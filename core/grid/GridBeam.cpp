@@ -5,8 +5,8 @@
 #include <limits>
 #include <map>
 
-#include "grid/GreedyCompletion.h"
-#include "grid/GridSolver.h"
+#include "core/grid/GreedyCompletion.h"
+#include "core/grid/GridSolver.h"
 
 namespace eurosim::grid {
 namespace {

@@ -1,9 +1,9 @@
-#include "grid/GridEnv.h"
+#include "core/grid/GridEnv.h"
 
 #include <algorithm>
 #include <cstdlib>
 
-#include "world/MapValidation.h"
+#include "core/world/MapValidation.h"
 
 namespace eurosim::grid {
 

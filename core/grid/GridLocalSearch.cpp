@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "common/Random.h"
-#include "grid/GreedyCompletion.h"
-#include "grid/GridSolver.h"
+#include "core/common/Random.h"
+#include "core/grid/GreedyCompletion.h"
+#include "core/grid/GridSolver.h"
 
 namespace eurosim::grid {
 namespace {

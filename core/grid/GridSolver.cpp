@@ -1,11 +1,11 @@
-#include "grid/GridSolver.h"
+#include "core/grid/GridSolver.h"
 
 #include <algorithm>
 #include <cassert>
 #include <climits>
 #include <limits>
 
-#include "common/Random.h"
+#include "core/common/Random.h"
 
 namespace eurosim::grid {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "grid/GridEnv.h"
+#include "core/grid/GridEnv.h"
 
 namespace eurosim::grid {
 

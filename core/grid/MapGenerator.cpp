@@ -1,9 +1,9 @@
-#include "grid/MapGenerator.h"
+#include "core/grid/MapGenerator.h"
 
 #include <algorithm>
 
-#include "common/Random.h"
-#include "world/MapValidation.h"
+#include "core/common/Random.h"
+#include "core/world/MapValidation.h"
 
 namespace eurosim::grid {
 namespace {

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "world/Map.h"
+#include "core/world/Map.h"
 
 namespace eurosim::grid {
 

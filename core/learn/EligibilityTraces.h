@@ -4,8 +4,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "learn/QFunction.h"
-#include "learn/SarsaTrainer.h"
+#include "core/learn/QFunction.h"
+#include "core/learn/SarsaTrainer.h"
 
 namespace eurosim::learn {
 

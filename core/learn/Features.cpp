@@ -1,13 +1,13 @@
-#include "learn/Features.h"
+#include "core/learn/Features.h"
 
 #include <algorithm>
 #include <climits>
 #include <cstdlib>
 #include <sstream>
 
-#include "grid/GreedyCompletion.h"
-#include "grid/GridSolver.h"
-#include "world/Scoring.h"
+#include "core/grid/GreedyCompletion.h"
+#include "core/grid/GridSolver.h"
+#include "core/world/Scoring.h"
 
 namespace eurosim::learn {
 namespace {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "grid/GreedyCompletion.h"
-#include "grid/GridEnv.h"
+#include "core/grid/GreedyCompletion.h"
+#include "core/grid/GridEnv.h"
 
 namespace eurosim::learn {
 

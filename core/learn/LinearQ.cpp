@@ -1,4 +1,4 @@
-#include "learn/LinearQ.h"
+#include "core/learn/LinearQ.h"
 
 namespace eurosim::learn {
 

@@ -4,7 +4,7 @@
 /// (PickBox, Deliver), one per field action type on the 2015 field (kFieldHeadNames).
 #include <Eigen/Core>
 
-#include "grid/GridEnv.h"
+#include "core/grid/GridEnv.h"
 
 namespace eurosim::learn {
 

@@ -1,11 +1,11 @@
-#include "learn/Mlp.h"
+#include "core/learn/Mlp.h"
 
 #include <Eigen/Core>
 #include <cassert>
 #include <cmath>
 #include <sstream>
 
-#include "common/Random.h"
+#include "core/common/Random.h"
 
 namespace eurosim::learn {
 namespace {

@@ -1,7 +1,7 @@
-#include "learn/PolicyFile.h"
+#include "core/learn/PolicyFile.h"
 
 
-#include "common/JsonReader.h"
+#include "core/common/JsonReader.h"
 
 namespace eurosim::learn {
 namespace {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "common/AtomicFile.h"
-#include "common/Diagnostics.h"
-#include "learn/SarsaTrainer.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/Diagnostics.h"
+#include "core/learn/SarsaTrainer.h"
 
 namespace eurosim::learn {
 

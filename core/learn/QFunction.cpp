@@ -1,6 +1,6 @@
-#include "learn/QFunction.h"
+#include "core/learn/QFunction.h"
 
-#include "common/Random.h"
+#include "core/common/Random.h"
 
 namespace eurosim::learn {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "grid/GridEnv.h"
-#include "learn/LinearQ.h"
-#include "learn/Mlp.h"
+#include "core/grid/GridEnv.h"
+#include "core/learn/LinearQ.h"
+#include "core/learn/Mlp.h"
 
 namespace eurosim::learn {
 

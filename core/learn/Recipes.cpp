@@ -1,8 +1,8 @@
-#include "learn/Recipes.h"
+#include "core/learn/Recipes.h"
 
 #include <cassert>
 
-#include "common/JsonReader.h"
+#include "core/common/JsonReader.h"
 
 namespace eurosim::learn {
 namespace {

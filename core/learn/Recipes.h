@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "learn/QFunction.h"
-#include "learn/SarsaTrainer.h"
+#include "core/learn/QFunction.h"
+#include "core/learn/SarsaTrainer.h"
 
 namespace eurosim::learn {
 

@@ -1,14 +1,14 @@
-#include "learn/SarsaTrainer.h"
+#include "core/learn/SarsaTrainer.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <memory>
 
-#include "common/Random.h"
-#include "learn/EligibilityTraces.h"
-#include "learn/Recipes.h"
-#include "world/Scoring.h"
+#include "core/common/Random.h"
+#include "core/learn/EligibilityTraces.h"
+#include "core/learn/Recipes.h"
+#include "core/world/Scoring.h"
 
 namespace eurosim::learn {
 namespace {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "grid/GridEnv.h"
-#include "learn/Features.h"
-#include "learn/QFunction.h"
+#include "core/grid/GridEnv.h"
+#include "core/learn/Features.h"
+#include "core/learn/QFunction.h"
 
 namespace eurosim::learn {
 

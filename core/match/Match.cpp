@@ -1,11 +1,11 @@
-#include "match/Match.h"
+#include "core/match/Match.h"
 
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
-#include "goap/FieldPolicyRater.h"
-#include "match/NavTravel.h"
+#include "core/goap/FieldPolicyRater.h"
+#include "core/match/NavTravel.h"
 
 namespace eurosim::match {
 namespace {

@@ -9,17 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "goap/Explanation.h"
-#include "goap/FieldDomain.h"
-#include "goap/Planner.h"
-#include "learn/QFunction.h"
-#include "learn/Features.h"
-#include "match/Motors.h"
-#include "match/Navigator.h"
-#include "match/Sensors.h"
-#include "motion/MotionModel.h"
-#include "world/BoardState.h"
-#include "world/Scoring.h"
+#include "core/goap/Explanation.h"
+#include "core/goap/FieldDomain.h"
+#include "core/goap/Planner.h"
+#include "core/learn/QFunction.h"
+#include "core/learn/Features.h"
+#include "core/match/Motors.h"
+#include "core/match/Navigator.h"
+#include "core/match/Sensors.h"
+#include "core/motion/MotionModel.h"
+#include "core/world/BoardState.h"
+#include "core/world/Scoring.h"
 
 namespace eurosim::match {
 

@@ -1,8 +1,8 @@
-#include "match/MatchRecord.h"
+#include "core/match/MatchRecord.h"
 
 #include <nlohmann/json.hpp>
 
-#include "learn/PolicyFile.h"
+#include "core/learn/PolicyFile.h"
 
 namespace eurosim::match {
 namespace {

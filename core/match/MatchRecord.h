@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "match/Match.h"
-#include "world/TeamFrame.h"
+#include "core/match/Match.h"
+#include "core/world/TeamFrame.h"
 
 namespace eurosim::match {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "world/Geometry.h"
-#include "world/Map.h"
-#include "world/TeamFrame.h"
+#include "core/world/Geometry.h"
+#include "core/world/Map.h"
+#include "core/world/TeamFrame.h"
 
 namespace eurosim::match {
 

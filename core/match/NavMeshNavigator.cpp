@@ -1,4 +1,4 @@
-#include "match/NavMeshNavigator.h"
+#include "core/match/NavMeshNavigator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <optional>
 #include <unordered_map>
 
-#include "nav/NavMesh.h"
-#include "nav/PathQuery.h"
+#include "core/nav/NavMesh.h"
+#include "core/nav/PathQuery.h"
 
 namespace eurosim::match {
 namespace {

@@ -4,8 +4,8 @@
 /// obstacles, taken off the mesh when they leave their place; the opponent is a dynamic obstacle.
 #include <memory>
 
-#include "match/Navigator.h"
-#include "world/Map.h"
+#include "core/match/Navigator.h"
+#include "core/world/Map.h"
 
 namespace eurosim::match {
 

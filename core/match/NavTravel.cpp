@@ -1,4 +1,4 @@
-#include "match/NavTravel.h"
+#include "core/match/NavTravel.h"
 
 #include <algorithm>
 #include <cmath>

@@ -9,9 +9,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "goap/FieldDomain.h"
-#include "match/Navigator.h"
-#include "motion/MotionModel.h"
+#include "core/goap/FieldDomain.h"
+#include "core/match/Navigator.h"
+#include "core/motion/MotionModel.h"
 
 namespace eurosim::match {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "world/BoardState.h"
-#include "world/Geometry.h"
+#include "core/world/BoardState.h"
+#include "core/world/Geometry.h"
 
 namespace eurosim::match {
 

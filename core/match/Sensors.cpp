@@ -1,9 +1,9 @@
-#include "match/Sensors.h"
+#include "core/match/Sensors.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "motion/MotionModel.h"
+#include "core/motion/MotionModel.h"
 
 namespace eurosim::match {
 

@@ -3,9 +3,9 @@
 /// opponent geometrically (a disc) within their opening cone and range.
 #include <array>
 
-#include "common/Random.h"
-#include "world/Geometry.h"
-#include "world/Map.h"
+#include "core/common/Random.h"
+#include "core/world/Geometry.h"
+#include "core/world/Map.h"
 
 namespace eurosim::match {
 

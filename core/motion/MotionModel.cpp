@@ -1,4 +1,4 @@
-#include "motion/MotionModel.h"
+#include "core/motion/MotionModel.h"
 
 #include <algorithm>
 #include <cmath>

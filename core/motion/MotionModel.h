@@ -5,8 +5,8 @@
 /// the planner's time estimates and the simulated execution, so the two agree.
 #include <vector>
 
-#include "world/Geometry.h"
-#include "world/Map.h"
+#include "core/world/Geometry.h"
+#include "core/world/Map.h"
 
 namespace eurosim::motion {
 

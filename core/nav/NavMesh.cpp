@@ -1,4 +1,4 @@
-#include "nav/NavMesh.h"
+#include "core/nav/NavMesh.h"
 
 #include <algorithm>
 #include <cassert>

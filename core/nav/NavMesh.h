@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "world/Geometry.h"
-#include "world/Map.h"
+#include "core/world/Geometry.h"
+#include "core/world/Map.h"
 
 namespace eurosim::nav {
 

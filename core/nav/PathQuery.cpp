@@ -1,4 +1,4 @@
-#include "nav/PathQuery.h"
+#include "core/nav/PathQuery.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "nav/NavMesh.h"
+#include "core/nav/NavMesh.h"
 
 namespace eurosim::nav {
 

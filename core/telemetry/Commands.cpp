@@ -1,10 +1,10 @@
-#include "telemetry/Commands.h"
+#include "core/telemetry/Commands.h"
 
 #include <array>
 
-#include "common/JsonReader.h"
-#include "common/Text.h"
-#include "telemetry/PayloadReader.h"
+#include "core/common/JsonReader.h"
+#include "core/common/Text.h"
+#include "core/telemetry/PayloadReader.h"
 
 namespace eurosim::telemetry {
 namespace {

@@ -22,7 +22,7 @@
 #include <variant>
 #include <vector>
 
-#include "telemetry/Telemetry.h"
+#include "core/telemetry/Telemetry.h"
 
 namespace eurosim::telemetry {
 

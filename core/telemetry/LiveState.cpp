@@ -1,9 +1,9 @@
-#include "telemetry/LiveState.h"
+#include "core/telemetry/LiveState.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/Text.h"
+#include "core/common/Text.h"
 
 namespace eurosim::telemetry {
 namespace {

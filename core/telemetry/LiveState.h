@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "telemetry/Telemetry.h"
+#include "core/telemetry/Telemetry.h"
 
 namespace eurosim::telemetry {
 

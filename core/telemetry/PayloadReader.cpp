@@ -1,10 +1,10 @@
-#include "telemetry/PayloadReader.h"
+#include "core/telemetry/PayloadReader.h"
 
 #include <cmath>
 #include <limits>
 
-#include "common/JsonReader.h"
-#include "common/Text.h"
+#include "core/common/JsonReader.h"
+#include "core/common/Text.h"
 
 namespace eurosim::telemetry::detail {
 namespace {

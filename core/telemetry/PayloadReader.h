@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "telemetry/Telemetry.h"
+#include "core/telemetry/Telemetry.h"
 
 namespace eurosim::telemetry::detail {
 

@@ -1,4 +1,4 @@
-#include "telemetry/Recording.h"
+#include "core/telemetry/Recording.h"
 
 #include <array>
 #include <cerrno>
@@ -6,9 +6,9 @@
 #include <cstring>
 #include <limits>
 
-#include "common/AtomicFile.h"
-#include "common/JsonReader.h"
-#include "telemetry/PayloadReader.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/JsonReader.h"
+#include "core/telemetry/PayloadReader.h"
 
 namespace eurosim::telemetry {
 namespace {

@@ -18,8 +18,8 @@
 #include <string_view>
 #include <vector>
 
-#include "common/Text.h"
-#include "telemetry/Telemetry.h"
+#include "core/common/Text.h"
+#include "core/telemetry/Telemetry.h"
 
 namespace eurosim::telemetry {
 

@@ -1,12 +1,12 @@
-#include "telemetry/Telemetry.h"
+#include "core/telemetry/Telemetry.h"
 
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-#include "common/JsonReader.h"
-#include "telemetry/PayloadReader.h"
+#include "core/common/JsonReader.h"
+#include "core/telemetry/PayloadReader.h"
 
 namespace eurosim::telemetry {
 namespace {

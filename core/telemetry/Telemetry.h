@@ -25,8 +25,8 @@
 #include <variant>
 #include <vector>
 
-#include "world/Geometry.h"
-#include "world/Map.h"
+#include "core/world/Geometry.h"
+#include "core/world/Map.h"
 
 namespace eurosim::telemetry {
 

@@ -1,4 +1,4 @@
-#include "world/BoardState.h"
+#include "core/world/BoardState.h"
 
 namespace eurosim {
 

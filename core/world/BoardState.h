@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "world/Map.h"
+#include "core/world/Map.h"
 
 namespace eurosim {
 

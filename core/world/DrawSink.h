@@ -3,8 +3,8 @@
 /// implements it on screen; tests implement it to record calls. The engine never draws by itself.
 #include <string>
 
-#include "world/Geometry.h"
-#include "world/Map.h"
+#include "core/world/Geometry.h"
+#include "core/world/Map.h"
 
 namespace eurosim {
 

@@ -1,4 +1,4 @@
-#include "world/Geometry.h"
+#include "core/world/Geometry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "world/Map.h"
+#include "core/world/Map.h"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
-#include "world/DrawSink.h"
+#include "core/world/DrawSink.h"
 
-#include "world/BoardState.h"
+#include "core/world/BoardState.h"
 
 #include <cmath>
 

@@ -1,11 +1,11 @@
-#include "world/MapFile.h"
+#include "core/world/MapFile.h"
 
 #include <cmath>
 
-#include "common/JsonReader.h"
-#include "common/Text.h"
-#include "world/MapLimits.h"
-#include "world/MapValidation.h"
+#include "core/common/JsonReader.h"
+#include "core/common/Text.h"
+#include "core/world/MapLimits.h"
+#include "core/world/MapValidation.h"
 
 namespace eurosim {
 namespace {

@@ -4,9 +4,9 @@
 #include <optional>
 #include <string>
 
-#include "common/AtomicFile.h"
-#include "common/Diagnostics.h"
-#include "world/Map.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/Diagnostics.h"
+#include "core/world/Map.h"
 
 namespace eurosim {
 

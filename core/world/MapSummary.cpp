@@ -1,9 +1,9 @@
-#include "world/MapSummary.h"
+#include "core/world/MapSummary.h"
 
 #include <iomanip>
 #include <sstream>
 
-#include "common/JsonReader.h"
+#include "core/common/JsonReader.h"
 
 namespace eurosim {
 namespace {

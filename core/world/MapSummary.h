@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "world/Map.h"
-#include "world/Scoring.h"
+#include "core/world/Map.h"
+#include "core/world/Scoring.h"
 
 namespace eurosim {
 

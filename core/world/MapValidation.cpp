@@ -1,4 +1,4 @@
-#include "world/MapValidation.h"
+#include "core/world/MapValidation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <optional>
 #include <unordered_map>
 
-#include "common/JsonReader.h"
-#include "world/MapLimits.h"
+#include "core/common/JsonReader.h"
+#include "core/world/MapLimits.h"
 
 namespace eurosim {
 namespace {

@@ -2,8 +2,8 @@
 /// Semantic checks of a structurally valid map: geometry inside the field, nothing inside obstacles,
 /// unique ids, reachable starts. Shared by the loader, `eurosim map check` and the GUI editor's live
 /// validation, so that all three print the same messages.
-#include "common/Diagnostics.h"
-#include "world/Map.h"
+#include "core/common/Diagnostics.h"
+#include "core/world/Map.h"
 
 namespace eurosim {
 

@@ -1,4 +1,4 @@
-#include "world/Scoring.h"
+#include "core/world/Scoring.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "world/BoardState.h"
-#include "world/Map.h"
+#include "core/world/BoardState.h"
+#include "core/world/Map.h"
 
 namespace eurosim {
 

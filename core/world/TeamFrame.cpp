@@ -1,4 +1,4 @@
-#include "world/TeamFrame.h"
+#include "core/world/TeamFrame.h"
 
 #include <algorithm>
 #include <cmath>

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "world/DrawSink.h"
-#include "world/Map.h"
+#include "core/world/DrawSink.h"
+#include "core/world/Map.h"
 
 namespace eurosim {
 

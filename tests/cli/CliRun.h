@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "../core/TestUtil.h"
+#include "tests/core/TestUtil.h"
 
 namespace eurosim::test {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "CliRun.h"
+#include "tests/cli/CliRun.h"
 
 namespace {
 using eurosim::test::CliRun;

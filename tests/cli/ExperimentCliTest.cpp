@@ -8,7 +8,7 @@
 #include <regex>
 #include <sstream>
 
-#include "CliRun.h"
+#include "tests/cli/CliRun.h"
 
 namespace {
 namespace fs = std::filesystem;

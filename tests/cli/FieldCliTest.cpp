@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "CliRun.h"
+#include "tests/cli/CliRun.h"
 
 namespace {
 

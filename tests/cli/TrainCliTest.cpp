@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "CliRun.h"
-#include "experiment/Runner.h"
-#include "learn/PolicyFile.h"
-#include "learn/Recipes.h"
+#include "tests/cli/CliRun.h"
+#include "core/experiment/Runner.h"
+#include "core/learn/PolicyFile.h"
+#include "core/learn/Recipes.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -39,7 +39,7 @@ nlohmann::json train_json(const std::string& args, const std::string& name) {
 TEST(TrainCli, ARecipeThroughTheCliGivesTheRunnersPolicyByteForByte) {
   using namespace eurosim::experiment;
   const ExperimentSpec& e = *find_experiment("stability");
-  const eurosim::workbench::Loaded<MapSet> maps = load_maps(e, kMaps + "/thesis");
+  const eurosim::Loaded<MapSet> maps = load_maps(e, kMaps + "/thesis");
   ASSERT_TRUE(maps.ok()) << maps.error;
 #ifdef EUROSIM_SANITIZED_BUILD
   const int episodes = 40;
@@ -55,7 +55,7 @@ TEST(TrainCli, ARecipeThroughTheCliGivesTheRunnersPolicyByteForByte) {
                                  std::to_string(episodes) + " -o " + out);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     Settings s = resolve(e, {});
-    const JobSpec job{0, variant, 0, eurosim::workbench::run_seed(5, 0), episodes};
+    const JobSpec job{0, variant, 0, eurosim::learn::run_seed(5, 0), episodes};
     const JobResult runner = run_job(e, s, job, *maps.value);
     EXPECT_EQ(read_text(out), eurosim::learn::serialize_policy(runner.policy));
     fs::remove(out);

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "TestUtil.h"
-#include "world/MapFile.h"
+#include "tests/core/TestUtil.h"
+#include "core/world/MapFile.h"
 
 using namespace eurosim;
 namespace fs = std::filesystem;

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "TestUtil.h"
-#include "world/MapFile.h"
+#include "tests/core/TestUtil.h"
+#include "core/world/MapFile.h"
 
 using namespace eurosim;
 

@@ -7,9 +7,9 @@
 #include <functional>
 #include <set>
 
-#include "TestUtil.h"
-#include "experiment/Report.h"
-#include "grid/MapGenerator.h"
+#include "tests/core/TestUtil.h"
+#include "core/experiment/Report.h"
+#include "core/grid/MapGenerator.h"
 
 using namespace eurosim;
 using namespace eurosim::experiment;
@@ -22,7 +22,7 @@ const MapSet& maps_for(const ExperimentSpec& e) {
   static std::map<std::string, MapSet> cache;
   auto it = cache.find(e.name);
   if (it == cache.end()) {
-    workbench::Loaded<MapSet> m = load_maps(e, kThesisMaps);
+    Loaded<MapSet> m = load_maps(e, kThesisMaps);
     EXPECT_TRUE(m.ok()) << m.error;
     it = cache.emplace(e.name, m.ok() ? *m.value : MapSet{}).first;
   }
@@ -351,7 +351,7 @@ TEST(ExperimentJobs, JobFilesRoundTripAndNameBadFields) {
   const Settings s = tiny(e, 1, 100);
   const JobResult r = run_job(e, s, plan_jobs(e, s).at(2), maps_for(e));
   const std::string text = serialize_job(r);
-  workbench::Loaded<JobResult> back = parse_job(text, "job.json");
+  Loaded<JobResult> back = parse_job(text, "job.json");
   ASSERT_TRUE(back.ok()) << back.error;
   EXPECT_EQ(serialize_job(*back.value), text);
 
@@ -359,11 +359,11 @@ TEST(ExperimentJobs, JobFilesRoundTripAndNameBadFields) {
   const std::string pf = "\"pf\": ";
   const std::size_t at = bad.find(pf) + pf.size();
   bad.replace(at, bad.find(',', at) - at, "\"x\"");
-  workbench::Loaded<JobResult> broken = parse_job(bad, "job.json");
+  Loaded<JobResult> broken = parse_job(bad, "job.json");
   EXPECT_FALSE(broken.ok());
   EXPECT_NE(broken.error.find("job.json: maps[0].pf: expected a number"), std::string::npos) << broken.error;
 
-  workbench::Loaded<JobResult> policy_file = parse_job(learn::serialize_policy(r.policy), "p.json");
+  Loaded<JobResult> policy_file = parse_job(learn::serialize_policy(r.policy), "p.json");
   EXPECT_FALSE(policy_file.ok());
   EXPECT_NE(policy_file.error.find("p.json"), std::string::npos) << policy_file.error;
   EXPECT_FALSE(parse_job("{\"format\": \"eurosim-experiment-job\"", "cut.json").ok());
@@ -379,11 +379,11 @@ TEST(ExperimentJobs, MergeNeedsEveryJobOfOneRun) {
   for (std::size_t i = 0; i < results.size(); ++i) {
     ASSERT_TRUE(write_job_file(i % 2 ? b : a, results[i]).ok);
   }
-  workbench::Loaded<std::vector<JobResult>> only_a = load_job_dirs({a});
+  Loaded<std::vector<JobResult>> only_a = load_job_dirs({a});
   EXPECT_FALSE(only_a.ok());
   EXPECT_NE(only_a.error.find("4 of 8 jobs are missing: job 1 (SMSF run 1)"), std::string::npos) << only_a.error;
 
-  workbench::Loaded<std::vector<JobResult>> both = load_job_dirs({a, b});
+  Loaded<std::vector<JobResult>> both = load_job_dirs({a, b});
   ASSERT_TRUE(both.ok()) << both.error;
   ASSERT_EQ(both.value->size(), jobs.size());
   for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(results_of((*both.value)[i]), results_of(results[i]));
@@ -394,7 +394,7 @@ TEST(ExperimentJobs, MergeNeedsEveryJobOfOneRun) {
   other.seed = 99;
   JobResult stranger = run_job(e, other, plan_jobs(e, other)[0], maps_for(e));
   ASSERT_TRUE(write_job_file(temp_dir("merge_c"), stranger).ok);
-  workbench::Loaded<std::vector<JobResult>> mixed =
+  Loaded<std::vector<JobResult>> mixed =
       load_job_dirs({a, b, (std::filesystem::temp_directory_path() / ("eurosim_experiment_merge_c_" + std::to_string(::getpid()))).string()});
   EXPECT_FALSE(mixed.ok());
   EXPECT_NE(mixed.error.find("belongs to another run"), std::string::npos) << mixed.error;

@@ -1,9 +1,9 @@
 // Feature extractors: names, ranges over many random states, and hand-computed values.
 #include <gtest/gtest.h>
 
-#include "common/Random.h"
-#include "grid/MapGenerator.h"
-#include "learn/Features.h"
+#include "core/common/Random.h"
+#include "core/grid/MapGenerator.h"
+#include "core/learn/Features.h"
 
 using namespace eurosim;
 using namespace eurosim::learn;

@@ -4,14 +4,14 @@
 
 #include <cmath>
 
-#include "PlannerUtil.h"
-#include "TestUtil.h"
-#include "common/Random.h"
-#include "field/FieldModel.h"
-#include "goap/FieldDomain.h"
-#include "match/Match.h"
-#include "match/NavMeshNavigator.h"
-#include "motion/MotionModel.h"
+#include "tests/core/PlannerUtil.h"
+#include "tests/core/TestUtil.h"
+#include "core/common/Random.h"
+#include "core/field/FieldModel.h"
+#include "core/goap/FieldDomain.h"
+#include "core/match/Match.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/motion/MotionModel.h"
 
 using namespace eurosim;
 using namespace eurosim::goap;

@@ -4,15 +4,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "PolicyUtil.h"
-#include "PlannerUtil.h"
-#include "TestUtil.h"
-#include "common/Random.h"
-#include "goap/Explanation.h"
-#include "goap/FieldDomain.h"
-#include "goap/FieldPolicyRater.h"
-#include "grid/MapGenerator.h"
-#include "learn/SarsaTrainer.h"
+#include "tests/core/PolicyUtil.h"
+#include "tests/core/PlannerUtil.h"
+#include "tests/core/TestUtil.h"
+#include "core/common/Random.h"
+#include "core/goap/Explanation.h"
+#include "core/goap/FieldDomain.h"
+#include "core/goap/FieldPolicyRater.h"
+#include "core/grid/MapGenerator.h"
+#include "core/learn/SarsaTrainer.h"
 
 using namespace eurosim;
 using namespace eurosim::goap;

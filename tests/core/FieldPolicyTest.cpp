@@ -4,16 +4,16 @@
 
 #include <cmath>
 
-#include "TestUtil.h"
-#include "common/Random.h"
-#include "goap/FieldPolicyRater.h"
-#include "goap/Planner.h"
-#include "field/FieldModel.h"
-#include "field/FieldSolver.h"
-#include "field/FieldTrainer.h"
-#include "learn/PolicyFile.h"
-#include "match/Match.h"
-#include "match/NavMeshNavigator.h"
+#include "tests/core/TestUtil.h"
+#include "core/common/Random.h"
+#include "core/goap/FieldPolicyRater.h"
+#include "core/goap/Planner.h"
+#include "core/field/FieldModel.h"
+#include "core/field/FieldSolver.h"
+#include "core/field/FieldTrainer.h"
+#include "core/learn/PolicyFile.h"
+#include "core/match/Match.h"
+#include "core/match/NavMeshNavigator.h"
 
 using namespace eurosim;
 
@@ -36,16 +36,14 @@ field::FieldTrainConfig short_training(std::uint64_t seed, learn::Approximator a
   return c;
 }
 
+/// The policy file of a run, without its provenance (program version, map hash, opponents): the pinned hash
+/// below is of what was learnt.
 std::string policy_text(const field::FieldTrainConfig& c, const field::FieldTrainResult& r) {
-  learn::Policy p;
-  p.features = c.features;
-  p.q = r.q;
-  p.params_name = c.params_name;
-  p.params = c.params;
-  p.seed = c.seed;
-  p.episodes = r.episodes_run;
-  p.curve = r.curve;
+  learn::Policy p = learn::make_policy(field::field_recipe(c, shipped()), r);
   p.program_version = "test";
+  p.maps.clear();
+  p.opponents.clear();
+  p.match_s = 0.0;
   return learn::serialize_policy(p);
 }
 

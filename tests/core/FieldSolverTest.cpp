@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <functional>
 
-#include "PlannerUtil.h"
-#include "TestUtil.h"
-#include "common/Random.h"
-#include "field/FieldModel.h"
-#include "field/FieldSolver.h"
-#include "field/PlanFile.h"
+#include "tests/core/PlannerUtil.h"
+#include "tests/core/TestUtil.h"
+#include "core/common/Random.h"
+#include "core/field/FieldModel.h"
+#include "core/field/FieldSolver.h"
+#include "core/field/PlanFile.h"
 
 using namespace eurosim;
 using namespace eurosim::goap;

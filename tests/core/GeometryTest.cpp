@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "world/Geometry.h"
+#include "core/world/Geometry.h"
 
 using namespace eurosim;
 

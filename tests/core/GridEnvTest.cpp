@@ -1,7 +1,7 @@
 // The grid experiment's rules on small hand-built maps with hand-computed expectations.
 #include <gtest/gtest.h>
 
-#include "grid/GridEnv.h"
+#include "core/grid/GridEnv.h"
 
 using namespace eurosim;
 using grid::GridAction;

@@ -4,13 +4,13 @@
 #include <algorithm>
 #include <limits>
 
-#include "LearnFixtures.h"
-#include "common/Random.h"
-#include "grid/GreedyCompletion.h"
-#include "grid/GridSolver.h"
-#include "grid/MapGenerator.h"
-#include "world/MapFile.h"
-#include "world/MapValidation.h"
+#include "tests/core/LearnFixtures.h"
+#include "core/common/Random.h"
+#include "core/grid/GreedyCompletion.h"
+#include "core/grid/GridSolver.h"
+#include "core/grid/MapGenerator.h"
+#include "core/world/MapFile.h"
+#include "core/world/MapValidation.h"
 
 using namespace eurosim;
 using namespace eurosim::grid;

@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/AtomicFile.h"
-#include "common/JsonReader.h"
-#include "common/Text.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/JsonReader.h"
+#include "core/common/Text.h"
 
 using namespace eurosim;
 namespace fs = std::filesystem;

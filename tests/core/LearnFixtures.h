@@ -5,7 +5,7 @@
 #include <cstring>
 #include <string>
 
-#include "learn/SarsaTrainer.h"
+#include "core/learn/SarsaTrainer.h"
 
 namespace eurosim::learn {
 

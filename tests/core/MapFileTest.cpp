@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "TestUtil.h"
-#include "world/MapFile.h"
-#include "world/MapSummary.h"
+#include "tests/core/TestUtil.h"
+#include "core/world/MapFile.h"
+#include "core/world/MapSummary.h"
 
 using namespace eurosim;
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <functional>
 
-#include "TestUtil.h"
-#include "match/Match.h"
-#include "match/MatchRecord.h"
-#include "match/NavMeshNavigator.h"
+#include "tests/core/TestUtil.h"
+#include "core/match/Match.h"
+#include "core/match/MatchRecord.h"
+#include "core/match/NavMeshNavigator.h"
 
 using namespace eurosim;
 using namespace eurosim::match;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "TestUtil.h"
+#include "tests/core/TestUtil.h"
 
 using namespace eurosim;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "motion/MotionModel.h"
+#include "core/motion/MotionModel.h"
 
 using namespace eurosim;
 using namespace eurosim::motion;

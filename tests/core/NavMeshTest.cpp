@@ -12,10 +12,10 @@
 #include <queue>
 #include <sstream>
 
-#include "TestUtil.h"
-#include "common/Random.h"
-#include "nav/NavMesh.h"
-#include "nav/PathQuery.h"
+#include "tests/core/TestUtil.h"
+#include "core/common/Random.h"
+#include "core/nav/NavMesh.h"
+#include "core/nav/PathQuery.h"
 
 namespace {
 

@@ -4,15 +4,15 @@
 
 #include <cmath>
 
-#include "common/Random.h"
-#include "goap/Explanation.h"
-#include "goap/GridDomain.h"
-#include "goap/GridPolicyRater.h"
-#include "goap/Planner.h"
-#include "grid/GridSolver.h"
-#include "grid/MapGenerator.h"
-#include "learn/SarsaTrainer.h"
-#include "PlannerUtil.h"
+#include "core/common/Random.h"
+#include "core/goap/Explanation.h"
+#include "core/goap/GridDomain.h"
+#include "core/goap/GridPolicyRater.h"
+#include "core/goap/Planner.h"
+#include "core/grid/GridSolver.h"
+#include "core/grid/MapGenerator.h"
+#include "core/learn/SarsaTrainer.h"
+#include "tests/core/PlannerUtil.h"
 
 using namespace eurosim;
 using namespace eurosim::goap;

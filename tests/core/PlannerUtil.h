@@ -2,8 +2,8 @@
 // Helpers shared by the planner tests of both domains.
 #include <vector>
 
-#include "common/Random.h"
-#include "goap/Domain.h"
+#include "core/common/Random.h"
+#include "core/goap/Domain.h"
 
 namespace eurosim::test {
 

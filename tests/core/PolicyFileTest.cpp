@@ -1,7 +1,7 @@
 // Policy files: exact round trip and validation of bad files.
 #include <gtest/gtest.h>
 
-#include "learn/PolicyFile.h"
+#include "core/learn/PolicyFile.h"
 
 using namespace eurosim;
 using namespace eurosim::learn;

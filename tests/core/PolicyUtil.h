@@ -3,9 +3,9 @@
 // ActionStates+Time+StaticThreat, trained briefly on a generated Medium grid map.
 #include <string>
 
-#include "common/Random.h"
-#include "grid/MapGenerator.h"
-#include "learn/SarsaTrainer.h"
+#include "core/common/Random.h"
+#include "core/grid/MapGenerator.h"
+#include "core/learn/SarsaTrainer.h"
 
 namespace eurosim::test {
 

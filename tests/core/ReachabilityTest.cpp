@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "world/MapFile.h"
-#include "world/MapLimits.h"
-#include "world/MapValidation.h"
+#include "core/world/MapFile.h"
+#include "core/world/MapLimits.h"
+#include "core/world/MapValidation.h"
 
 using namespace eurosim;
 

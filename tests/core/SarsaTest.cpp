@@ -5,11 +5,11 @@
 #include <cstring>
 #include <memory>
 
-#include "grid/MapGenerator.h"
-#include "grid/GridSolver.h"
-#include "common/Random.h"
-#include "learn/SarsaTrainer.h"
-#include "LearnFixtures.h"
+#include "core/grid/MapGenerator.h"
+#include "core/grid/GridSolver.h"
+#include "core/common/Random.h"
+#include "core/learn/SarsaTrainer.h"
+#include "tests/core/LearnFixtures.h"
 
 using namespace eurosim;
 using namespace eurosim::learn;

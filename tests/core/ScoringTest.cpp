@@ -1,8 +1,8 @@
 // Hand-computed scores for each rule of both rule sets.
 #include <gtest/gtest.h>
 
-#include "TestUtil.h"
-#include "world/Scoring.h"
+#include "tests/core/TestUtil.h"
+#include "core/world/Scoring.h"
 
 using namespace eurosim;
 

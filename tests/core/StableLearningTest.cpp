@@ -6,16 +6,16 @@
 #include <cmath>
 #include <memory>
 
-#include "LearnFixtures.h"
-#include "TestUtil.h"
-#include "goap/FieldDomain.h"
-#include "common/Random.h"
-#include "goap/GridDomain.h"
-#include "goap/GridPolicyRater.h"
-#include "grid/GridSolver.h"
-#include "grid/MapGenerator.h"
-#include "learn/PolicyFile.h"
-#include "world/Scoring.h"
+#include "tests/core/LearnFixtures.h"
+#include "tests/core/TestUtil.h"
+#include "core/goap/FieldDomain.h"
+#include "core/common/Random.h"
+#include "core/goap/GridDomain.h"
+#include "core/goap/GridPolicyRater.h"
+#include "core/grid/GridSolver.h"
+#include "core/grid/MapGenerator.h"
+#include "core/learn/PolicyFile.h"
+#include "core/world/Scoring.h"
 
 using namespace eurosim;
 using namespace eurosim::learn;

@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "TestUtil.h"
-#include "learn/PolicyFile.h"
-#include "match/Match.h"
-#include "match/MatchRecord.h"
-#include "match/NavMeshNavigator.h"
-#include "world/TeamFrame.h"
+#include "tests/core/TestUtil.h"
+#include "core/learn/PolicyFile.h"
+#include "core/match/Match.h"
+#include "core/match/MatchRecord.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/world/TeamFrame.h"
 
 using namespace eurosim;
 

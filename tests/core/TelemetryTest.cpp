@@ -7,15 +7,15 @@
 #include <cstdio>
 #include <random>
 
-#include "TestUtil.h"
-#include "match/Match.h"
-#include "match/MatchRecord.h"
-#include "match/NavMeshNavigator.h"
-#include "common/JsonReader.h"
-#include "telemetry/Commands.h"
-#include "telemetry/LiveState.h"
-#include "telemetry/Recording.h"
-#include "telemetry/Telemetry.h"
+#include "tests/core/TestUtil.h"
+#include "core/match/Match.h"
+#include "core/match/MatchRecord.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/common/JsonReader.h"
+#include "core/telemetry/Commands.h"
+#include "core/telemetry/LiveState.h"
+#include "core/telemetry/Recording.h"
+#include "core/telemetry/Telemetry.h"
 
 using namespace eurosim;
 using namespace eurosim::telemetry;

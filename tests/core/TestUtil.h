@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "common/AtomicFile.h"
-#include "world/MapFile.h"
+#include "core/common/AtomicFile.h"
+#include "core/world/MapFile.h"
 
 namespace eurosim::test {
 

@@ -3,7 +3,6 @@
 # -DEUROSIM_FUZZ=ON (clang only) each also becomes a libFuzzer executable fuzz_NAME.
 add_library(eurosim_fuzz_targets STATIC FuzzTargets.cpp)
 target_link_libraries(eurosim_fuzz_targets PUBLIC eurosim::core)
-target_include_directories(eurosim_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(eurosim_fuzz_targets PRIVATE
   EUROSIM_FUZZ_STATE_MAP="${CMAKE_SOURCE_DIR}/maps/thesis/small_1.json")
 eurosim_warnings(eurosim_fuzz_targets)

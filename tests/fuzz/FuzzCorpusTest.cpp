@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "../core/TestUtil.h"
-#include "FuzzTargets.h"
+#include "tests/core/TestUtil.h"
+#include "tests/fuzz/FuzzTargets.h"
 
 namespace {
 namespace fs = std::filesystem;

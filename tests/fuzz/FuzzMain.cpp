@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "FuzzTargets.h"
+#include "tests/fuzz/FuzzTargets.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const eurosim::fuzz::Target& t = eurosim::fuzz::targets().at(EUROSIM_FUZZ_TARGET);

@@ -1,4 +1,4 @@
-#include "FuzzTargets.h"
+#include "tests/fuzz/FuzzTargets.h"
 
 #include <algorithm>
 #include <type_traits>
@@ -6,18 +6,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/JsonReader.h"
-#include "common/Text.h"
-#include "experiment/Runner.h"
-#include "goap/GridDomain.h"
-#include "goap/StateFile.h"
-#include "learn/PolicyFile.h"
-#include "telemetry/Commands.h"
-#include "telemetry/LiveState.h"
-#include "telemetry/Recording.h"
-#include "telemetry/Telemetry.h"
-#include "world/MapFile.h"
-#include "world/MapLimits.h"
+#include "core/common/JsonReader.h"
+#include "core/common/Text.h"
+#include "core/experiment/Runner.h"
+#include "core/goap/GridDomain.h"
+#include "core/goap/StateFile.h"
+#include "core/learn/PolicyFile.h"
+#include "core/telemetry/Commands.h"
+#include "core/telemetry/LiveState.h"
+#include "core/telemetry/Recording.h"
+#include "core/telemetry/Telemetry.h"
+#include "core/world/MapFile.h"
+#include "core/world/MapLimits.h"
 
 namespace eurosim::fuzz {
 namespace {
@@ -261,7 +261,7 @@ std::string command(std::string_view input) {
 }
 
 std::string experiment_job(std::string_view input) {
-  const workbench::Loaded<experiment::JobResult> r = experiment::parse_job(std::string(input), "input");
+  const Loaded<experiment::JobResult> r = experiment::parse_job(std::string(input), "input");
   if (!r.ok() && r.error.empty()) return "job: rejected without a message";
   for (std::size_t at = 0, next = 0; at < r.error.size(); at = next + 1) {  // one problem per line
     next = std::min(r.error.find('\n', at), r.error.size());
@@ -270,7 +270,7 @@ std::string experiment_job(std::string_view input) {
   if (!r.ok()) return {};
   if (auto m = check_accepted_json(input, "job"); !m.empty()) return m;
   const std::string text = experiment::serialize_job(*r.value);
-  const workbench::Loaded<experiment::JobResult> again = experiment::parse_job(text, "input");
+  const Loaded<experiment::JobResult> again = experiment::parse_job(text, "input");
   if (!again.ok()) return "job: an accepted job does not read back: " + again.error;
   if (experiment::serialize_job(*again.value) != text) return "job: the text changes when read and written again";
   return {};

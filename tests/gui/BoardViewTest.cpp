@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
-#include "BoardView.h"
-#include "Layout.h"
-#include "Theme.h"
+#include "render/BoardView.h"
+#include "render/Layout.h"
+#include "render/Theme.h"
 
 namespace eurosim::render {
 namespace {

@@ -7,7 +7,7 @@
 #include <chrono>
 #include <thread>
 
-#include "ScreenshotUtil.h"
+#include "tests/gui/ScreenshotUtil.h"
 
 namespace eurosim::render {
 namespace {

@@ -1,7 +1,7 @@
 // Hit testing for the board's hover tooltips (pure: no ImGui context needed).
 #include <gtest/gtest.h>
 
-#include "BoardView.h"
+#include "render/BoardView.h"
 
 namespace eurosim::render {
 namespace {

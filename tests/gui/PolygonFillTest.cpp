@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "PolygonFill.h"
+#include "render/PolygonFill.h"
 
 namespace eurosim::render {
 namespace {

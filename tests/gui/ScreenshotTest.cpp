@@ -1,6 +1,6 @@
 // The headless screenshot path end to end: the real map rendered under a (virtual) display, read back from the
 // PNG, and checked pixel by pixel at field points computed with the same view the GUI uses.
-#include "ScreenshotUtil.h"
+#include "tests/gui/ScreenshotUtil.h"
 
 namespace eurosim::render {
 namespace {

@@ -11,9 +11,9 @@
 #include <memory>
 #include <string>
 
-#include "Gui.h"
-#include "Theme.h"
-#include "world/MapFile.h"
+#include "render/Gui.h"
+#include "render/Theme.h"
+#include "core/world/MapFile.h"
 
 namespace eurosim::render {
 
@@ -38,7 +38,7 @@ inline bool display_required() {
 
 /// The shipped board theme (assets/theme/board.json), loaded once; a broken file fails the test.
 inline const Theme& shipped_theme() {
-  static const workbench::Loaded<Theme> theme = load_theme_file(EUROSIM_THEME);
+  static const Loaded<Theme> theme = load_theme_file(EUROSIM_THEME);
   static const Theme none;
   if (!theme.ok()) ADD_FAILURE() << theme.error;
   return theme.ok() ? *theme.value : none;

@@ -3,9 +3,9 @@
 
 #include <fstream>
 
-#include "ScreenshotUtil.h"
-#include "Theme.h"
-#include "common/AtomicFile.h"
+#include "tests/gui/ScreenshotUtil.h"
+#include "render/Theme.h"
+#include "core/common/AtomicFile.h"
 
 namespace eurosim::render {
 namespace {
@@ -17,7 +17,7 @@ std::string shipped_text() {
 }
 
 /// The shipped theme with `from` replaced by `to` (once), parsed.
-workbench::Loaded<Theme> edited(const std::string& from, const std::string& to) {
+Loaded<Theme> edited(const std::string& from, const std::string& to) {
   std::string text = shipped_text();
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -26,7 +26,7 @@ workbench::Loaded<Theme> edited(const std::string& from, const std::string& to) 
 }
 
 TEST(ThemeFile, TheShippedThemeHasEveryRole) {
-  const workbench::Loaded<Theme> t = load_theme_file(EUROSIM_THEME);
+  const Loaded<Theme> t = load_theme_file(EUROSIM_THEME);
   ASSERT_TRUE(t.ok()) << t.error;
   EXPECT_EQ(t.value->name, "Eurobot 2015");
   for (int i = 0; i < kDrawRoleCount; ++i) {
@@ -44,7 +44,7 @@ TEST(ThemeFile, TheShippedThemeHasEveryRole) {
 }
 
 TEST(ThemeFile, ColoursMayCarryAlpha) {
-  const workbench::Loaded<Theme> t = edited("\"cup\": {\"colour\": \"#eceef4\"", "\"cup\": {\"colour\": \"#eceef480\"");
+  const Loaded<Theme> t = edited("\"cup\": {\"colour\": \"#eceef4\"", "\"cup\": {\"colour\": \"#eceef480\"");
   ASSERT_TRUE(t.ok()) << t.error;
   EXPECT_TRUE((t.value->colour_for(DrawRole::Cup, Team::Common) == Rgba{0xec, 0xee, 0xf4, 0x80}));
 }
@@ -66,7 +66,7 @@ TEST(ThemeFile, EveryProblemIsNamedByItsPath) {
       {"\"table\": {\"colour\"", "\"table\": {\"color\"", "t.json: roles.table.color: unknown key"},
   };
   for (const Case& c : cases) {
-    const workbench::Loaded<Theme> t = edited(c.from, c.to);
+    const Loaded<Theme> t = edited(c.from, c.to);
     EXPECT_FALSE(t.ok()) << c.to;
     EXPECT_NE(t.error.find(c.expected), std::string::npos) << "expected: " << c.expected << "\ngot: " << t.error;
   }

@@ -2,9 +2,9 @@
 // the screenshot tests rely on.
 #include <gtest/gtest.h>
 
-#include "Layout.h"
-#include "Theme.h"
-#include "ViewTransform.h"
+#include "render/Layout.h"
+#include "render/Theme.h"
+#include "render/ViewTransform.h"
 
 namespace eurosim::render {
 namespace {
@@ -82,7 +82,7 @@ TEST(Layout, TheScreenshotViewShowsTheWholeFieldInsideTheBoard) {
 }
 
 TEST(Theme, ZonesAreLighterButKeepTheTeamHue) {
-  const workbench::Loaded<Theme> loaded = load_theme_file(EUROSIM_THEME);
+  const Loaded<Theme> loaded = load_theme_file(EUROSIM_THEME);
   ASSERT_TRUE(loaded.ok()) << loaded.error;
   const Theme& theme = *loaded.value;
   EXPECT_FALSE(theme.colour_for(DrawRole::Stand, Team::Yellow) == theme.colour_for(DrawRole::Stand, Team::Green));

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <set>
 
-#include "ScreenshotUtil.h"
-#include "learn/PolicyFile.h"
-#include "match/MatchRecord.h"
-#include "match/NavMeshNavigator.h"
+#include "tests/gui/ScreenshotUtil.h"
+#include "core/learn/PolicyFile.h"
+#include "core/match/MatchRecord.h"
+#include "core/match/NavMeshNavigator.h"
 #include "workbench/MatchSession.h"
 
 namespace eurosim::render {

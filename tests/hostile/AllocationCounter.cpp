@@ -1,4 +1,4 @@
-#include "AllocationCounter.h"
+#include "tests/hostile/AllocationCounter.h"
 
 #include <malloc.h>
 

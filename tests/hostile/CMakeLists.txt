@@ -6,7 +6,7 @@ add_executable(eurosim_hostile_tests
   HostileLoadersTest.cpp
   HostileCliTest.cpp
 )
-target_link_libraries(eurosim_hostile_tests PRIVATE eurosim::core GTest::gtest_main)
+target_link_libraries(eurosim_hostile_tests PRIVATE eurosim::core eurosim::workbench GTest::gtest_main)
 target_compile_definitions(eurosim_hostile_tests PRIVATE
   EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
   EUROSIM_BINARY="$<TARGET_FILE:eurosim>")

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "HostileInputs.h"
-#include "common/AtomicFile.h"
+#include "tests/hostile/HostileInputs.h"
+#include "core/common/AtomicFile.h"
 
 namespace eurosim::test {
 namespace {

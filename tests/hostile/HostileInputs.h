@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "world/MapLimits.h"
+#include "core/world/MapLimits.h"
 
 namespace eurosim::test::hostile {
 

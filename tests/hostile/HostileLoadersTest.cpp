@@ -9,21 +9,21 @@
 #include <filesystem>
 #include <functional>
 
-#include "AllocationCounter.h"
-#include "HostileInputs.h"
-#include "common/AtomicFile.h"
-#include "common/JsonReader.h"
-#include "common/Text.h"
-#include "experiment/Runner.h"
-#include "goap/GridDomain.h"
-#include "goap/StateFile.h"
-#include "field/PlanFile.h"
-#include "learn/PolicyFile.h"
-#include "telemetry/Commands.h"
-#include "telemetry/LiveState.h"
-#include "telemetry/Recording.h"
+#include "tests/hostile/AllocationCounter.h"
+#include "tests/hostile/HostileInputs.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/JsonReader.h"
+#include "core/common/Text.h"
+#include "core/experiment/Runner.h"
+#include "core/goap/GridDomain.h"
+#include "core/goap/StateFile.h"
+#include "core/field/PlanFile.h"
+#include "core/learn/PolicyFile.h"
+#include "core/telemetry/Commands.h"
+#include "core/telemetry/LiveState.h"
+#include "core/telemetry/Recording.h"
 #include "workbench/Settings.h"
-#include "world/MapFile.h"
+#include "core/world/MapFile.h"
 
 namespace eurosim::test {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <unistd.h>
 
-#include "NetTestUtil.h"
+#include "tests/net/NetTestUtil.h"
 
 namespace eurosim::test {
 namespace {

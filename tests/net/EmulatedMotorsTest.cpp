@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "EmulatedMotors.h"
+#include "net/EmulatedMotors.h"
 
 namespace eurosim::net {
 namespace {

@@ -6,9 +6,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "CurveKeys.h"
-#include "Endpoint.h"
-#include "TelemetryPublisher.h"
+#include "net/CurveKeys.h"
+#include "net/Endpoint.h"
+#include "net/TelemetryPublisher.h"
 
 namespace eurosim::net {
 namespace {

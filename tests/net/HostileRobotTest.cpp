@@ -6,11 +6,11 @@
 
 #include <zmq.hpp>
 
-#include "ChildProcess.h"
-#include "NetTestUtil.h"
-#include "TelemetrySubscriber.h"
-#include "common/Text.h"
-#include "telemetry/Recording.h"
+#include "tests/net/ChildProcess.h"
+#include "tests/net/NetTestUtil.h"
+#include "net/TelemetrySubscriber.h"
+#include "core/common/Text.h"
+#include "core/telemetry/Recording.h"
 
 namespace eurosim::test {
 namespace {

@@ -7,10 +7,10 @@
 #include <string>
 #include <thread>
 
-#include "CommandClient.h"
-#include "RobotEmulator.h"
-#include "telemetry/Commands.h"
-#include "world/MapFile.h"
+#include "net/CommandClient.h"
+#include "net/RobotEmulator.h"
+#include "core/telemetry/Commands.h"
+#include "core/world/MapFile.h"
 
 namespace eurosim::test {
 

@@ -5,11 +5,11 @@
 #include <chrono>
 #include <thread>
 
-#include "NetTestUtil.h"
-#include "RemoteMotors.h"
-#include "learn/PolicyFile.h"
-#include "match/Match.h"
-#include "match/NavMeshNavigator.h"
+#include "tests/net/NetTestUtil.h"
+#include "net/RemoteMotors.h"
+#include "core/learn/PolicyFile.h"
+#include "core/match/Match.h"
+#include "core/match/NavMeshNavigator.h"
 
 namespace eurosim::test {
 namespace {

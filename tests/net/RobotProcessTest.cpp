@@ -9,10 +9,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "ChildProcess.h"
-#include "NetTestUtil.h"
-#include "TelemetrySubscriber.h"
-#include "telemetry/Recording.h"
+#include "tests/net/ChildProcess.h"
+#include "tests/net/NetTestUtil.h"
+#include "net/TelemetrySubscriber.h"
+#include "core/telemetry/Recording.h"
 
 namespace eurosim::test {
 namespace {

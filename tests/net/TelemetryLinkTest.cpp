@@ -3,9 +3,9 @@
 
 #include <map>
 
-#include "NetTestUtil.h"
-#include "TelemetrySubscriber.h"
-#include "telemetry/LiveState.h"
+#include "tests/net/NetTestUtil.h"
+#include "net/TelemetrySubscriber.h"
+#include "core/telemetry/LiveState.h"
 
 namespace eurosim::test {
 namespace {

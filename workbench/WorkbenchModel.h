@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "learn/PolicyFile.h"
+#include "core/learn/Evaluation.h"
+#include "core/learn/PolicyFile.h"
 #include "workbench/GridEpisode.h"
 #include "workbench/LiveView.h"
 #include "workbench/MapEditor.h"
@@ -95,7 +96,7 @@ class WorkbenchModel {
   bool save_best_policy(const std::string& path);
   /// Evaluates policy files on grid map files beside the optimum; false with a message naming the bad file.
   bool evaluate(const std::vector<std::string>& policy_paths, const std::vector<std::string>& map_paths);
-  const std::optional<Evaluation>& evaluation() const { return evaluation_; }
+  const std::optional<learn::Evaluation>& evaluation() const { return evaluation_; }
   /// Short names of the evaluated policies (file stems), in order.
   const std::vector<std::string>& evaluation_names() const { return evaluation_names_; }
 
@@ -103,8 +104,8 @@ class WorkbenchModel {
   /// What the board shows: the simulated match, the live robot, or a replayed recording.
   enum class BoardMode : std::uint8_t { Match, Live, Replay };
   BoardMode board_mode = BoardMode::Match;
-  /// Opens a FrameSource for an endpoint (the GUI gives the network one; tests a fake).
-  using LiveConnector = std::function<std::unique_ptr<FrameSource>(const std::string& endpoint, std::string& error)>;
+  /// Opens a telemetry::FrameSource for an endpoint (app wires in the network one; tests a fake).
+  using LiveConnector = std::function<std::unique_ptr<telemetry::FrameSource>(const std::string& endpoint, std::string& error)>;
   void set_live_connector(LiveConnector connector) { connector_ = std::move(connector); }
   /// The clock live receive times are on (the GUI gives the network's; tests a fake). [Units: s]
   void set_live_clock(std::function<double()> clock) { live_clock_ = std::move(clock); }
@@ -164,7 +165,7 @@ class WorkbenchModel {
   Map live_map_;                      ///< the field the live view and the replay draw on
   std::unique_ptr<ReplaySession> replay_;
   std::string replay_path_;
-  std::optional<Evaluation> evaluation_;
+  std::optional<learn::Evaluation> evaluation_;
   std::vector<std::string> evaluation_names_;
 };
 

@@ -5,10 +5,10 @@
 #include <cctype>
 #include <cmath>
 
-#include "common/JsonReader.h"
-#include "grid/MapGenerator.h"
-#include "world/MapFile.h"
-#include "world/TeamFrame.h"
+#include "core/common/JsonReader.h"
+#include "core/grid/MapGenerator.h"
+#include "core/world/MapFile.h"
+#include "core/world/TeamFrame.h"
 
 namespace eurosim::workbench {
 namespace {

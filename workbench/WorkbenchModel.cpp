@@ -1,17 +1,17 @@
 #include "workbench/WorkbenchModel.h"
 
-#include "world/TeamFrame.h"
+#include "core/world/TeamFrame.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
-#include "field/FieldModel.h"
-#include "field/PlanFile.h"
-#include "goap/FieldPolicyRater.h"
-#include "world/MapFile.h"
-#include "world/TeamFrame.h"
+#include "core/field/FieldModel.h"
+#include "core/field/PlanFile.h"
+#include "core/goap/FieldPolicyRater.h"
+#include "core/world/MapFile.h"
+#include "core/world/TeamFrame.h"
 
 namespace eurosim::workbench {
 namespace {
@@ -315,7 +315,7 @@ bool WorkbenchModel::save_best_policy(const std::string& path) {
     report(true, "no finished run to save yet");
     return false;
   }
-  const WriteResult w = save_policy(path, snap.policies[static_cast<std::size_t>(best)]);
+  const WriteResult w = learn::save_policy(path, snap.policies[static_cast<std::size_t>(best)]);
   report(!w.ok, w.ok ? "saved run " + std::to_string(snap.weights.column_runs[static_cast<std::size_t>(best)]) + " to " + path : w.error);
   return w.ok;
 }
@@ -325,7 +325,7 @@ bool WorkbenchModel::evaluate(const std::vector<std::string>& policy_paths, cons
     report(true, "evaluation needs at least one policy file and one grid map file");
     return false;
   }
-  Loaded<Evaluation> e = evaluate_policy_files(policy_paths, map_paths);
+  Loaded<learn::Evaluation> e = learn::evaluate_policy_files(policy_paths, map_paths);
   if (!e.ok()) {
     report(true, e.error);
     return false;
@@ -391,7 +391,7 @@ bool WorkbenchModel::connect_live(const std::string& endpoint) {
     return false;
   }
   std::string error;
-  std::unique_ptr<FrameSource> source = connector_(endpoint, error);
+  std::unique_ptr<telemetry::FrameSource> source = connector_(endpoint, error);
   if (!source) {
     report(true, "cannot connect to " + endpoint + ": " + error);
     return false;

@@ -2,8 +2,8 @@
 // selections and previews, layers and panels, and errors that name the line and what was wrong.
 #include <gtest/gtest.h>
 
-#include "TestUtil.h"
-#include "learn/SarsaTrainer.h"
+#include "tests/core/TestUtil.h"
+#include "core/learn/SarsaTrainer.h"
 #include "workbench/Settings.h"
 #include "workbench/WorkbenchModel.h"
 

@@ -9,11 +9,11 @@
 #include <optional>
 #include <vector>
 
-#include "match/Match.h"
-#include "match/NavMeshNavigator.h"
-#include "nav/NavMesh.h"
+#include "core/match/Match.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/nav/NavMesh.h"
 #include "workbench/Playback.h"
-#include "world/DrawSink.h"
+#include "core/world/DrawSink.h"
 
 namespace eurosim::workbench {
 

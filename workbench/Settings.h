@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "common/AtomicFile.h"
+#include "core/common/AtomicFile.h"
 #include "workbench/MatchSession.h"
 
 namespace eurosim::workbench {

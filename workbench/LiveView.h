@@ -1,5 +1,5 @@
 #pragma once
-/// Live mode and replay in the workbench, without sockets or a window: frames arrive from a FrameSource (the
+/// Live mode and replay in the workbench, without sockets or a window: frames arrive from a telemetry::FrameSource (the
 /// network subscriber of net/, or a test's fake), are decoded and applied to a telemetry::LiveState; a replay
 /// plays a recording (or a match record) on a timeline. Both draw the same board: the field, the robots where
 /// telemetry last put them, their trails, sensor rays, the plan's path, the detected opponent, and a ghost of
@@ -10,27 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "telemetry/LiveState.h"
-#include "telemetry/Recording.h"
+#include "core/telemetry/LiveState.h"
+#include "core/telemetry/FrameSource.h"
+#include "core/telemetry/Recording.h"
 #include "workbench/MatchSession.h"
 #include "workbench/Playback.h"
-#include "world/DrawSink.h"
+#include "core/world/DrawSink.h"
 
 namespace eurosim::workbench {
-
-/// Where live frames come from. poll() never blocks.
-class FrameSource {
- public:
-  virtual ~FrameSource() = default;
-  /// Appends the frames received since the last call, with their receive times (seconds on the caller's
-  /// clock, the same one passed to LiveView::update).
-  virtual void poll(std::vector<telemetry::RecordedFrame>& out) = 0;
-  /// Frames lost before they could be queued, in total so far.
-  virtual std::uint64_t dropped() const { return 0; }
-  /// Messages discarded for their number of frames (not exactly 3), in total so far.
-  virtual std::uint64_t bad_framing() const { return 0; }
-  virtual std::string describe() const = 0;
-};
 
 /// The motion model's prediction for one robot: from the pose it had when its latest plan arrived, along
 /// that plan's path.
@@ -67,7 +54,7 @@ class GhostTracker {
 class LiveView {
  public:
   /// `map` (the field the robot plays on) must outlive the view.
-  LiveView(const Map& map, std::unique_ptr<FrameSource> source, telemetry::LiveConfig config = {});
+  LiveView(const Map& map, std::unique_ptr<telemetry::FrameSource> source, telemetry::LiveConfig config = {});
   ~LiveView();
 
   /// Takes what the source received and applies it; `now_s` is the receiver's clock. Frames are also written
@@ -82,14 +69,14 @@ class LiveView {
   const telemetry::LiveState& state() const { return state_; }
   double now() const { return now_s_; }
   std::vector<Ghost> ghosts() const { return ghosts_.ghosts(state_, now_s_); }
-  const FrameSource& source() const { return *source_; }
+  const telemetry::FrameSource& source() const { return *source_; }
   /// One line: status, rate, age, latency, counts, protocol version.
   std::string status_line() const;
   void draw(const MatchLayers& layers, DrawSink& sink) const;
 
  private:
   const Map& map_;
-  std::unique_ptr<FrameSource> source_;
+  std::unique_ptr<telemetry::FrameSource> source_;
   telemetry::LiveState state_;
   GhostTracker ghosts_;
   std::unique_ptr<telemetry::RecordingWriter> writer_;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "motion/MotionModel.h"
-#include "world/BoardState.h"
+#include "core/motion/MotionModel.h"
+#include "core/world/BoardState.h"
 
 namespace eurosim::workbench {
 namespace {
@@ -113,7 +113,7 @@ void draw_live(const Map& map, const telemetry::LiveState& state, const std::vec
 
 // ---- Live ---------------------------------------------------------------------------------------------------
 
-LiveView::LiveView(const Map& map, std::unique_ptr<FrameSource> source, telemetry::LiveConfig config)
+LiveView::LiveView(const Map& map, std::unique_ptr<telemetry::FrameSource> source, telemetry::LiveConfig config)
     : map_(map), source_(std::move(source)), state_(config), ghosts_(map) {}
 
 LiveView::~LiveView() = default;

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "common/AtomicFile.h"
-#include "common/Diagnostics.h"
-#include "world/Map.h"
+#include "core/common/AtomicFile.h"
+#include "core/common/Diagnostics.h"
+#include "core/world/Map.h"
 
 namespace eurosim::workbench {
 

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "common/JsonReader.h"
+#include "core/common/JsonReader.h"
 
 namespace eurosim::workbench {
 namespace {

@@ -6,11 +6,11 @@
 #include <functional>
 #include <set>
 
-#include "TestUtil.h"
-#include "common/Random.h"
+#include "tests/core/TestUtil.h"
+#include "core/common/Random.h"
 #include "workbench/MapEditor.h"
-#include "world/MapFile.h"
-#include "world/TeamFrame.h"
+#include "core/world/MapFile.h"
+#include "core/world/TeamFrame.h"
 
 using namespace eurosim;
 using eurosim::workbench::EditResult;

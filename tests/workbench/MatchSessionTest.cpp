@@ -3,10 +3,10 @@
 
 #include <map>
 
-#include "PolicyUtil.h"
-#include "TestUtil.h"
-#include "grid/MapGenerator.h"
-#include "learn/SarsaTrainer.h"
+#include "tests/core/PolicyUtil.h"
+#include "tests/core/TestUtil.h"
+#include "core/grid/MapGenerator.h"
+#include "core/learn/SarsaTrainer.h"
 #include "workbench/MatchSession.h"
 
 using namespace eurosim;

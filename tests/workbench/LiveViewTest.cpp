@@ -4,10 +4,10 @@
 
 #include <deque>
 
-#include "TestUtil.h"
-#include "match/MatchRecord.h"
-#include "match/NavMeshNavigator.h"
-#include "motion/MotionModel.h"
+#include "tests/core/TestUtil.h"
+#include "core/match/MatchRecord.h"
+#include "core/match/NavMeshNavigator.h"
+#include "core/motion/MotionModel.h"
 #include "workbench/LiveView.h"
 #include "workbench/WorkbenchModel.h"
 
@@ -19,7 +19,7 @@ namespace {
 const Map& field() { return test::eurobot2015(); }
 
 /// Frames handed over by the test, as a network subscriber would.
-class FakeSource final : public FrameSource {
+class FakeSource final : public telemetry::FrameSource {
  public:
   explicit FakeSource(std::deque<telemetry::RecordedFrame>* feed) : feed_(feed) {}
   void poll(std::vector<telemetry::RecordedFrame>& out) override {
@@ -174,7 +174,7 @@ TEST(WorkbenchModel, LiveAndReplayCommands) {
   EXPECT_EQ(w.command("connect tcp://127.0.0.1:5556"), "live mode is not available here (no network layer)");
   std::deque<telemetry::RecordedFrame> feed;
   double clock = 5.0;
-  w.set_live_connector([&](const std::string& ep, std::string& error) -> std::unique_ptr<FrameSource> {
+  w.set_live_connector([&](const std::string& ep, std::string& error) -> std::unique_ptr<telemetry::FrameSource> {
     if (ep == "bad") {
       error = "no such endpoint";
       return nullptr;

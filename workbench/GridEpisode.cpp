@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "learn/SarsaTrainer.h"
+#include "core/learn/SarsaTrainer.h"
 
 namespace eurosim::workbench {
 namespace {

@@ -3,10 +3,10 @@
 /// board shows a grid map with the same layers as a match (robot, path to the next target, route, trail).
 #include <vector>
 
-#include "grid/GridEnv.h"
-#include "learn/PolicyFile.h"
+#include "core/grid/GridEnv.h"
+#include "core/learn/PolicyFile.h"
 #include "workbench/MatchSession.h"
-#include "world/DrawSink.h"
+#include "core/world/DrawSink.h"
 
 namespace eurosim::workbench {
 
