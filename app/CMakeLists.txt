@@ -11,6 +11,7 @@ add_executable(eurosim
   PlanCommand.cpp
   SimCommand.cpp
   RobotCommand.cpp
+  TeleopCommand.cpp
   LiveCommand.cpp
   KeysCommand.cpp
   StopSignal.cpp

@@ -15,7 +15,7 @@ constexpr const char* kDescription =
     "Without a subcommand it opens the GUI on the default map when a display is available.";
 
 constexpr const char* kFooter =
-    "\nExit codes: 0 success, 1 runtime failure, 2 bad input or usage; live and sim --robot: 3 never\n"
+    "\nExit codes: 0 success, 1 runtime failure, 2 bad input or usage; live, sim --robot and teleop: 3 never\n"
     "connected (no telemetry / the robot never answered), 4 connection lost (and not back at the end).\n"
     "Run 'eurosim SUBCOMMAND --help' for the options of a subcommand.";
 
@@ -46,6 +46,7 @@ int run_cli(int argc, char** argv) {
   add_plan_command(app, action);
   add_sim_command(app, action);
   add_robot_command(app, action);
+  add_teleop_command(app, action);
   add_live_command(app, action);
   add_keys_command(app, action);
   add_gui_command(app, action);

@@ -63,6 +63,8 @@ int train_field_command(const FieldTrainRequest& r);
 void add_sim_command(CLI::App& app, Action& action);
 /// Adds `robot` (the robot emulator on ZeroMQ).
 void add_robot_command(CLI::App& app, Action& action);
+/// `eurosim teleop`: drive the robot by hand from commands on stdin (app/TeleopCommand.cpp).
+void add_teleop_command(CLI::App& app, Action& action);
 /// Adds `live` (the headless live viewer).
 void add_live_command(CLI::App& app, Action& action);
 /// Adds `keys generate` (CURVE key pairs of the command link).

@@ -47,6 +47,7 @@ add_library(eurosim_core
   telemetry/Telemetry.cpp
   telemetry/PayloadReader.cpp
   telemetry/Commands.cpp
+  telemetry/Teleop.cpp
   telemetry/LiveState.cpp
   telemetry/Recording.cpp
   experiment/Experiments.cpp

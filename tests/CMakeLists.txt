@@ -20,6 +20,7 @@ add_executable(eurosim_tests
   core/StableLearningTest.cpp
   core/PolicyFileTest.cpp
   core/TrainingTest.cpp
+  core/TeleopTest.cpp
   core/IncludeGraphTest.cpp
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp

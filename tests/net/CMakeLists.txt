@@ -9,6 +9,7 @@ add_executable(eurosim_net_tests
   CommandLinkTest.cpp
   RobotProcessTest.cpp
   RemoteMotorsTest.cpp
+  TeleopProcessTest.cpp
 )
 target_link_libraries(eurosim_net_tests PRIVATE eurosim::net GTest::gtest_main)
 target_compile_definitions(eurosim_net_tests PRIVATE
