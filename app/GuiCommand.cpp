@@ -12,6 +12,7 @@
 #include "core/common/Text.h"
 #include "core/telemetry/LiveState.h"
 #include "core/telemetry/Recording.h"
+#include "core/telemetry/Signals.h"
 #include "core/world/MapFile.h"
 
 #include <map>
@@ -108,6 +109,40 @@ int run(const GuiArgs& args) {
 }
 
 /// `eurosim replay FILE --summary`: checks a recording (or match record) and summarises it headless.
+/// `replay FILE --csv SIGNALS` (and `--signals`): signals over time, headless (core/telemetry/Signals.h).
+int replay_signals(const std::string& path, const std::string& signals, bool list) {
+  const telemetry::RecordingContents rec = telemetry::read_recording(path);
+  if (!rec.ok) {
+    std::cerr << rec.error << "\n";
+    return kExitBadInput;
+  }
+  const std::vector<std::string> available = telemetry::available_signals(rec.frames);
+  if (list) {
+    for (const std::string& name : available) std::cout << name << "\n";
+    return kExitOk;
+  }
+  std::string error;
+  const std::optional<std::vector<telemetry::SignalRef>> refs = telemetry::parse_signal_list(signals, error);
+  if (!refs) {
+    std::cerr << "eurosim replay: --csv: " << error << "\n";
+    return kExitBadInput;
+  }
+  const std::vector<telemetry::SignalSeries> series = telemetry::extract_signals(rec.frames, *refs);
+  for (const telemetry::SignalSeries& s : series) {
+    if (!s.t_s.empty()) continue;
+    std::cerr << "eurosim replay: --csv: " << printable(path) << " has no value of " << s.ref.name() << "; its signals of topic "
+              << s.ref.topic << ":";
+    int shown = 0;
+    for (const std::string& name : available) {
+      if (name.compare(0, s.ref.topic.size(), s.ref.topic) == 0 && ++shown <= 40) std::cerr << " " << name;
+    }
+    std::cerr << (shown == 0 ? " none (eurosim replay FILE --signals lists them all)" : "") << "\n";
+    return kExitBadInput;
+  }
+  std::cout << telemetry::signals_csv(series);
+  return kExitOk;
+}
+
 int replay_summary(const std::string& path, const std::string& map_path, bool json) {
   const telemetry::RecordingContents rec = telemetry::read_recording(path);
   if (!rec.ok) {
@@ -186,6 +221,8 @@ void add_replay_command(CLI::App& app, Action& action) {
     bool json = false;
     std::string screenshot;
     std::string size = "1280x800";
+    std::string csv;
+    bool signals = false;
   };
   auto a = std::make_shared<ReplayArgs>();
   CLI::App* cmd = app.add_subcommand(
@@ -196,8 +233,13 @@ void add_replay_command(CLI::App& app, Action& action) {
   cmd->add_flag("--json", a->json, "With --summary: the summary as JSON");
   cmd->add_option("--screenshot", a->screenshot, "Render the replay's first frame headless into this PNG and exit");
   cmd->add_option("--size", a->size, "Window size as WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--csv", a->csv,
+                  "Print these signals over time as CSV, headless: TOPIC.FIELD or TOPIC[ROBOT].FIELD, comma-separated "
+                  "(e.g. pose[main].x_mm,match.score,pose.latency_ms)");
+  cmd->add_flag("--signals", a->signals, "List every signal the file offers (for --csv), headless");
   cmd->callback([&action, a] {
     action = [a] {
+      if (a->signals || !a->csv.empty()) return replay_signals(a->file, a->csv, a->signals);
       if (a->summary) return replay_summary(a->file, a->map, a->json);
       GuiArgs g;
       g.map_path = a->map;

@@ -48,6 +48,7 @@ add_library(eurosim_core
   telemetry/PayloadReader.cpp
   telemetry/Commands.cpp
   telemetry/Teleop.cpp
+  telemetry/Signals.cpp
   telemetry/LiveState.cpp
   telemetry/Recording.cpp
   experiment/Experiments.cpp

@@ -21,6 +21,7 @@ add_executable(eurosim_tests
   core/PolicyFileTest.cpp
   core/TrainingTest.cpp
   core/TeleopTest.cpp
+  core/SignalsTest.cpp
   core/IncludeGraphTest.cpp
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp
