@@ -38,22 +38,35 @@ void GhostTracker::observe(const telemetry::LiveState& state, double rx_s) {
     Track t{r.name, r.plan->path_mm, r.pose->pose, rx_s};
     if (it == tracks_.end()) {
       tracks_.push_back(std::move(t));
-    } else {
-      *it = std::move(t);
+      continue;
     }
+    // A new plan ends the decision before it: its drift is the ghost against the robot now.
+    if (const std::optional<Ghost> g = ghost_of(*it, state, rx_s)) {
+      if (drifts_.size() == kMaxDecisionDrifts) drifts_.erase(drifts_.begin());
+      drifts_.push_back({r.name, it->since_s, rx_s, g->drift_mm, g->drift_deg});
+    }
+    *it = std::move(t);
   }
+}
+
+std::optional<Ghost> GhostTracker::ghost_of(const Track& t, const telemetry::LiveState& state, double now_s) const {
+  const telemetry::RobotView* r = state.robot(t.robot);
+  const RobotSpec* spec = spec_for(*map_, t.robot);
+  if (r == nullptr || !r->pose || spec == nullptr) return std::nullopt;
+  const motion::MotionPlan plan(motion::MotionParams::from(*spec), t.start, t.path);
+  Ghost g{t.robot, plan.pose_at(std::max(0.0, now_s - t.since_s))};
+  const Pose& actual = r->pose->pose;
+  g.drift_mm = distance(g.pose.position_mm, actual.position_mm);
+  const double turn = std::remainder(g.pose.theta_rad - actual.theta_rad, 2.0 * M_PI);
+  g.drift_deg = std::abs(turn) * 180.0 / M_PI;
+  g.warning = g.drift_mm > kGhostDriftWarnMm || g.drift_deg > kGhostDriftWarnDeg;
+  return g;
 }
 
 std::vector<Ghost> GhostTracker::ghosts(const telemetry::LiveState& state, double now_s) const {
   std::vector<Ghost> out;
   for (const Track& t : tracks_) {
-    const telemetry::RobotView* r = state.robot(t.robot);
-    const RobotSpec* spec = spec_for(*map_, t.robot);
-    if (r == nullptr || !r->pose || spec == nullptr) continue;
-    const motion::MotionPlan plan(motion::MotionParams::from(*spec), t.start, t.path);
-    Ghost g{t.robot, plan.pose_at(std::max(0.0, now_s - t.since_s)), 0.0};
-    g.drift_mm = distance(g.pose.position_mm, r->pose->pose.position_mm);
-    out.push_back(g);
+    if (const std::optional<Ghost> g = ghost_of(t, state, now_s)) out.push_back(*g);
   }
   return out;
 }

@@ -24,7 +24,22 @@ namespace eurosim::workbench {
 struct Ghost {
   std::string robot;
   Pose pose;
-  double drift_mm = 0.0;  ///< distance between the ghost and the robot's latest pose
+  double drift_mm = 0.0;   ///< distance between the ghost and the robot's latest pose
+  double drift_deg = 0.0;  ///< |heading difference|, in [0, 180] [Units: degrees]
+  bool warning = false;    ///< past kGhostDriftWarnMm or kGhostDriftWarnDeg
+};
+
+/// Drift past which the Live tab warns: the robot is not where its own plan says it should be.
+inline constexpr double kGhostDriftWarnMm = 100.0;
+inline constexpr double kGhostDriftWarnDeg = 15.0;
+
+/// The drift one decision ended with: the ghost against the robot when the next plan replaced it.
+struct DecisionDrift {
+  std::string robot;
+  double decided_s = 0.0;  ///< receive time of the plan [Units: s]
+  double ended_s = 0.0;    ///< receive time of the plan that replaced it [Units: s]
+  double drift_mm = 0.0;
+  double drift_deg = 0.0;
 };
 
 /// Everything drawn of the link's robots at one moment: shared by live mode and replay.
@@ -39,6 +54,9 @@ class GhostTracker {
   /// robot's pose at `rx_s`). Call after every applied frame, with its receive time.
   void observe(const telemetry::LiveState& state, double rx_s);
   std::vector<Ghost> ghosts(const telemetry::LiveState& state, double now_s) const;
+  /// Every finished decision's drift, oldest first (the last kMaxDecisionDrifts).
+  const std::vector<DecisionDrift>& decision_drifts() const { return drifts_; }
+  static constexpr std::size_t kMaxDecisionDrifts = 1000;
 
  private:
   struct Track {
@@ -47,8 +65,11 @@ class GhostTracker {
     Pose start;
     double since_s = 0.0;
   };
+  std::optional<Ghost> ghost_of(const Track& t, const telemetry::LiveState& state, double now_s) const;
+
   const Map* map_;
   std::vector<Track> tracks_;
+  std::vector<DecisionDrift> drifts_;
 };
 
 class LiveView {
@@ -69,6 +90,7 @@ class LiveView {
   const telemetry::LiveState& state() const { return state_; }
   double now() const { return now_s_; }
   std::vector<Ghost> ghosts() const { return ghosts_.ghosts(state_, now_s_); }
+  const std::vector<DecisionDrift>& decision_drifts() const { return ghosts_.decision_drifts(); }
   const telemetry::FrameSource& source() const { return *source_; }
   /// One line: status, rate, age, latency, counts, protocol version.
   std::string status_line() const;
@@ -108,6 +130,7 @@ class ReplaySession : public Playback {
 
   const telemetry::LiveState& state() const { return *state_; }
   std::vector<Ghost> ghosts() const { return ghosts_.ghosts(*state_, cursor_s_); }
+  const std::vector<DecisionDrift>& decision_drifts() const { return ghosts_.decision_drifts(); }
   void draw(const MatchLayers& layers, DrawSink& sink) const;
 
  private:

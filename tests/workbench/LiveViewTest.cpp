@@ -169,6 +169,42 @@ TEST(LiveView, TheGhostFollowsThePlanWithTheMotionModel) {
   EXPECT_NEAR(ghosts[0].drift_mm, std::abs(expected.pose_at(1.0).position_mm.x - 700.0), 1e-9);
 }
 
+TEST(LiveView, EachDecisionEndsWithItsDriftInMillimetresAndDegreesAndWarnsPastTheThreshold) {
+  std::deque<telemetry::RecordedFrame> feed;
+  LiveView live(field(), std::make_unique<FakeSource>(&feed));
+  const motion::MotionParams params = motion::MotionParams::from(field().robots[0]);
+  const motion::MotionPlan first(params, {{500.0, 1000.0}, 0.0}, {{1300.0, 1000.0}});
+  feed.push_back(pose_frame(1.0, 500.0, 1000.0, 0.0));
+  feed.push_back({1.0, telemetry::encode(telemetry::PlanMsg{"main", "a", {"A"}, {{1300.0, 1000.0}}}, 1.0)});
+  live.update(1.0);
+  // On the ghost exactly: no drift, no warning.
+  const Pose on = first.pose_at(0.8);
+  feed.push_back(pose_frame(1.8, on.position_mm.x, on.position_mm.y, on.theta_rad));
+  live.update(1.8);
+  ASSERT_EQ(live.ghosts().size(), 1u);
+  EXPECT_NEAR(live.ghosts()[0].drift_mm, 0.0, 1e-9);
+  EXPECT_FALSE(live.ghosts()[0].warning);
+  // 150 mm to the side and turned by 0.5 rad: warned.
+  const Pose off = first.pose_at(1.5);
+  feed.push_back(pose_frame(2.5, off.position_mm.x, off.position_mm.y + 150.0, off.theta_rad + 0.5));
+  live.update(2.5);
+  const Ghost g = live.ghosts()[0];
+  EXPECT_NEAR(g.drift_mm, 150.0, 1e-9);
+  EXPECT_NEAR(g.drift_deg, 0.5 * 180.0 / M_PI, 1e-9);
+  EXPECT_TRUE(g.warning);
+  EXPECT_TRUE(live.decision_drifts().empty());
+  // The next plan ends the first decision with the drift it had then.
+  feed.push_back({2.5, telemetry::encode(telemetry::PlanMsg{"main", "b", {"B"}, {{500.0, 500.0}}}, 2.5)});
+  live.update(2.5);
+  ASSERT_EQ(live.decision_drifts().size(), 1u);
+  const DecisionDrift& d = live.decision_drifts()[0];
+  EXPECT_EQ(d.robot, "main");
+  EXPECT_DOUBLE_EQ(d.decided_s, 1.0);
+  EXPECT_DOUBLE_EQ(d.ended_s, 2.5);
+  EXPECT_NEAR(d.drift_mm, 150.0, 1e-9);
+  EXPECT_NEAR(d.drift_deg, 0.5 * 180.0 / M_PI, 1e-9);
+}
+
 TEST(WorkbenchModel, LiveAndReplayCommands) {
   WorkbenchModel w(field(), "", "");
   EXPECT_EQ(w.command("connect tcp://127.0.0.1:5556"), "live mode is not available here (no network layer)");
