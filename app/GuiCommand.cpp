@@ -7,6 +7,7 @@
 #include "app/DataPaths.h"
 #include "app/ExitCodes.h"
 #include "core/common/AtomicFile.h"
+#include "workbench/ScriptCommands.h"
 #include "workbench/Settings.h"
 #include "core/common/JsonReader.h"
 #include "core/common/Text.h"
@@ -38,6 +39,7 @@ struct GuiArgs {
   std::string size = "1280x800";
   std::string inline_script;  ///< commands run before any --script (eurosim replay)
   std::string team;
+  bool script_help = false;  ///< print the script commands and exit (no display needed)
 };
 
 [[maybe_unused]] bool parse_size(const std::string& text, int& w, int& h) {
@@ -50,6 +52,10 @@ struct GuiArgs {
 }
 
 int run(const GuiArgs& args) {
+  if (args.script_help) {
+    std::cout << workbench::script_help();
+    return kExitOk;
+  }
 #ifdef EUROSIM_HAS_GUI
   render::GuiOptions options;
   if (!parse_size(args.size, options.width_px, options.height_px)) {
@@ -220,7 +226,8 @@ void add_gui_command(CLI::App& app, Action& action) {
   add_team_option(gui, args->team);
   gui->add_option("--script", args->script_path,
                   "Commands run before the first frame (play 12, step, next-decision, select-candidate 2, layer navmesh on, "
-                  "panel plan, edit move ID X Y, undo, save ...; see docs/workbench.md)");
+                  "panel plan, edit move ID X Y, undo, save ...; see --script-help)");
+  gui->add_flag("--script-help", args->script_help, "Print every script command with its arguments and help, and exit");
   gui->add_option("--screenshot", args->screenshot, "Render without user input, write this PNG and exit");
   gui->add_option("--frames", args->frames, "Frames to render before the screenshot")
       ->check(CLI::Range(1, 100000))

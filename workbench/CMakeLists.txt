@@ -6,6 +6,7 @@ add_library(eurosim_workbench
   TrainingJob.cpp
   MatchSession.cpp
   WorkbenchModel.cpp
+  ScriptCommands.cpp
   GridEpisode.cpp
   LiveView.cpp
   Settings.cpp

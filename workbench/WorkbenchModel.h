@@ -128,8 +128,9 @@ class WorkbenchModel {
   void clear_messages() { messages_.clear(); }
 
   // ---- Commands by name (scripts) -----------------------------------------------------------------------------
-  /// Runs one script line ("play 12", "layer navmesh on", "edit move stand.yellow.1 400 300", ...; see
-  /// docs/workbench.md). Returns an empty string on success, else what was wrong with the line.
+  /// Runs one script line ("play 12", "layer navmesh on", "edit move stand.yellow.1 400 300", ...; the
+  /// commands are the table of workbench/ScriptCommands.h, listed in docs/workbench.md). Returns an empty
+  /// string on success, else what was wrong with the line.
   std::string command(const std::string& line);
   /// Runs a script: every non-empty line not starting with '#'. Stops at the first failing line and returns
   /// `SOURCE:LINE: message`; empty when all lines ran.
