@@ -197,9 +197,30 @@ ReplaySession::ReplaySession(const Map& map, telemetry::RecordingContents record
       end_s_ = std::max(end_s_, f.rx_s);
     }
   }
+  for (const telemetry::RecordedFrame& f : recording_.frames) {
+    const telemetry::Decoded d = telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, map_.field);
+    if (!d.message) continue;
+    if (const auto* e = std::get_if<telemetry::EventMsg>(&*d.message)) events_.push_back({f.rx_s, e->robot, e->kind, e->detail});
+    if (const auto* m = std::get_if<telemetry::MatchMsg>(&*d.message)) scores_.push_back({f.rx_s, m->score, m->opponent_score});
+  }
   cursor_s_ = start_s_;
   checkpoints_.push_back({0, *state_, ghosts_});
   apply_until(cursor_s_);
+}
+
+bool ReplaySession::seek_event(std::size_t index) {
+  if (index >= events_.size()) return false;
+  seek(events_[index].t_s);
+  return true;
+}
+
+std::optional<std::size_t> ReplaySession::event_at_cursor() const {
+  // Receive times need not be in order (a recorder's clock may step back): the latest event not after the cursor.
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < events_.size(); ++i) {
+    if (events_[i].t_s <= cursor_s_ && (!best || events_[i].t_s >= events_[*best].t_s)) best = i;
+  }
+  return best;
 }
 
 void ReplaySession::apply_until(double t_s) {

@@ -109,6 +109,21 @@ class LiveView {
   std::string error_;
 };
 
+/// One event of a replayed file (the `event` topic), for the replay's event list and timeline markers.
+struct ReplayEvent {
+  double t_s = 0.0;  ///< receive time [Units: s]
+  std::string robot;
+  std::string kind;
+  std::string detail;  ///< printable (decoded text)
+};
+
+/// The score at one `match` message of a replayed file.
+struct ReplayScore {
+  double t_s = 0.0;
+  int score = 0;
+  int opponent_score = 0;
+};
+
 /// A recording (or match record) on a timeline: play, pause, speed, seek; the state at the cursor is the
 /// state after applying every frame received up to it, exactly as live mode had it.
 class ReplaySession : public Playback {
@@ -133,11 +148,22 @@ class ReplaySession : public Playback {
   const std::vector<DecisionDrift>& decision_drifts() const { return ghosts_.decision_drifts(); }
   void draw(const MatchLayers& layers, DrawSink& sink) const;
 
+  /// Every valid event message of the file, in file order (decoded once).
+  const std::vector<ReplayEvent>& events() const { return events_; }
+  /// Every valid match message's score, in file order: the score over time.
+  const std::vector<ReplayScore>& scores() const { return scores_; }
+  /// Moves the cursor to event `index` (clicking it in the list). False when there is no such event.
+  bool seek_event(std::size_t index);
+  /// Index of the last event at or before the cursor, or nullopt before the first.
+  std::optional<std::size_t> event_at_cursor() const;
+
  private:
   void apply_until(double t_s);
 
   const Map& map_;
   telemetry::RecordingContents recording_;
+  std::vector<ReplayEvent> events_;
+  std::vector<ReplayScore> scores_;
   telemetry::LiveConfig config_;
   std::unique_ptr<telemetry::LiveState> state_;
   GhostTracker ghosts_;

@@ -613,6 +613,15 @@ void cmd_replay_seek(WorkbenchModel& w, ScriptArgs& a) {
   if (ReplaySession* r = need_replay(w, a)) r->seek(r->start_s() + t);
 }
 
+void cmd_replay_event(WorkbenchModel& w, ScriptArgs& a) {
+  const int i = a.integer();
+  ReplaySession* r = need_replay(w, a);
+  if (r != nullptr && (i < 0 || !r->seek_event(static_cast<std::size_t>(i)))) {
+    a.fail("replay-event: expected an event index in 0.." + std::to_string(static_cast<long>(r->events().size()) - 1) + ", got " +
+           std::to_string(i));
+  }
+}
+
 void cmd_replay_speed(WorkbenchModel& w, ScriptArgs& a) {
   const double v = a.number();
   if (ReplaySession* r = need_replay(w, a)) r->set_speed(v);
@@ -722,6 +731,8 @@ std::vector<ScriptCommand> make_table() {
       {"replay", kLive, "FILE", "open a recording (eurosim live --record) or match record for replay",
        {"recording or match record file"}, 1, 1, cmd_replay},
       {"replay-seek", kLive, "T", "the replay at T seconds from its start", {"time in seconds"}, 1, 1, cmd_replay_seek},
+      {"replay-event", kLive, "I", "the replay at its event I (0: the first; the event list's order)", {"event index"}, 1, 1,
+       cmd_replay_event},
       {"replay-speed", kLive, "X", "the replay's speed", {"speed"}, 1, 1, cmd_replay_speed},
       {"board", kLive, "match|live|replay", "what the board shows: the match, the live robot or the replay",
        {"board mode (match, live, replay)"}, 1, 1, cmd_board},

@@ -122,6 +122,34 @@ TEST(ReplaySession, AMatchRecordReplaysAtTheMatchsPosesBothWays) {
   EXPECT_EQ(r.frames_applied(), rec.frames.size());
 }
 
+TEST(ReplaySession, TheEventListAndTheScoreOverTimeAreTheMatchRecordsAndSeekToAnEvent) {
+  match::NavMeshNavigatorFactory navigators;
+  match::MatchConfig c;
+  c.opponent = match::OpponentKind::Rival;
+  match::Match m(field(), c, std::ref(navigators));
+  m.run();
+  const telemetry::RecordingContents rec =
+      telemetry::parse_recording(match::record_to_jsonl(m, {"eurobot2015", 1, "rival", "test"}), "match.jsonl");
+  ASSERT_TRUE(rec.ok) << rec.error;
+  ReplaySession r(field(), rec);
+  ASSERT_EQ(r.events().size(), m.events().size());
+  for (std::size_t i = 0; i < m.events().size(); ++i) {
+    EXPECT_NEAR(r.events()[i].t_s, m.events()[i].t, 1e-9) << i;
+    EXPECT_EQ(r.events()[i].kind, m.events()[i].kind) << i;
+    EXPECT_EQ(r.events()[i].robot, m.events()[i].robot) << i;
+  }
+  ASSERT_FALSE(r.scores().empty());
+  EXPECT_EQ(r.scores().back().score, m.score(m.our_team()).total);
+  for (std::size_t i = 1; i < r.scores().size(); ++i) EXPECT_GE(r.scores()[i].t_s, r.scores()[i - 1].t_s);
+  EXPECT_FALSE(r.event_at_cursor());  // before the first event
+  const std::size_t k = r.events().size() / 2;
+  ASSERT_TRUE(r.seek_event(k));
+  EXPECT_DOUBLE_EQ(r.cursor_s(), r.events()[k].t_s);
+  ASSERT_TRUE(r.event_at_cursor());
+  EXPECT_DOUBLE_EQ(r.events()[*r.event_at_cursor()].t_s, r.events()[k].t_s);
+  EXPECT_FALSE(r.seek_event(r.events().size()));
+}
+
 TEST(ReplaySession, ARecordingReplaysTheRecordedStreamExactly) {
   // Live view -> recording -> replay: the same frames in the same order at the same times give the same state.
   std::deque<telemetry::RecordedFrame> feed;

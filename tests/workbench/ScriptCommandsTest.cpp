@@ -107,7 +107,7 @@ TEST(ScriptCommands, NamesAreUniqueAndArgumentCountsConsistent) {
       EXPECT_EQ(static_cast<std::size_t>(c.max_args), c.args.size()) << c.name << ": every argument is named";
     }
   }
-  EXPECT_EQ(script_commands().size(), 57u);
+  EXPECT_EQ(script_commands().size(), 58u);
 }
 
 // Each command, given an argument it cannot take (or a model it cannot act on), reaches its handler and fails
@@ -174,6 +174,7 @@ TEST(ScriptCommands, EveryCommandReachesItsHandler) {
       {"record", {"record /tmp/r.jsonl", "record: not connected"}},
       {"replay", {"replay /nonexistent/r.jsonl", "/nonexistent/r.jsonl"}},
       {"replay-seek", {"replay-seek 1", "replay-seek: no recording open"}},
+      {"replay-event", {"replay-event 0", "replay-event: no recording open"}},
       {"replay-speed", {"replay-speed 2", "replay-speed: no recording open"}},
       {"board", {"board live", "board: expected match, live (when connected)"}},
   };
