@@ -634,17 +634,23 @@ TEST(NavMeshQuery, EurobotPathsAreClearCompleteAndNearShortest) {
   expect_near_shortest(exact, corridor, "eurobot2015");
 }
 
+// 200 random maps in Release; 50 under the sanitizers (the same checks, a quarter of the maps: the rest of
+// that phase's budget).
+#ifndef EUROSIM_NAVMESH_RANDOM_MAPS
+#define EUROSIM_NAVMESH_RANDOM_MAPS 200
+#endif
+
 TEST(NavMeshQuery, RandomMapPathsAreClearCompleteAndNearShortest) {
   Tally exact;
   Tally corridor;
-  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+  for (std::uint64_t seed = 1; seed <= EUROSIM_NAVMESH_RANDOM_MAPS; ++seed) {
     check_queries(random_input(seed), 20, 1000 + seed, exact, corridor);
     if (HasFatalFailure()) return;
   }
   RecordProperty("exact_within_5_percent", exact.within_5_percent);
   RecordProperty("corridor_within_5_percent", corridor.within_5_percent);
   RecordProperty("reference_found", exact.reference_found);
-  expect_near_shortest(exact, corridor, "200 random maps");
+  expect_near_shortest(exact, corridor, std::to_string(EUROSIM_NAVMESH_RANDOM_MAPS) + " random maps");
 }
 
 TEST(NavMeshQuery, StatusesForBlockedEndsAndDisconnectedSpace) {
