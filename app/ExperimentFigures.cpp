@@ -15,10 +15,7 @@ plot::BoxPlotFigure box_plot(const FigureData& f) {
   for (const experiment::BoxPanel& p : f.boxes) {
     plot::BoxPanel panel;
     panel.title = p.title;
-    for (const experiment::BoxItem& b : p.boxes) {
-      panel.boxes.push_back({b.label, b.stats.min, b.stats.q1, b.stats.median, b.stats.q3, b.stats.max, b.mean,
-                             b.stats.count});
-    }
+    panel.boxes = p.boxes;  // the chart model's box items
     if (!std::isnan(p.reference)) panel.reference = p.reference;
     panel.reference_label = p.reference_label;
     out.panels.push_back(std::move(panel));

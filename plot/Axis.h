@@ -1,34 +1,19 @@
 #pragma once
-/// Axis ranges, "nice" ticks (1, 2 or 5 x 10^k) and the data-to-pixel mapping of a plot.
+/// The data-to-pixel mapping of a plot; its ticks come from the chart model.
 #include "plot/Canvas.h"
+#include "core/common/ChartModel.h"
 
 #include <string>
 #include <vector>
 
 namespace eurosim::plot {
 
-/// The span of the finite values added so far.
-struct Range {
-  double lo = 0, hi = 0;
-  bool empty = true;
-  void add(double v);
-};
-
-/// Evenly spaced round tick values covering a range.
-struct Ticks {
-  double lo = 0, hi = 1;      ///< the axis range: the first and last tick
-  double step = 1;
-  int decimals = 0;           ///< digits after the point that print every tick exactly
-  std::vector<double> values;
-};
-
-/// The smallest 1/2/5 x 10^k step giving at most `max_ticks` ticks from a multiple of the step at or below
-/// `lo` to one at or above `hi` (so 4 to 7 ticks for max_ticks = 7). An empty or single-valued range is
-/// widened around its value first. [Limit: max_ticks >= 2]
-Ticks nice_ticks(double lo, double hi, int max_ticks = 7);
-
-/// `value` with `decimals` digits after the point, never "-0".
-std::string format_tick(double value, int decimals);
+// Ranges, ticks and their labels are the chart model's (core/common/ChartModel.h), shared with the
+// workbench's charts.
+using chart::format_tick;
+using chart::nice_ticks;
+using chart::Range;
+using chart::Ticks;
 
 /// A linear map from data values [lo, hi] to pixels [px_lo, px_hi] (px_lo > px_hi for a y axis).
 struct Axis {

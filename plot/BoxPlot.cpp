@@ -13,15 +13,16 @@ using namespace detail;
 constexpr Color kWhisker{90, 90, 90, 255};
 constexpr float kRightMargin = 14;
 
-bool drawable(const BoxStats& b) { return std::isfinite(b.median); }
+using chart::BoxItem;
+using chart::drawable;
 
 std::string box_subtitle(const BoxPanel& panel) {
   int lo = 0, hi = 0;
   bool any = false;
-  for (const BoxStats& b : panel.boxes) {
-    if (b.count <= 0) continue;
-    lo = any ? std::min(lo, b.count) : b.count;
-    hi = any ? std::max(hi, b.count) : b.count;
+  for (const BoxItem& b : panel.boxes) {
+    if (b.stats.count <= 0) continue;
+    lo = any ? std::min(lo, b.stats.count) : b.stats.count;
+    hi = any ? std::max(hi, b.stats.count) : b.stats.count;
     any = true;
   }
   std::string n;
@@ -29,17 +30,7 @@ std::string box_subtitle(const BoxPanel& panel) {
   return n + "\u25C7 mean";
 }
 
-Ticks panel_ticks(const BoxPanel& panel) {
-  Range range;
-  for (const BoxStats& b : panel.boxes) {
-    if (!drawable(b)) continue;
-    for (const double v : {b.min, b.q1, b.median, b.q3, b.max, b.mean}) range.add(v);
-  }
-  if (panel.reference) range.add(*panel.reference);
-  return range.empty ? nice_ticks(0, 1) : nice_ticks(range.lo, range.hi);
-}
-
-void draw_box(Canvas& canvas, const PanelGeometry& g, const BoxStats& b, std::size_t index, float slot) {
+void draw_box(Canvas& canvas, const PanelGeometry& g, const BoxItem& b, std::size_t index, float slot) {
   const float cx = g.x.to_px(static_cast<double>(index) + 0.5);
   const float half = std::min(slot * 0.55f, 56.0f) / 2;
   const auto y = [&](double v) { return g.y.to_px(v); };
@@ -48,16 +39,16 @@ void draw_box(Canvas& canvas, const PanelGeometry& g, const BoxStats& b, std::si
     canvas.line({cx, y(from)}, {cx, y(to)}, kWhisker, 1.2f);
     canvas.line({cx - half / 2, y(to)}, {cx + half / 2, y(to)}, kWhisker, 1.2f);
   };
-  whisker(std::isfinite(b.q1) ? b.q1 : b.median, b.min);
-  whisker(std::isfinite(b.q3) ? b.q3 : b.median, b.max);
+  whisker(std::isfinite(b.stats.q1) ? b.stats.q1 : b.stats.median, b.stats.min);
+  whisker(std::isfinite(b.stats.q3) ? b.stats.q3 : b.stats.median, b.stats.max);
   const Color colour = palette(index);
-  if (std::isfinite(b.q1) && std::isfinite(b.q3)) {
-    const float top = std::min(y(b.q1), y(b.q3)), bottom = std::max(y(b.q1), y(b.q3));
+  if (std::isfinite(b.stats.q1) && std::isfinite(b.stats.q3)) {
+    const float top = std::min(y(b.stats.q1), y(b.stats.q3)), bottom = std::max(y(b.stats.q1), y(b.stats.q3));
     canvas.fill_rect({cx - half, top, 2 * half, bottom - top}, colour.with_alpha(80));
     canvas.polyline({{cx - half, top}, {cx + half, top}, {cx + half, bottom}, {cx - half, bottom}, {cx - half, top}},
                     colour, 1.5f);
   }
-  canvas.line({cx - half, y(b.median)}, {cx + half, y(b.median)}, theme::kMedian, 2);
+  canvas.line({cx - half, y(b.stats.median)}, {cx + half, y(b.stats.median)}, theme::kMedian, 2);
   if (std::isfinite(b.mean)) {
     const float my = y(b.mean), r = 4.5f;
     const std::vector<Point> diamond{{cx, my - r}, {cx + r, my}, {cx, my + r}, {cx - r, my}, {cx, my - r}};
@@ -82,7 +73,7 @@ Rendered render(const BoxPlotFigure& figure) {
   std::vector<Ticks> ticks;
   float tick_w = 0;
   for (const BoxPanel& panel : figure.panels) {
-    ticks.push_back(panel_ticks(panel));
+    ticks.push_back(chart::box_ticks(panel.boxes, panel.reference));
     tick_w = std::max(tick_w, widest_tick(*font, ticks.back(), false));
   }
   const float left = (figure.y_label.empty() ? 6.0f : 24.0f) + tick_w + 10;
@@ -91,7 +82,7 @@ Rendered render(const BoxPlotFigure& figure) {
   float band = 0;
   for (const BoxPanel& panel : figure.panels) {
     std::vector<std::string> names;
-    for (const BoxStats& b : panel.boxes) names.push_back(b.label);
+    for (const BoxItem& b : panel.boxes) names.push_back(b.label);
     labels.push_back(plan_category_labels(*font, names, plot_w / static_cast<float>(std::max<std::size_t>(1, names.size()))));
     band = std::max(band, labels.back().band);
   }

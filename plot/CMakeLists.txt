@@ -21,6 +21,7 @@ add_library(eurosim::plot ALIAS eurosim_plot)
 # Included as "plot/Canvas.h", "plot/Charts.h".
 target_include_directories(eurosim_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(eurosim_plot SYSTEM PRIVATE ${EUROSIM_STB_INCLUDE_DIR})
-# The core only for write_file_atomically.
-target_link_libraries(eurosim_plot PRIVATE eurosim::core ${EUROSIM_STB_LIBRARY} Fontconfig::Fontconfig)
+# The core's chart model (ticks, colour scales, series, box items) is part of plot's headers; the core also
+# writes the files (write_file_atomically).
+target_link_libraries(eurosim_plot PUBLIC eurosim::core PRIVATE ${EUROSIM_STB_LIBRARY} Fontconfig::Fontconfig)
 eurosim_warnings(eurosim_plot)

@@ -5,17 +5,14 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/ChartModel.h"
+
 namespace eurosim::plot {
 
 class Font;
 
-/// 8-bit straight (not premultiplied) RGBA; a = 255 is opaque.
-struct Color {
-  std::uint8_t r = 0, g = 0, b = 0, a = 255;
-  constexpr Color with_alpha(std::uint8_t alpha) const { return {r, g, b, alpha}; }
-};
-constexpr bool operator==(Color p, Color q) { return p.r == q.r && p.g == q.g && p.b == q.b && p.a == q.a; }
-constexpr bool operator!=(Color p, Color q) { return !(p == q); }
+/// The chart model's colour: 8-bit straight (not premultiplied) RGBA; a = 255 is opaque.
+using Color = chart::Colour;
 
 constexpr Color kWhite{255, 255, 255, 255};
 constexpr Color kBlack{0, 0, 0, 255};

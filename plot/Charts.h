@@ -20,28 +20,17 @@ constexpr Color kAxis{120, 120, 120, 255};
 constexpr Color kGrid{232, 232, 232, 255};
 constexpr Color kMedian{20, 20, 20, 255};     ///< box plot median line
 constexpr Color kReference{200, 40, 40, 255};  ///< dashed reference line (an optimum, a target)
-constexpr Color kMissing{190, 190, 190, 255};  ///< heat map cell holding NaN
-constexpr Color kNegative{33, 102, 172, 255};  ///< heat map: the most negative value (blue)
-constexpr Color kPositive{178, 24, 43, 255};   ///< heat map: the most positive value (red)
+constexpr Color kMissing = chart::DivergingScale::kMissing;    ///< heat map cell holding NaN
+constexpr Color kNegative = chart::DivergingScale::kNegative;  ///< heat map: the most negative value (blue)
+constexpr Color kPositive = chart::DivergingScale::kPositive;  ///< heat map: the most positive value (red)
 }  // namespace theme
 
-/// Eight distinguishable hues (blue, orange, red, teal, green, yellow, purple, brown); wraps around.
-Color palette(std::size_t index);
-
-/// The heat map scale: kNegative at -limit, white at 0, kPositive at +limit (clamped beyond), through
-/// lighter tints in between; theme::kMissing for NaN. [Limit: limit > 0]
-Color diverging_colour(double value, double limit);
-
-struct BoxStats {
-  std::string label;
-  double min = 0, q1 = 0, median = 0, q3 = 0, max = 0;
-  double mean = 0;
-  int count = 0;
-};
+/// The chart model's series hues (blue, orange, red, teal, green, yellow, purple, brown); wraps around.
+using chart::palette;
 
 struct BoxPanel {
   std::string title;
-  std::vector<BoxStats> boxes;
+  std::vector<chart::BoxItem> boxes;
   std::optional<double> reference;  ///< a dashed horizontal line, e.g. the optimum
   std::string reference_label;      ///< e.g. "optimum 370.5"
 };
@@ -57,7 +46,8 @@ struct BoxPlotFigure {
   int panel_height = 300;   ///< (px) grows when the box labels must be drawn vertically
 };
 
-/// Colour cells on the diverging scale, symmetric around 0 at the largest |value|.
+/// Colour cells on the model's diverging scale (chart::DivergingScale::fitted: symmetric around 0 at the
+/// largest |value|), with its colour bar and ticks.
 struct HeatMapFigure {
   std::string title;
   std::vector<std::string> row_names;
@@ -68,13 +58,8 @@ struct HeatMapFigure {
   int cell_height = 22;                     ///< (px)
 };
 
-struct LineSeries {
-  std::string label;
-  std::vector<double> x, y;
-  std::vector<double> lo, hi;  ///< optional band (e.g. a quartile range), same size as x, or empty
-  Color colour = palette(0);
-  double width = 1.5;          ///< (px)
-};
+/// A line with an optional band: the chart model's series.
+using LineSeries = chart::Series;
 
 struct LinePanel {
   std::string title;

@@ -68,11 +68,7 @@ struct CategoryLabels {
 CategoryLabels plan_category_labels(const Font& font, const std::vector<std::string>& labels, float slot_px);
 void draw_category_labels(Canvas& canvas, const Font& font, const CategoryLabels& plan, const PanelGeometry& g);
 
-struct LegendEntry {
-  std::string label;
-  Color colour;
-  bool line = false;  // a line sample instead of a filled swatch
-};
+using chart::LegendEntry;  // the chart model's: a label, a colour, a line sample or a swatch
 Point legend_size(const Font& font, const std::vector<LegendEntry>& entries);
 void draw_legend(Canvas& canvas, const Font& font, Point top_left, const std::vector<LegendEntry>& entries);
 

@@ -29,22 +29,22 @@ double value_at(const HeatMapFigure& f, std::size_t row, std::size_t column) {
   return f.values[row][column];
 }
 
-/// The colour bar: the scale from -limit (bottom) to +limit (top), round ticks, the label and a NaN swatch.
-void draw_colour_bar(Canvas& canvas, const Font& font, Rect bar, double limit, const std::string& label,
-                     bool has_missing) {
+/// The colour bar: the scale from -limit (bottom) to +limit (top), its ticks, the label and a NaN swatch.
+void draw_colour_bar(Canvas& canvas, const Font& font, Rect bar, const chart::DivergingScale& scale,
+                     const std::string& label, bool has_missing) {
+  const double limit = scale.limit;
   for (int k = 0; k < static_cast<int>(bar.h); ++k) {
     const double t = 1 - (k + 0.5) / static_cast<double>(bar.h);
-    canvas.fill_rect({bar.x, bar.y + static_cast<float>(k), bar.w, 1}, diverging_colour((2 * t - 1) * limit, limit));
+    canvas.fill_rect({bar.x, bar.y + static_cast<float>(k), bar.w, 1}, scale.colour((2 * t - 1) * limit));
   }
   canvas.stroke_rect({bar.x - 1, bar.y - 1, bar.w + 2, bar.h + 2}, theme::kAxis, 1);
-  const Ticks ticks = nice_ticks(-limit, limit, 7);
   const Axis axis{-limit, limit, bar.bottom(), bar.y};
   float text_right = bar.right();
-  for (const double v : ticks.values) {
-    if (std::abs(v) > limit * (1 + 1e-9)) continue;
+  for (const double v : scale.ticks()) {
     const float y = axis.to_px(v);
     canvas.fill_rect({bar.right(), std::floor(y), 4, 1}, theme::kAxis);
-    const Rect box = canvas.text(font, {bar.right() + 7, y}, tick_text(v, ticks, false), small(HAlign::left, VAlign::middle));
+    const Rect box = canvas.text(font, {bar.right() + 7, y}, format_tick(v, scale.tick_decimals()),
+                                 small(HAlign::left, VAlign::middle));
     text_right = std::max(text_right, box.right());
   }
   const std::string caption = (label.empty() ? std::string() : label + ": ") + "blue < 0 < red";
@@ -65,17 +65,17 @@ Rendered render(const HeatMapFigure& f) {
   for (const auto& row : f.values) columns = std::max(columns, row.size());
   if (rows == 0 || columns == 0) return no_data(*font, f.title);
 
-  // 1. The scale: symmetric around 0 at the largest finite |value| (1 for an all-zero matrix).
-  double limit = 0;
+  // 1. The model's scale: symmetric around 0 at the largest finite |value| (1 for an all-zero matrix).
+  std::vector<double> all;
   bool has_missing = false;
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < columns; ++c) {
-      const double v = value_at(f, r, c);
-      if (std::isfinite(v)) limit = std::max(limit, std::abs(v));
-      has_missing = has_missing || std::isnan(v);
+      all.push_back(value_at(f, r, c));
+      has_missing = has_missing || std::isnan(all.back());
     }
   }
-  if (!(limit > 0)) limit = 1;
+  const chart::DivergingScale scale = chart::DivergingScale::fitted(all);
+  const double limit = scale.limit;
 
   // 2. Margins from measured text: row names on the left, column names on top (rotated when too wide).
   const float cw = static_cast<float>(std::max(4, f.cell_width)), ch = static_cast<float>(std::max(4, f.cell_height));
@@ -100,7 +100,7 @@ Rendered render(const HeatMapFigure& f) {
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < columns; ++c) {
       const Rect cell{grid.x + cw * static_cast<float>(c), grid.y + ch * static_cast<float>(r), cw - 1, ch - 1};
-      canvas.fill_rect(cell, diverging_colour(value_at(f, r, c), limit));
+      canvas.fill_rect(cell, scale.colour(value_at(f, r, c)));
     }
   }
   // 4. Names and the colour bar.
@@ -113,7 +113,7 @@ Rendered render(const HeatMapFigure& f) {
     canvas.text(*font, anchor, f.column_names[c],
                 vertical ? small(HAlign::left, VAlign::middle, true) : small(HAlign::centre, VAlign::bottom));
   }
-  draw_colour_bar(canvas, *font, bar, limit, f.colour_label, has_missing);
+  draw_colour_bar(canvas, *font, bar, scale, f.colour_label, has_missing);
 
   PanelGeometry g;
   g.plot = grid;

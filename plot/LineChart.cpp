@@ -13,27 +13,8 @@ using namespace detail;
 
 constexpr std::uint8_t kBandAlpha = 56;
 
-bool finite_at(const std::vector<double>& v, std::size_t i) { return i < v.size() && std::isfinite(v[i]); }
-bool has_band(const LineSeries& s) { return !s.lo.empty() && s.lo.size() == s.x.size() && s.hi.size() == s.x.size(); }
-std::size_t point_count(const LineSeries& s) { return std::min(s.x.size(), s.y.size()); }
-
-struct PanelTicks {
-  Ticks x, y;
-};
-
-PanelTicks panel_ticks(const LinePanel& panel) {
-  Range x, y;
-  for (const LineSeries& s : panel.series) {
-    for (std::size_t i = 0; i < point_count(s); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      x.add(s.x[i]);
-      y.add(s.y[i]);
-      if (has_band(s) && finite_at(s.lo, i) && finite_at(s.hi, i)) y.add(s.lo[i]), y.add(s.hi[i]);
-    }
-  }
-  if (panel.reference) y.add(*panel.reference);
-  return {x.empty ? nice_ticks(0, 1) : nice_ticks(x.lo, x.hi), y.empty ? nice_ticks(0, 1) : nice_ticks(y.lo, y.hi)};
-}
+bool has_band(const LineSeries& s) { return s.has_band(); }
+std::size_t point_count(const LineSeries& s) { return s.points(); }
 
 /// Runs of consecutive indices whose values are all finite, as pixel points (a NaN breaks the line).
 template <typename Valid, typename At>
@@ -114,10 +95,10 @@ Rendered render(const LineFigure& figure) {
   if (!any) return no_data(*font, figure.title);
 
   // 1. Shared margins from the widest tick labels, so that every panel's plot has the same size.
-  std::vector<PanelTicks> ticks;
+  std::vector<chart::LineTicks> ticks;
   float y_tick_w = 0, x_tick_w = 0;
   for (const LinePanel& panel : figure.panels) {
-    ticks.push_back(panel_ticks(panel));
+    ticks.push_back(chart::line_ticks(panel.series, panel.reference));
     y_tick_w = std::max(y_tick_w, widest_tick(*font, ticks.back().y, false));
     x_tick_w = std::max(x_tick_w, widest_tick(*font, ticks.back().x, false));
   }
@@ -148,11 +129,8 @@ Rendered render(const LineFigure& figure) {
     for (const LineSeries& s : panel.series) draw_series(canvas, g, s);
     if (panel.reference) draw_reference(canvas, *font, g, *panel.reference, panel.reference_label);
     draw_frame(canvas, g.plot);
-    std::vector<LegendEntry> entries;
-    for (const LineSeries& s : panel.series) {
-      if (!s.label.empty()) entries.push_back({s.label, s.colour, true});
-    }
-    if (figure.legend && !entries.empty()) {
+    const std::vector<LegendEntry> entries = chart::legend_entries(panel.series);
+    if (figure.legend && chart::wants_legend(entries)) {
       const Point size = legend_size(*font, entries);
       draw_legend(canvas, *font, legend_corner(g, panel, size), entries);
     }

@@ -21,6 +21,7 @@ add_executable(eurosim_tests
   core/PolicyFileTest.cpp
   core/TrainingTest.cpp
   core/IncludeGraphTest.cpp
+  core/ChartModelTest.cpp
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp
   core/FieldActionsTest.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/common/AtomicFile.h"
+#include "core/common/ChartModel.h"
 #include "core/experiment/Runner.h"
 #include "core/grid/GridSolver.h"
 
@@ -35,11 +36,7 @@ std::string check_training_maps(const std::vector<JobResult>& jobs, const MapSet
 
 // Figures: plain data for a plotting module.
 
-struct BoxItem {
-  std::string label;
-  FiveNumberSummary stats;
-  double mean = 0.0;
-};
+using BoxItem = chart::BoxItem;  ///< a label, the five numbers and the mean of one box
 struct BoxPanel {
   std::string title;
   std::vector<BoxItem> boxes;

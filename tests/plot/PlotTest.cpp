@@ -69,7 +69,7 @@ BoxPlotFigure sample_box_figure() {
     panel.reference_label = "optimum " + std::to_string(370.5 - 10 * p).substr(0, 5);
     for (int b = 0; b < 4; ++b) {
       const double m = 300 + 15 * b - 5 * p;
-      panel.boxes.push_back({names[b], m - 60, m - 20, m, m + 15, m + 40, m - 8, 30});
+      panel.boxes.push_back({names[b], {m - 60, m - 20, m, m + 15, m + 40, 30}, m - 8});
     }
     f.panels.push_back(panel);
   }
@@ -318,9 +318,9 @@ TEST(BoxPlot, MedianAndReferenceLandOnTheAxisMapping) {
   panel.title = "medium_1";
   panel.reference = 370.5;
   panel.reference_label = "optimum 370.5";
-  panel.boxes.push_back({"ActionStates", 200, 260, 300, 320, 350, 240, 30});
-  panel.boxes.push_back({"SMSF-static", 220, 280, 310, 340, 360, 330, 30});
-  panel.boxes.push_back({"Multiple 60k", 150, 200, 250, 270, 300, 210, 30});
+  panel.boxes.push_back({"ActionStates", {200, 260, 300, 320, 350, 30}, 240});
+  panel.boxes.push_back({"SMSF-static", {220, 280, 310, 340, 360, 30}, 330});
+  panel.boxes.push_back({"Multiple 60k", {150, 200, 250, 270, 300, 30}, 210});
   f.panels.push_back(panel);
   const Rendered r = render(f);
   ASSERT_TRUE(r.ok()) << r.error;
@@ -332,7 +332,7 @@ TEST(BoxPlot, MedianAndReferenceLandOnTheAxisMapping) {
   const Canvas& c = *r.canvas;
   for (std::size_t i = 0; i < panel.boxes.size(); ++i) {
     const float cx = g.x.to_px(static_cast<double>(i) + 0.5);
-    const auto y = static_cast<int>(std::floor(g.y.to_px(panel.boxes[i].median)));
+    const auto y = static_cast<int>(std::floor(g.y.to_px(panel.boxes[i].stats.median)));
     EXPECT_EQ(c.at(static_cast<int>(cx) - 10, y), theme::kMedian) << "box " << i;
     EXPECT_NE(c.at(static_cast<int>(cx) - 10, y - 4), theme::kMedian);
     EXPECT_NE(c.at(static_cast<int>(cx) - 10, y + 4), theme::kMedian);
@@ -345,6 +345,25 @@ TEST(BoxPlot, MedianAndReferenceLandOnTheAxisMapping) {
   }
   EXPECT_GT(red, static_cast<int>(g.plot.w / 2 * 0.4));
   EXPECT_LT(red, static_cast<int>(g.plot.w / 2 * 0.9));  // dashed
+}
+
+TEST(BoxPlot, TickMarksSitAtTheChartModelsTicks) {
+  // The PNG back-end takes its axis from the chart model, as the workbench's ImGui back-end does.
+  const BoxPlotFigure f = sample_box_figure();
+  const Rendered r = render(f);
+  ASSERT_TRUE(r.ok()) << r.error;
+  const BoxPanel& panel = f.panels[0];
+  const chart::Ticks ticks = chart::box_ticks(panel.boxes, panel.reference);
+  const PanelGeometry& g = r.panels[0];
+  EXPECT_EQ(g.y.lo, ticks.lo);
+  EXPECT_EQ(g.y.hi, ticks.hi);
+  ASSERT_GE(ticks.values.size(), 4u);
+  const int x = static_cast<int>(g.plot.x) - 3;  // in the 4 px tick marks left of the frame
+  for (const double v : ticks.values) {
+    const int y = static_cast<int>(std::floor(g.y.to_px(v)));
+    EXPECT_EQ(r.canvas->at(x, y), theme::kAxis) << "tick " << v;
+    EXPECT_EQ(r.canvas->at(x, y + 3), kWhite) << "between ticks, under " << v;
+  }
 }
 
 TEST(HeatMap, CellsFollowTheDivergingScale) {
@@ -362,7 +381,7 @@ TEST(HeatMap, CellsFollowTheDivergingScale) {
   EXPECT_EQ(cell(0, 1), theme::kNegative);
   EXPECT_EQ(cell(0, 2), kWhite);
   EXPECT_EQ(cell(1, 0), theme::kMissing);
-  EXPECT_EQ(cell(1, 1), diverging_colour(1.0, 2.0));
+  EXPECT_EQ(cell(1, 1), chart::DivergingScale{2.0}.colour(1.0));
   EXPECT_GT(g.plot.x, test_font().text_width("PickBox: DistanceToBox1", 11));  // the long name fits
 }
 
@@ -417,7 +436,7 @@ TEST(Figures, EmptyInputGivesASmallNoDataCanvas) {
 TEST(Figures, NonFiniteNumbersAreSkipped) {
   const double inf = std::numeric_limits<double>::infinity();
   BoxPlotFigure box;
-  box.panels.push_back({"p", {{"a", kNaN, 1, 2, 3, inf, kNaN, 3}, {"b", 0, 1, kNaN, 3, 4, 2, 3}}, kNaN, "ref"});
+  box.panels.push_back({"p", {{"a", {kNaN, 1, 2, 3, inf, 3}, kNaN}, {"b", {0, 1, kNaN, 3, 4, 3}, 2}}, kNaN, "ref"});
   EXPECT_TRUE(render(box).ok());
   LineFigure line;
   LineSeries s;
@@ -451,7 +470,7 @@ TEST(Figures, LongBoxLabelsEnlargeThePanelInsteadOfOverlapping) {
   BoxPlotFigure f;
   BoxPanel p;
   for (const char* name : {"AVeryLongFeatureSetNameNumberOne", "AnotherQuiteLongFeatureSetName", "Short"}) {
-    p.boxes.push_back({name, 1, 2, 3, 4, 5, 3, 10});
+    p.boxes.push_back({name, {1, 2, 3, 4, 5, 10}, 3});
   }
   f.panels.push_back(p);
   const Rendered r = render(f);
