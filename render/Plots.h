@@ -1,46 +1,50 @@
 #pragma once
-/// Small plots drawn with ImGui's draw list inside the current window: line charts (learning curves with
-/// their moving average), heat maps (weights of features × runs, the thesis's figure 5.1) and box plots
-/// (figure 5.2). Each reserves its area as one ImGui item and shows values under the cursor as a tooltip.
+/// The ImGui back-end of the chart model (core/common/ChartModel.h), drawn with the draw list inside the
+/// current window: line charts (learning curves), heat maps (weights of features × runs, the thesis's figure
+/// 5.1) and box plots (figure 5.2). Ticks, series colours, legend entries and the heat map's colour scale are
+/// the model's, as in plot/'s PNGs; only the background differs (dark here, white there). Each chart reserves
+/// its area as one ImGui item and shows values under the cursor as a tooltip.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/common/ChartModel.h"
 #include "render/Theme.h"
+#include "workbench/TrainingJob.h"
 
 namespace eurosim::render {
 
-struct LineSeries {
-  std::string name;
-  std::vector<double> values;  ///< y at x = 0, 1, 2, ...
-  Rgba colour;
-  float width_px = 1.5f;
-};
+/// The colours of the charts' frame on the window's dark background (the test pixel checks use them).
+namespace chart_theme {
+inline constexpr Rgba kPlotBackground{30, 32, 38};  ///< inside the axes
+inline constexpr Rgba kAxis{150, 154, 164};         ///< frame, tick marks, tick labels, axis titles
+inline constexpr Rgba kGrid{48, 51, 60};            ///< grid lines at the ticks, inside the plot
+inline constexpr Rgba kReference{235, 120, 20};     ///< the reference line (the optimum)
+inline constexpr int kTickLength = 4;               ///< tick marks outside the plot [Units: px]
+}  // namespace chart_theme
 
-/// A line chart of `series` over a shared x axis, with y from the data's range (or [y_min, y_max] when
-/// y_min < y_max). `x_label` names x; `x_scale` converts indices to its units for the tooltip.
-void line_chart(const char* id, const std::vector<LineSeries>& series, float height_px, const char* x_label,
-                double x_scale, double y_min = 0.0, double y_max = 0.0);
+/// The model's colour as the renderer's.
+constexpr Rgba to_rgba(chart::Colour c) { return {c.r, c.g, c.b, c.a}; }
 
-/// A heat map of `values` (rows × columns, row-major) with a diverging colour scale symmetric about 0:
-/// blue for negative, white for 0, red for positive. Rows are labelled on the left.
+/// A line chart of `series` with x and y axes from chart::line_ticks, tick labels, the axis titles and,
+/// for two or more labelled series, a legend row above the plot. `height_px` is the whole item.
+void line_chart(const char* id, const std::vector<chart::Series>& series, float height_px, const chart::AxisTitle& x,
+                const chart::AxisTitle& y);
+
+/// The training job's learning curves as model series: per run its raw curve (thin, translucent, no legend
+/// entry) and its moving average (bold, labelled "run N"), both in chart::palette(run); x is the episodes
+/// done at the end of each bucket, (i + 1) · episodes_per_point.
+std::vector<chart::Series> learning_curves(const std::vector<workbench::RunView>& runs, double episodes_per_point);
+
+/// A heat map of `values` (rows × columns, row-major) on chart::DivergingScale::fitted(values): row names on
+/// the left, column names above, a colour bar with the scale's ticks on the right, titled `colour_label`.
 void heat_map(const char* id, const std::vector<std::string>& row_names, const std::vector<std::string>& column_names,
-              const std::vector<double>& values, float cell_height_px);
+              const std::vector<double>& values, float cell_height_px, const std::string& colour_label);
 
-/// One box: minimum, quartiles, median and maximum.
-struct Box {
-  std::string name;
-  double min = 0.0;
-  double q1 = 0.0;
-  double median = 0.0;
-  double q3 = 0.0;
-  double max = 0.0;
-};
-
-/// Box plots side by side on a shared y axis, with an optional reference line (e.g. the optimum).
-void box_plot(const char* id, const std::vector<Box>& boxes, float height_px, const char* y_label,
-              double reference = 0.0, bool show_reference = false);
-
-/// The diverging colour of `v` on the scale [-limit, limit]. [Limit: limit > 0]
-Rgba diverging_colour(double v, double limit);
+/// Box plots side by side on a value axis from chart::box_ticks (whiskers min–max, box q1–q3, median line,
+/// a diamond at a finite mean), box i in chart::palette(i), labels under the boxes, and an optional dashed
+/// reference line with its label.
+void box_plot(const char* id, const std::vector<chart::BoxItem>& boxes, float height_px, const chart::AxisTitle& y,
+              std::optional<double> reference = std::nullopt, const std::string& reference_label = "");
 
 }  // namespace eurosim::render

@@ -940,20 +940,9 @@ void WorkbenchWindow::training_tab() {
     if (!snap.message.empty()) {
       ImGui::TextColored(im4(snap.state == workbench::JobState::Failed ? kErrorText : kOkText), "%s", snap.message.c_str());
     }
-    std::vector<LineSeries> curves;
-    const Rgba run_colours[] = {theme_.colour_for(DrawRole::Trail, Team::Common),
-                                theme_.colour_for(DrawRole::NavRect, Team::Common),
-                                theme_.colour_for(DrawRole::Route, Team::Common),
-                                theme_.colour_for(DrawRole::Preview, Team::Common)};
-    for (const workbench::RunView& r : snap.runs) {
-      if (r.curve.empty()) continue;
-      const Rgba colour = run_colours[r.run % 4];
-      curves.push_back({"run " + std::to_string(r.run), r.curve, mix(colour, theme_.background, 0.4), 1.0f});
-      curves.push_back({"run " + std::to_string(r.run) + " avg", r.curve_average, colour, 2.0f});
-    }
     ImGui::TextUnformatted("learning curve: mean Pf per bucket, moving average bold");
     const double per_point = static_cast<double>(job->spec().config.episodes) / std::max(1, job->spec().config.curve_points);
-    line_chart("curve", curves, 140.0f, "episode", per_point);
+    line_chart("curve", learning_curves(snap.runs, per_point), 170.0f, {"episodes", ""}, {"mean Pf", "points"});
     if (job->spec().config.approximator == learn::Approximator::Neural) {
       ImGui::TextDisabled("a neural value function has no weight table: plans explain it by gradient x input");
     } else {
@@ -965,7 +954,7 @@ void WorkbenchWindow::training_tab() {
     for (Eigen::Index r = 0; r < snap.weights.values.rows(); ++r) {
       for (Eigen::Index c = 0; c < snap.weights.values.cols(); ++c) values.push_back(snap.weights.values(r, c));
     }
-    heat_map("weights", snap.weights.row_names, columns, values, 12.0f);
+    heat_map("weights", snap.weights.row_names, columns, values, 12.0f, "weight");
     if (!snap.policies.empty()) {
       ImGui::SetNextItemWidth(220);
       ImGui::InputText("##savepolicy", &u.save_policy_path);
@@ -988,13 +977,10 @@ void WorkbenchWindow::training_tab() {
   }
   if (const auto& evaluation = model_.evaluation()) {
     const auto& names = model_.evaluation_names();
-    std::vector<Box> boxes;
-    for (std::size_t i = 0; i < evaluation->policies.size(); ++i) {
-      const FiveNumberSummary& g = evaluation->policies[i].gap;
-      boxes.push_back({names[i], g.min, g.q1, g.median, g.q3, g.max});
-    }
+    std::vector<chart::BoxItem> boxes;
+    for (std::size_t i = 0; i < evaluation->policies.size(); ++i) boxes.push_back({names[i], evaluation->policies[i].gap});
     ImGui::TextUnformatted("gap to the optimum per policy, across maps (figure 5.2)");
-    box_plot("gaps", boxes, 150.0f, "gap", 0.0, true);
+    box_plot("gaps", boxes, 170.0f, {"gap to the optimum", "points"}, 0.0, "optimum");
     if (ImGui::BeginTable("eval", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
       for (const char* h : {"policy", "map", "score", "gap"}) ImGui::TableSetupColumn(h);
       ImGui::TableHeadersRow();
