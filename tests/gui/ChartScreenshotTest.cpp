@@ -50,17 +50,6 @@ struct TrainingShot {
   }
 };
 
-const TrainingShot& shot() {
-  static const TrainingShot s;
-  return s;
-}
-
-#define ASSERT_TRAINING_SHOT()                                                 \
-  do {                                                                         \
-    ASSERT_EQ(shot().exit_code, 0) << shot().error;                            \
-    ASSERT_NE(shot().image.pixels, nullptr) << "the PNG cannot be decoded";    \
-  } while (false)
-
 /// A plot rectangle: x0, y0 its first pixel inside, x1, y1 one past the last (as render::Plot).
 struct PlotRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -126,13 +115,8 @@ testing::AssertionResult ticks_match(const std::vector<int>& got, const std::vec
   return testing::AssertionFailure() << "tick marks at " << g << "expected at " << w;
 }
 
-TEST(ChartScreenshot, TheLearningCurvesHaveTheModelsTicksAndALegendOfBothRuns) {
-  REQUIRE_DISPLAY_OR_SKIP();
-  ASSERT_TRAINING_SHOT();
-  const Image& img = shot().image;
-  const std::vector<PlotRect> plots = plot_rects(img);
-  ASSERT_EQ(plots.size(), 2u) << "the learning curves and the box plot";
-  const PlotRect& p = plots[0];
+/// The learning curves: x and y tick marks where the model puts them, a legend of both runs.
+void check_learning_curves(const Image& img, const PlotRect& p) {
   // x: the episodes at the end of each of the 100 buckets, 2..200; the marks under the frame are exactly
   // the model's ticks (the pixels between them are background).
   const chart::Ticks x = chart::nice_ticks(kEpisodes / 100.0, kEpisodes);
@@ -159,15 +143,10 @@ TEST(ChartScreenshot, TheLearningCurvesHaveTheModelsTicksAndALegendOfBothRuns) {
   }
 }
 
-TEST(ChartScreenshot, TheBoxPlotsValueAxisHasTheModelsTicksAndTheReferenceLine) {
-  REQUIRE_DISPLAY_OR_SKIP();
-  ASSERT_TRAINING_SHOT();
-  const Image& img = shot().image;
-  const std::vector<PlotRect> plots = plot_rects(img);
-  ASSERT_EQ(plots.size(), 2u);
-  const PlotRect& p = plots[1];
+/// The box plot: value-axis tick marks at the model's ticks of the same evaluation, the box, the optimum.
+void check_box_plot(const Image& img, const PlotRect& p, const TrainingShot& shot) {
   // The same evaluation the window ran, through the model: the marks left of the frame are its ticks.
-  const Loaded<learn::Evaluation> e = learn::evaluate_policy_files({shot().policy}, shot().maps);
+  const Loaded<learn::Evaluation> e = learn::evaluate_policy_files({shot.policy}, shot.maps);
   ASSERT_TRUE(e.ok()) << e.error;
   const chart::Ticks y = chart::box_ticks({{"p", e.value->policies[0].gap}}, 0.0);
   std::vector<int> want;
@@ -187,10 +166,8 @@ TEST(ChartScreenshot, TheBoxPlotsValueAxisHasTheModelsTicksAndTheReferenceLine) 
   EXPECT_GT(dashes, (p.x1 - p.x0) / 3);
 }
 
-TEST(ChartScreenshot, TheHeatMapsColourBarIsTheModelsScaleWithItsZeroTickInTheMiddle) {
-  REQUIRE_DISPLAY_OR_SKIP();
-  ASSERT_TRAINING_SHOT();
-  const Image& img = shot().image;
+/// The heat map's colour bar: the model's scale from +limit to -limit, white and a tick at 0 in the middle.
+void check_colour_bar(const Image& img) {
   // The bar's top row: the scale's +limit colour inside the frame (a cell of that colour has no frame).
   const int from = static_cast<int>(layout_for(kW, kH).side_panel.x_px);
   int bx = -1, by = -1;
@@ -218,6 +195,28 @@ TEST(ChartScreenshot, TheHeatMapsColourBarIsTheModelsScaleWithItsZeroTickInTheMi
   EXPECT_EQ(marks.size() % 2, 1u);
   for (std::size_t i = 0; i < marks.size(); ++i) {
     EXPECT_LE(std::abs(marks[i] + marks[marks.size() - 1 - i] - 2 * zero), 2) << "tick " << i << " at " << marks[i];
+  }
+}
+
+// One screenshot for the three charts (a GUI start costs more than the checks).
+TEST(ChartScreenshot, TheTrainingTabsChartsHaveTheModelsTicksALegendAndTheColourBar) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const TrainingShot shot;
+  ASSERT_EQ(shot.exit_code, 0) << shot.error;
+  ASSERT_NE(shot.image.pixels, nullptr) << "the PNG cannot be decoded";
+  const std::vector<PlotRect> plots = plot_rects(shot.image);
+  ASSERT_EQ(plots.size(), 2u) << "the learning curves and the box plot";
+  {
+    SCOPED_TRACE("learning curves");
+    check_learning_curves(shot.image, plots[0]);
+  }
+  {
+    SCOPED_TRACE("box plot");
+    check_box_plot(shot.image, plots[1], shot);
+  }
+  {
+    SCOPED_TRACE("heat map");
+    check_colour_bar(shot.image);
   }
 }
 
