@@ -2,7 +2,7 @@
 // plot are drawn with axes whose tick marks sit where the chart model puts them, a legend for two runs, and
 // the heat map's colour bar on the model's diverging scale with its zero tick in the middle.
 #include <algorithm>
-#include <set>
+#include <cmath>
 #include <vector>
 
 #include "tests/gui/ScreenshotUtil.h"
