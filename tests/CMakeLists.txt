@@ -23,6 +23,7 @@ add_executable(eurosim_tests
   core/TeleopTest.cpp
   core/SignalsTest.cpp
   core/IncludeGraphTest.cpp
+  core/ChartModelTest.cpp
   core/PlannerTest.cpp
   core/FieldPlannerTest.cpp
   core/FieldActionsTest.cpp
