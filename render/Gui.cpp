@@ -136,10 +136,13 @@ class ImGuiSession {
 // ---- Input -----------------------------------------------------------------------------------------------------
 
 /// Drains SDL's event queue, forwarding events to ImGui when `forward`. False once the window is closed.
-bool pump_events(SDL_Window* window, bool forward) {
+/// Takes every pending event; false when the window is to close. `count` is set to the events taken.
+bool pump_events(SDL_Window* window, bool forward, int& count) {
   bool open = true;
+  count = 0;
   SDL_Event e;
   while (SDL_PollEvent(&e) != 0) {
+    ++count;
     if (forward) ImGui_ImplSDL2_ProcessEvent(&e);
     if (e.type == SDL_QUIT) open = false;
     if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE &&
@@ -298,13 +301,26 @@ int main_loop(const GuiOptions& options, const Theme& theme, SDL_Window* window,
   std::vector<double> build_ms;
   const double fixed_dt = 1.0 / 60.0;  // screenshots and measurements advance playback by exactly one frame
   Uint64 last = SDL_GetPerformanceCounter();
+  int idle_frames = 0;  // loop turns since the last input while nothing animates
   for (int frame = 1;; ++frame) {
-    if (!pump_events(window, interactive)) {
+    int events = 0;
+    if (!pump_events(window, interactive, events)) {
       if (!interactive) {
         error = "the window was closed before the screenshot was taken";
         return 1;
       }
       workbench.request_quit();
+    }
+    // Interactive and idle (no input, nothing playing, training or live): after two frames for ImGui to
+    // settle, wait for input instead of drawing the same picture again; one frame a second still (message
+    // time-outs). Screenshots and measurements draw every frame.
+    if (interactive) {
+      idle_frames = events == 0 && !model.animating() ? idle_frames + 1 : 0;
+      if (idle_frames > 2 && idle_frames % 5 != 0) {
+        SDL_WaitEventTimeout(nullptr, 250);
+        last = SDL_GetPerformanceCounter();
+        continue;
+      }
     }
     const Uint64 now = SDL_GetPerformanceCounter();
     const double dt = interactive ? static_cast<double>(now - last) / static_cast<double>(SDL_GetPerformanceFrequency()) : fixed_dt;

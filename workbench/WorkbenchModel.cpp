@@ -304,6 +304,11 @@ std::optional<Shape> WorkbenchModel::selection_outline() const {
   }
 }
 
+bool WorkbenchModel::animating() const {
+  return (session_ && session_->playing()) || (replay_ && replay_->playing()) || (training_ && !training_->done()) ||
+         live_ != nullptr;
+}
+
 bool WorkbenchModel::connect_live(const std::string& endpoint) {
   if (!connector_) {
     report(true, "live mode is not available here (no network layer)");

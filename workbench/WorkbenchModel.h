@@ -116,6 +116,10 @@ class WorkbenchModel {
   const LiveView* live() const { return live_.get(); }
   /// Opens a recording or match record for replay; false with the reader's message (FILE:LINE: what).
   bool open_replay(const std::string& path);
+  /// True while the picture changes without the user doing anything: a match or a replay playing, a
+  /// training job running, a live link open. The window redraws then at its frame rate, otherwise only on
+  /// input (and a few times a second).
+  bool animating() const;
   ReplaySession* replay() { return replay_.get(); }
   const ReplaySession* replay() const { return replay_.get(); }
   const std::string& replay_path() const { return replay_path_; }
