@@ -13,7 +13,15 @@ add_library(eurosim_render
   Theme.cpp
   OverlayTexture.cpp
   Plots.cpp
+  Widgets.cpp
   WorkbenchWindow.cpp
+  MapPanel.cpp
+  MatchPanel.cpp
+  PlanPanel.cpp
+  EditorPanel.cpp
+  TrainingPanel.cpp
+  LivePanel.cpp
+  HelpPanel.cpp
 )
 add_library(eurosim::render ALIAS eurosim_render)
 target_include_directories(eurosim_render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,124 @@
+// The Live tab: the telemetry link, recording, replay, and the robots the link or the replay shows.
+#include "render/WorkbenchWindow.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <cmath>
+#include <string>
+
+#include "render/Widgets.h"
+#include "render/WorkbenchUi.h"
+
+namespace eurosim::render {
+
+void WorkbenchWindow::live_tab() {
+  Ui& u = *ui_;
+  using Mode = workbench::WorkbenchModel::BoardMode;
+  int mode = static_cast<int>(model_.board_mode);
+  ImGui::TextUnformatted("board shows:");
+  ImGui::SameLine();
+  ImGui::RadioButton("match", &mode, 0);
+  ImGui::SameLine();
+  if (model_.live()) {
+    ImGui::RadioButton("live", &mode, 1);
+    ImGui::SameLine();
+  }
+  if (model_.replay()) ImGui::RadioButton("replay", &mode, 2);
+  model_.board_mode = static_cast<Mode>(mode);
+  ImGui::Separator();
+  ImGui::SetNextItemWidth(240);
+  ImGui::InputText("##endpoint", &u.live_endpoint);
+  ImGui::SameLine();
+  if (!model_.live()) {
+    if (ImGui::Button("Connect")) model_.connect_live(u.live_endpoint);
+  } else if (ImGui::Button("Disconnect")) {
+    model_.disconnect_live();
+  }
+  if (workbench::LiveView* live = model_.live()) {
+    const telemetry::LinkStatus status = live->state().status(live->now());
+    const Rgba colour = status == telemetry::LinkStatus::Connected ? kOkText : kErrorText;
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(im4(colour), "%s", live->status_line().c_str());
+    ImGui::PopTextWrapPos();
+    if (!live->state().last_error().empty()) ImGui::TextDisabled("last rejected: %s", live->state().last_error().c_str());
+    // The robot says its colour in its match messages: one set up for the other colour shows at once.
+    if (const auto& m = live->state().match(); m && !m->team.empty()) {
+      const std::string ours = to_string(model_.team());
+      if (m->team == ours) {
+        ImGui::TextColored(im4(kOkText), "the robot plays %s", m->team.c_str());
+      } else {
+        ImGui::TextColored(im4(kWarningText), "the robot plays %s, the workbench %s (Match tab: team)", m->team.c_str(),
+                           ours.c_str());
+      }
+    }
+    ImGui::SetNextItemWidth(240);
+    ImGui::InputText("##recordpath", &u.record_path);
+    ImGui::SameLine();
+    if (!live->recording()) {
+      if (ImGui::Button("Record") && !live->start_recording(u.record_path, "workbench")) model_.report(true, live->error());
+    } else if (ImGui::Button("Stop recording")) {
+      live->stop_recording();
+    }
+    live_details(live->state(), live->ghosts());
+  }
+  ImGui::Separator();
+  ImGui::TextUnformatted("Replay a recording or a match record (eurosim sim --record)");
+  ImGui::SetNextItemWidth(240);
+  ImGui::InputText("##replaypath", &u.replay_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Open")) model_.open_replay(u.replay_path);
+  if (workbench::ReplaySession* r = model_.replay()) {
+    ImGui::TextDisabled("%s: %zu frames, %.1f s", model_.replay_path().c_str(), r->frames().size(), r->end_s() - r->start_s());
+    if (ImGui::Button(r->playing() ? "Pause##replay" : "Play##replay")) r->toggle_play();
+    ImGui::SameLine();
+    float speed = static_cast<float>(r->speed());
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::SliderFloat("speed##replay", &speed, 0.1f, 100.0f, "%.1fx", ImGuiSliderFlags_Logarithmic)) r->set_speed(speed);
+    float t = static_cast<float>(r->cursor_s() - r->start_s());
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    if (ImGui::SliderFloat("##replaytime", &t, 0.0f, static_cast<float>(r->end_s() - r->start_s()), "%.2f s")) {
+      r->seek(r->start_s() + t);
+    }
+    ImGui::TextDisabled("%zu of %zu frames applied", r->frames_applied(), r->frames().size());
+    live_details(r->state(), r->ghosts());
+  }
+}
+
+void WorkbenchWindow::live_details(const telemetry::LiveState& state, const std::vector<workbench::Ghost>& ghosts) {
+  const telemetry::LinkCounters& c = state.counters();
+  if (c.invalid > 0 || c.bad_framing > 0) {
+    std::string by;
+    for (int p = 1; p < telemetry::kProblemCount; ++p) {
+      if (c.invalid_by_problem[static_cast<std::size_t>(p)] == 0) continue;
+      by += std::string(by.empty() ? "" : ", ") + telemetry::to_string(static_cast<telemetry::Problem>(p)) + " " +
+            std::to_string(c.invalid_by_problem[static_cast<std::size_t>(p)]);
+    }
+    if (c.bad_framing > 0) by += std::string(by.empty() ? "" : ", ") + "bad framing " + std::to_string(c.bad_framing);
+    ImGui::TextColored(im4(kErrorText), "rejected: %s", by.c_str());
+  }
+  if (const auto& m = state.match()) ImGui::Text("match t = %.2f s, score %d : %d", m->time_s, m->score, m->opponent_score);
+  if (ImGui::BeginTable("robots", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+    for (const char* h : {"robot", "pose (mm, deg)", "state", "ghost drift"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (const telemetry::RobotView& r : state.robots()) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.name.c_str());
+      ImGui::TableNextColumn();
+      if (r.pose) {
+        const double deg = std::remainder(r.pose->pose.theta_rad, 2.0 * 3.14159265358979323846) * 180.0 / 3.14159265358979323846;
+        ImGui::Text("%.0f, %.0f, %.0f", r.pose->pose.position_mm.x, r.pose->pose.position_mm.y, deg);
+      }
+      ImGui::TableNextColumn();
+      if (r.controller) ImGui::Text("%s %s", r.controller->state.c_str(), r.controller->target.c_str());
+      ImGui::TableNextColumn();
+      for (const workbench::Ghost& g : ghosts) {
+        if (g.robot == r.name) ImGui::Text("%.0f mm", g.drift_mm);
+      }
+    }
+    ImGui::EndTable();
+  }
+}
+
+}  // namespace eurosim::render

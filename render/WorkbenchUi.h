@@ -1,0 +1,63 @@
+#pragma once
+/// The workbench window's own state, shared by the shell (WorkbenchWindow.cpp) and the panel files
+/// (*Panel.cpp); internal to render/.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/OverlayTexture.h"
+#include "render/WorkbenchWindow.h"
+
+namespace eurosim::render {
+
+/// Window-only state: dialogs, the editor's tool and selection, training form values.
+struct WorkbenchWindow::Ui {
+  // Dialogs.
+  bool open_dialog = false;
+  bool open_is_policy = false;
+  std::string open_path;
+  std::vector<std::string> map_files;
+  bool save_as_dialog = false;
+  std::string save_as_path;
+  enum class Pending : std::uint8_t { None, Quit, Open, NewField, NewGrid } pending = Pending::None;
+  std::string pending_path;
+  std::optional<workbench::Panel> tab_shown;  ///< the tab ImGui shows
+  std::string live_endpoint = "tcp://127.0.0.1:5556";
+  std::string record_path = "live-recording.jsonl";
+  std::string replay_path = "live-recording.jsonl";
+  OverlayTexture board_cache;  ///< the field, elements and NavMesh overlay of the shown tick
+  // Match form.
+  int seed = 1;
+  int opponent = 0;
+  char plan_path[512] = "plan.json";  ///< the plan file the Match tab plays (eurosim solve -o)
+  // Editor.
+  enum class Tool : std::uint8_t { Select, AddElement, AddWaypoint, Paint, AddObstacle, AddZone } tool = Tool::Select;
+  int zone_role = 0;
+  int zone_team = 0;
+  float new_size_mm[2] = {200.0f, 200.0f};
+  bool dragging = false;
+  int add_type = 0;
+  int add_team = 0;
+  int paint_kind = 1;
+  std::string grid_preset = "medium";
+  int grid_seed = 1;
+  // Training form.
+  std::string train_maps = "maps/thesis/medium_1.json maps/thesis/medium_2.json";
+  std::string train_features = "ActionStates+Time+StaticThreat";
+  int train_weights = 1;
+  int train_params = 3;
+  int train_episodes = 3000;
+  int train_runs = 4;
+  int train_seed = 1;
+  int train_approximator = 0;  // linear, neural
+  std::string train_hidden = "32x32";
+  int train_select_every = 0;
+  learn::SarsaParams params;
+  bool params_loaded = false;
+  std::string save_policy_path = "policies/trained.json";
+  std::string eval_policies = "assets/policies/default.json";
+  std::string eval_maps = "maps/thesis/medium_1.json maps/thesis/medium_2.json maps/thesis/medium_3.json";
+};
+
+}  // namespace eurosim::render
