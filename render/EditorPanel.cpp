@@ -104,7 +104,8 @@ void WorkbenchWindow::editor_tab() {
       const ElementId id = map.find_element(h.name);
       if (id.index < map.elements.size()) {
         const Element& e = map.element(id);
-        ImGui::Text("%s, %s, at (%.0f, %.0f) mm", to_string(e.type), to_string(e.team), e.position_mm.x, e.position_mm.y);
+        ImGui::Text("%s, %s, at (%s, %s) mm", to_string(e.type), to_string(e.team), num(e.position_mm.x, 0).c_str(),
+                    num(e.position_mm.y, 0).c_str());
       }
       if (ImGui::Button("Mirror to the other team")) model_.command("edit mirror " + h.name);
       ImGui::SameLine();

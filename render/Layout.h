@@ -6,14 +6,17 @@
 #include "render/ViewTransform.h"
 #include "core/world/DrawSink.h"
 #include "core/world/Map.h"
+#include "workbench/Settings.h"
 
 namespace eurosim::render {
 
 /// Height reserved for the main menu bar: ImGui's default 13 px font plus twice the default vertical frame
 /// padding of 3 px (what ImGui::GetFrameHeight() gives with the default style). [Units: px]
 inline constexpr double kMenuBarHeightPx = 19.0;
-/// Width of the map panel on the right of the board. [Units: px]
-inline constexpr double kSidePanelWidthPx = 420.0;
+/// Width of the side panel on the right of the board until the user drags its edge. [Units: px]
+inline constexpr double kSidePanelWidthPx = workbench::kDefaultPanelWidthPx;
+/// The board keeps at least this width when the side panel is dragged wider. [Units: px]
+inline constexpr double kMinBoardWidthPx = 480.0;
 /// Free space kept around the table when the board is fitted. [Units: px]
 inline constexpr double kBoardMarginPx = 16.0;
 
@@ -23,10 +26,18 @@ struct GuiLayout {
   Viewport side_panel;  ///< full height below the menu bar, at the right edge
 };
 
-/// The layout of a window of `width_px` × `height_px`. Narrow windows shrink the side panel to a third of
-/// the width so the board never disappears.
-inline GuiLayout layout_for(double width_px, double height_px) {
-  const double panel_w = std::min(kSidePanelWidthPx, width_px / 3.0);
+/// The side panel's width in a window `width_px` wide when `requested_px` is asked for: at least
+/// workbench::kMinPanelWidthPx, and at most what leaves the board kMinBoardWidthPx; narrow windows shrink
+/// the panel to a third of the width so the board never disappears. [Units: px]
+inline double side_panel_width(double width_px, double requested_px) {
+  const double most = std::max(width_px / 3.0, width_px - kMinBoardWidthPx);
+  return std::min(std::max(requested_px, workbench::kMinPanelWidthPx), most);
+}
+
+/// The layout of a window of `width_px` × `height_px` with the side panel `panel_width_px` wide (as far as
+/// side_panel_width allows).
+inline GuiLayout layout_for(double width_px, double height_px, double panel_width_px = kSidePanelWidthPx) {
+  const double panel_w = side_panel_width(width_px, panel_width_px);
   const double body_h = std::max(height_px - kMenuBarHeightPx, 0.0);
   GuiLayout l;
   l.menu_bar = {0.0, 0.0, width_px, kMenuBarHeightPx};

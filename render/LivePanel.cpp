@@ -69,7 +69,8 @@ void WorkbenchWindow::live_tab() {
   ImGui::SameLine();
   if (ImGui::Button("Open")) model_.open_replay(u.replay_path);
   if (workbench::ReplaySession* r = model_.replay()) {
-    ImGui::TextDisabled("%s: %zu frames, %.1f s", model_.replay_path().c_str(), r->frames().size(), r->end_s() - r->start_s());
+    ImGui::TextDisabled("%s: %zu frames, %s s", model_.replay_path().c_str(), r->frames().size(),
+                        num(r->end_s() - r->start_s(), 1).c_str());
     if (ImGui::Button(r->playing() ? "Pause##replay" : "Play##replay")) r->toggle_play();
     ImGui::SameLine();
     float speed = static_cast<float>(r->speed());
@@ -97,7 +98,7 @@ void WorkbenchWindow::live_details(const telemetry::LiveState& state, const std:
     if (c.bad_framing > 0) by += std::string(by.empty() ? "" : ", ") + "bad framing " + std::to_string(c.bad_framing);
     ImGui::TextColored(im4(kErrorText), "rejected: %s", by.c_str());
   }
-  if (const auto& m = state.match()) ImGui::Text("match t = %.2f s, score %d : %d", m->time_s, m->score, m->opponent_score);
+  if (const auto& m = state.match()) ImGui::Text("match t = %s s, score %d : %d", num(m->time_s).c_str(), m->score, m->opponent_score);
   if (ImGui::BeginTable("robots", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
     for (const char* h : {"robot", "pose (mm, deg)", "state", "ghost drift"}) ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
@@ -108,13 +109,14 @@ void WorkbenchWindow::live_details(const telemetry::LiveState& state, const std:
       ImGui::TableNextColumn();
       if (r.pose) {
         const double deg = std::remainder(r.pose->pose.theta_rad, 2.0 * 3.14159265358979323846) * 180.0 / 3.14159265358979323846;
-        ImGui::Text("%.0f, %.0f, %.0f", r.pose->pose.position_mm.x, r.pose->pose.position_mm.y, deg);
+        ImGui::Text("%s, %s, %s", num(r.pose->pose.position_mm.x, 0).c_str(), num(r.pose->pose.position_mm.y, 0).c_str(),
+                    num(deg, 0).c_str());
       }
       ImGui::TableNextColumn();
       if (r.controller) ImGui::Text("%s %s", r.controller->state.c_str(), r.controller->target.c_str());
       ImGui::TableNextColumn();
       for (const workbench::Ghost& g : ghosts) {
-        if (g.robot == r.name) ImGui::Text("%.0f mm", g.drift_mm);
+        if (g.robot == r.name) ImGui::Text("%s mm", num(g.drift_mm, 0).c_str());
       }
     }
     ImGui::EndTable();

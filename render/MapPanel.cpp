@@ -43,12 +43,13 @@ void WorkbenchWindow::map_tab() {
     const GridSpec& g = map.grid;
     ImGui::Text("%d x %d cells, %zu blocked", g.width_cells, g.height_cells, g.blocked.size());
     ImGui::Text("%zu boxes, %zu stands, capacity %d", g.boxes.size(), g.stands.size(), g.capacity);
-    ImGui::Text("best Gs %.0f, best Pf %.1f", summary.grid_bound.game_score, summary.grid_bound.performance);
+    ImGui::Text("best Gs %s, best Pf %s", num(summary.grid_bound.game_score, 0).c_str(), num(summary.grid_bound.performance, 1).c_str());
   }
   ImGui::Separator();
-  ImGui::Text("zoom %.0f %%", board_.zoom() * 100.0);
+  ImGui::Text("zoom %s %%", num(board_.zoom() * 100.0, 0).c_str());
   if (const auto p = board_.cursor_field()) {
-    ImGui::Text(map.kind == MapKind::Field ? "cursor (%.0f, %.0f) mm" : "cursor (%.1f, %.1f) cells", p->x, p->y);
+    const bool field = map.kind == MapKind::Field;
+    ImGui::Text("cursor (%s, %s) %s", num(p->x, field ? 0 : 1).c_str(), num(p->y, field ? 0 : 1).c_str(), field ? "mm" : "cells");
   }
   if (ImGui::Button("Fit (F)")) board_.request_fit();
   ImGui::TextDisabled("wheel: zoom, right/middle drag: pan, F1: help");

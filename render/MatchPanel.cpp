@@ -26,8 +26,8 @@ void WorkbenchWindow::match_tab() {
                          "train and evaluate policies in the Training tab.");
       return;
     }
-    ImGui::Text("greedy episode of the policy: %zu decisions, Gs %.0f, Pf %.1f", e->decisions(), e->final_game_score(),
-                e->final_performance());
+    ImGui::Text("greedy episode of the policy: %zu decisions, Gs %s, Pf %s", e->decisions(), num(e->final_game_score(), 0).c_str(),
+                num(e->final_performance(), 1).c_str());
     int k = static_cast<int>(model_.grid_step);
     ImGui::SetNextItemWidth(-FLT_MIN);
     if (ImGui::SliderInt("##gridstep", &k, 0, static_cast<int>(e->decisions()), "decision %d")) {
@@ -48,7 +48,7 @@ void WorkbenchWindow::match_tab() {
     ImGui::TextColored(im4(kErrorText), "The edited map has problems (see Editor): the match plays the last valid one.");
   }
   const match::TickRecord& t = s->tick();
-  ImGui::Text("t = %6.2f s of %.0f s", t.t, s->config().duration_s);
+  ImGui::Text("t = %s s of %s s", num(t.t, 2, 6).c_str(), num(s->config().duration_s, 0).c_str());
   ImGui::SameLine();
   ImGui::TextDisabled("tick %zu / %zu", s->cursor(), s->recorded() - 1);
   ImGui::ProgressBar(static_cast<float>(t.t / s->config().duration_s), ImVec2(-FLT_MIN, 4), "");
@@ -146,7 +146,8 @@ void WorkbenchWindow::match_tab() {
     for (std::size_t i = 0; i < shown; ++i) {
       const match::MatchEvent& e = s->events()[i];
       char line[256];
-      std::snprintf(line, sizeof line, "%6.2f %-8s %-14s %s##%zu", e.t, e.robot.c_str(), e.kind.c_str(), e.detail.c_str(), i);
+      std::snprintf(line, sizeof line, "%s %-8s %-14s %s##%zu", num(e.t, 2, 6).c_str(), e.robot.c_str(), e.kind.c_str(),
+                    e.detail.c_str(), i);
       if (ImGui::Selectable(line, false)) s->seek(e.t);
     }
     if (s->playing()) ImGui::SetScrollHereY(1.0f);

@@ -37,7 +37,7 @@ void WorkbenchWindow::plan_tab() {
     model_.selected_candidate = -1;
   }
   ImGui::SameLine();
-  ImGui::Text("decision %d of %zu: %s at %.2f s", d + 1, known, dec.robot.c_str(), dec.t);
+  ImGui::Text("decision %d of %zu: %s at %s s", d + 1, known, dec.robot.c_str(), num(dec.t).c_str());
   bool follow = model_.selected_decision < 0;
   if (ImGui::Checkbox("follow the current decision", &follow)) {
     model_.selected_decision = follow ? -1 : d;
@@ -64,7 +64,7 @@ void WorkbenchWindow::plan_tab() {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(step.target.c_str());
       ImGui::TableNextColumn();
-      ImGui::Text("%5.1f +%4.1f s", step.start_time, step.duration);
+      ImGui::Text("%s +%s s", num(step.start_time, 1, 5).c_str(), num(step.duration, 1, 4).c_str());
     }
     ImGui::EndTable();
   }
@@ -102,15 +102,22 @@ void WorkbenchWindow::plan_tab() {
       }
       if (ImGui::IsItemHovered() && !c.terms.empty()) {
         ImGui::BeginTooltip();
-        ImGui::Text("bias %.3f", c.bias);
-        for (const auto& term : c.terms) ImGui::Text("%-24s %.2f x %.3f = %.3f", term.feature.c_str(), term.value, term.weight, term.contribution);
+        ImGui::Text("bias %s", num(c.bias, 3).c_str());
+        for (const auto& term : c.terms) {
+          ImGui::Text("%-24s %s x %s = %s", term.feature.c_str(), num(term.value).c_str(), num(term.weight, 3).c_str(),
+                      num(term.contribution, 3).c_str());
+        }
         ImGui::EndTooltip();
       }
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(c.target.c_str());
       ImGui::TableNextColumn();
-      if (std::isfinite(c.q)) ImGui::Text("%.2f", c.q);
-      else ImGui::TextDisabled("-");
+      if (std::isfinite(c.q)) {
+        ImGui::TextUnformatted(num(c.q).c_str());
+      } else {
+        ImGui::TextDisabled("-");  // the policy cannot rate the action
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("not rated: the policy cannot rate this action");
+      }
       ImGui::TableNextColumn();
       const double share = std::isfinite(c.q) ? (q_hi > q_lo ? 0.1 + 0.9 * (c.q - q_lo) / (q_hi - q_lo) : 1.0) : 0.0;
       value_bar(share, 1.0, c.chosen ? kChosenBar : kQBar, 0.0f, false);
@@ -122,7 +129,7 @@ void WorkbenchWindow::plan_tab() {
   if (shown < 0 || static_cast<std::size_t>(shown) >= e.candidates.size()) return;
   const goap::CandidateExplanation& c = e.candidates[static_cast<std::size_t>(shown)];
   ImGui::Separator();
-  ImGui::Text("%s %s: Q = bias %.2f + contributions", goap::to_string(c.action.kind), c.target.c_str(), c.bias);
+  ImGui::Text("%s %s: Q = bias %s + contributions", goap::to_string(c.action.kind), c.target.c_str(), num(c.bias).c_str());
   double cs = 1e-9;
   for (const auto& term : c.terms) cs = std::max(cs, std::abs(term.contribution));
   if (ImGui::BeginTable("terms", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
@@ -135,7 +142,7 @@ void WorkbenchWindow::plan_tab() {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(term.feature.c_str());
       ImGui::TableNextColumn();
-      ImGui::Text("%.2f x %.2f", term.value, term.weight);
+      ImGui::Text("%s x %s", num(term.value).c_str(), num(term.weight).c_str());
       ImGui::TableNextColumn();
       value_bar(term.contribution, cs, term.contribution >= 0 ? theme_.colour_for(DrawRole::Stand, Team::Green)
                                                                 : theme_.colour_for(DrawRole::SensorRay, Team::Common));

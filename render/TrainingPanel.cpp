@@ -175,9 +175,9 @@ void WorkbenchWindow::training_tab() {
           ImGui::TableNextColumn();
           ImGui::TextUnformatted(evaluation->map_names[m].c_str());
           ImGui::TableNextColumn();
-          ImGui::Text("%.1f", r.score);
+          ImGui::TextUnformatted(num(r.score, 1).c_str());
           ImGui::TableNextColumn();
-          ImGui::Text("%.1f", r.gap);
+          ImGui::TextUnformatted(num(r.gap, 1).c_str());
         }
       }
       ImGui::EndTable();

@@ -33,4 +33,39 @@ void value_bar(double value, double scale, Rgba colour, float height, bool centr
   dl.AddRectFilled(ImVec2(x0, at.y + 2), ImVec2(x1, at.y + h - 2), packed_abgr(colour));
 }
 
+bool drag_left_edge(const char* id, const Viewport& panel, double& width_px) {
+  // Debian's ImGui 1.86 has no docking: the handle is a borderless window of its own, so that it gets the
+  // mouse before the board and the panel beneath it.
+  ImGui::SetNextWindowPos(im(panel.x_px - kEdgeHandleHalfPx, panel.y_px));
+  ImGui::SetNextWindowSize(im(2.0 * kEdgeHandleHalfPx, panel.height_px));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNav;
+  bool dragging = false;
+  if (ImGui::Begin(id, nullptr, flags)) {
+    ImGui::InvisibleButton("edge", im(2.0 * kEdgeHandleHalfPx, panel.height_px));
+    // The width at the press, so that the width follows the mouse even after the caller clamped it.
+    ImGuiStorage& storage = *ImGui::GetStateStorage();
+    const ImGuiID start = ImGui::GetID("width at press");
+    if (ImGui::IsItemActivated()) storage.SetFloat(start, static_cast<float>(width_px));
+    dragging = ImGui::IsItemActive();
+    if (dragging) {
+      width_px = static_cast<double>(storage.GetFloat(start, static_cast<float>(width_px))) -
+                 static_cast<double>(ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.0f).x);
+    }
+    if (dragging || ImGui::IsItemHovered()) {
+      ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+      const float x = static_cast<float>(panel.x_px);
+      ImGui::GetForegroundDrawList()->AddLine(im(x, panel.y_px), im(x, panel.y_px + panel.height_px),
+                                              ImGui::GetColorU32(ImGuiCol_SeparatorActive), 2.0f);
+    }
+  }
+  ImGui::End();
+  ImGui::PopStyleVar(3);
+  return dragging;
+}
+
 }  // namespace eurosim::render

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "render/Theme.h"
+#include "render/ViewTransform.h"
 
 namespace eurosim::render {
 
@@ -26,5 +27,14 @@ std::string num(double value, int decimals = 2, int width = 0);
 /// A horizontal bar in the current table cell: `value` of `scale`, `colour`. Centred bars grow both ways
 /// from the middle (signed values); others grow from the left edge.
 void value_bar(double value, double scale, Rgba colour, float height = 0.0f, bool centred = true);
+
+/// Half the width of the handle on a panel's left edge. [Units: px]
+inline constexpr double kEdgeHandleHalfPx = 3.0;
+
+/// A handle over the left edge of `panel` (a window of its own, above the board and the panel): dragging it
+/// with the left button moves the edge, so `width_px` grows by as much as the mouse moves left since the
+/// press (the caller clamps it). Shows a resize cursor and a line while hovered or dragged; true while
+/// dragged. [Units: px]
+bool drag_left_edge(const char* id, const Viewport& panel, double& width_px);
 
 }  // namespace eurosim::render

@@ -23,6 +23,7 @@ struct WorkbenchWindow::Ui {
   enum class Pending : std::uint8_t { None, Quit, Open, NewField, NewGrid } pending = Pending::None;
   std::string pending_path;
   std::optional<workbench::Panel> tab_shown;  ///< the tab ImGui shows
+  bool metrics_open = false;                  ///< Help > ImGui metrics: ImGui's own metrics window
   std::string live_endpoint = "tcp://127.0.0.1:5556";
   std::string record_path = "live-recording.jsonl";
   std::string replay_path = "live-recording.jsonl";

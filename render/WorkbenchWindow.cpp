@@ -88,13 +88,20 @@ void WorkbenchWindow::frame(double width_px, double height_px, double dt_s, bool
   model_.sync();
   if (workbench::MatchSession* s = model_.session()) s->update(dt_s);
   model_.update_live(dt_s);
-  const GuiLayout layout = layout_for(width_px, height_px);
+  const GuiLayout layout = layout_for(width_px, height_px, settings_.panel_width_px);
   if (interactive) shortcuts();
   menu_bar();
   side_panel(layout.side_panel);
+  // The user drags the panel's edge; the width is remembered (settings) within what the window and the
+  // settings file allow.
+  if (interactive && drag_left_edge("##panel edge", layout.side_panel, settings_.panel_width_px)) {
+    settings_.panel_width_px = std::clamp(side_panel_width(width_px, settings_.panel_width_px), workbench::kMinPanelWidthPx,
+                                          workbench::kMaxPanelWidthPx);
+  }
   board_frame(layout.board, interactive);
   messages_overlay(layout.board);
   if (model_.help_open) help_overlay();
+  if (ui_->metrics_open) ImGui::ShowMetricsWindow(&ui_->metrics_open);
   if (interactive) {
     open_dialog();
     prompts();
@@ -186,6 +193,7 @@ void WorkbenchWindow::menu_bar() {
   }
   if (ImGui::BeginMenu("Help")) {
     ImGui::MenuItem("Shortcuts and workflows", "F1", &model_.help_open);
+    ImGui::MenuItem("ImGui metrics", nullptr, &ui_->metrics_open);  // for developers: windows, draw calls, items
     ImGui::EndMenu();
   }
   const std::string title = model_.editor().map().name + (model_.editor().dirty() ? " *" : "");

@@ -1,7 +1,8 @@
 #pragma once
 /// The workbench window's UI: menu bar, the board, and the side panel with its tabs (Map, Match, Plan,
-/// Editor, Training), the help overlay, messages and the unsaved-changes prompt. It draws the WorkbenchModel
-/// and turns clicks and keys into the model's commands; it owns no game state.
+/// Editor, Training, Live; its left edge drags, the width is remembered), the help overlay, messages and the
+/// unsaved-changes prompt. It draws the WorkbenchModel and turns clicks and keys into the model's commands;
+/// it owns no game state. Each tab's contents are in its own file (render/MapPanel.cpp, MatchPanel.cpp, ...).
 #include <memory>
 #include <string>
 

@@ -50,7 +50,8 @@ bool load_settings(const std::string& path, WorkbenchSettings& out, std::string&
   WorkbenchSettings s;
   if (root) {
     JsonReader r(diag);
-    if (r.object(*root, "", {"format", "version", "recent_maps", "recent_policies", "layers", "panel", "speed", "snap_mm"}) &&
+    if (r.object(*root, "", {"format", "version", "recent_maps", "recent_policies", "layers", "panel", "speed", "snap_mm",
+                              "panel_width_px"}) &&
         r.header(*root, kFormat, kVersion, "workbench settings")) {
       read_list(r, *root, "recent_maps", s.recent_maps);
       read_list(r, *root, "recent_policies", s.recent_policies);
@@ -76,6 +77,9 @@ bool load_settings(const std::string& path, WorkbenchSettings& out, std::string&
       if (const Json* v = JsonReader::optional(*root, "snap_mm")) {
         if (auto x = r.number(*v, "snap_mm", 0.0, 1000.0)) s.snap_mm = *x;
       }
+      if (const Json* v = JsonReader::optional(*root, "panel_width_px")) {
+        if (auto x = r.number(*v, "panel_width_px", kMinPanelWidthPx, kMaxPanelWidthPx)) s.panel_width_px = *x;
+      }
     }
   }
   if (!diag.items().empty()) {
@@ -92,7 +96,8 @@ WriteResult save_settings(const std::string& path, const WorkbenchSettings& s) {
          {"recent_policies", s.recent_policies},
          {"layers", {{"sensors", s.layers.sensors}, {"path", s.layers.path}, {"route", s.layers.route},
                      {"trails", s.layers.trails}, {"navmesh", s.layers.navmesh}, {"trail_s", s.layers.trail_s}}},
-         {"panel", s.panel}, {"speed", s.speed}, {"snap_mm", s.snap_mm}};
+         {"panel", s.panel}, {"speed", s.speed}, {"snap_mm", s.snap_mm},
+         {"panel_width_px", s.panel_width_px}};
   std::error_code ec;
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir, ec);

@@ -1,7 +1,12 @@
 // The workbench under a (virtual) display, driven by scripts: pixels of the match at the simulated state,
-// the path between robot and target, the NavMesh overlay, the plan stepper's candidate rows, an edit.
+// the path between robot and target, the NavMesh overlay, the plan stepper's candidate rows, an edit; and one
+// test per panel.
+#include <imgui.h>
+
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "tests/gui/ScreenshotUtil.h"
 #include "core/learn/PolicyFile.h"
@@ -269,4 +274,161 @@ TEST(WorkbenchScreenshot, TheEditorsMirrorCommandPutsTheImageForTheOtherTeam) {
   EXPECT_FALSE(pixel_is(shot.image, shot.view(), {1700, 1400}, green_stand)) << "stand.green.6 moved, not copied";
 }
 
+}  // namespace eurosim::render
+
+// ---- One test per panel: each opens its panel by script and finds something only that panel draws. ----------------
+
+namespace eurosim::render {
+namespace {
+
+/// A colour of the window's ImGui style (ImGui's dark style, see render/Gui.cpp).
+Rgba style_colour(ImGuiCol c) {
+  ImGuiStyle style;
+  ImGui::StyleColorsDark(&style);
+  const ImVec4 v = style.Colors[c];
+  const auto channel = [](float f) { return static_cast<std::uint8_t>(std::lround(f * 255.0f)); };
+  return {channel(v.x), channel(v.y), channel(v.z), 255};
+}
+
+/// The side panel's area in the screenshots, and its content width (inside ImGui's 8 px window padding).
+Viewport panel_area() { return layout_for(kW, kH).side_panel; }
+double panel_content_width() { return panel_area().width_px - 16.0; }
+
+/// Pixels of `area` with colour `c`.
+int count_in(const Image& img, const Viewport& area, Rgba c, int tolerance = kTolerance) {
+  int n = 0;
+  for (int y = static_cast<int>(area.y_px); y < static_cast<int>(area.y_px + area.height_px); ++y) {
+    for (int x = static_cast<int>(area.x_px); x < static_cast<int>(area.x_px + area.width_px); ++x) {
+      n += same(img.at(x, y), c, tolerance);
+    }
+  }
+  return n;
+}
+
+/// Rows of `area` by the longest horizontal run of colour `c` on each.
+std::vector<int> runs_in(const Image& img, const Viewport& area, Rgba c, int tolerance = kTolerance) {
+  std::vector<int> longest;
+  for (int y = static_cast<int>(area.y_px); y < static_cast<int>(area.y_px + area.height_px); ++y) {
+    int run = 0;
+    int best = 0;
+    for (int x = static_cast<int>(area.x_px); x < static_cast<int>(area.x_px + area.width_px); ++x) {
+      run = same(img.at(x, y), c, tolerance) ? run + 1 : 0;
+      best = std::max(best, run);
+    }
+    longest.push_back(best);
+  }
+  return longest;
+}
+
+/// Bands of consecutive rows whose run of `c` spans at least `min_run` px.
+int bands_in(const Image& img, const Viewport& area, Rgba c, double min_run, int tolerance = kTolerance) {
+  int bands = 0;
+  bool in_band = false;
+  for (int run : runs_in(img, area, c, tolerance)) {
+    const bool wide = run >= min_run;
+    bands += wide && !in_band;
+    in_band = wide;
+  }
+  return bands;
+}
+
+int longest_in(const Image& img, const Viewport& area, Rgba c) {
+  const std::vector<int> runs = runs_in(img, area, c);
+  return runs.empty() ? 0 : *std::max_element(runs.begin(), runs.end());
+}
+
+TEST(PanelScreenshot, MatchTheTimeBarIsAsLongAsThePartOfTheMatchPlayed) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Rgba bar = style_colour(ImGuiCol_PlotHistogram);
+  for (double share : {0.25, 0.5}) {
+    const Shot shot("play " + std::to_string(90.0 * share) + "\npanel match\n", "panel-match.png");
+    ASSERT_SHOT(shot);
+    EXPECT_NEAR(longest_in(shot.image, panel_area(), bar) / panel_content_width(), share, 0.02) << "at " << share;
+  }
+}
+
+TEST(PanelScreenshot, PlanTheStepBeingExecutedIsHighlighted) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Shot shot("next-decision\npanel plan\n", "panel-plan.png");
+  ASSERT_SHOT(shot);
+  // One full-width row in the path's colour: the plan's first step, which the robot executes.
+  EXPECT_EQ(bands_in(shot.image, panel_area(), themed(DrawRole::Path), 0.9 * panel_content_width()), 1);
+  const Shot match("next-decision\npanel match\n");
+  ASSERT_SHOT(match);
+  EXPECT_EQ(bands_in(match.image, panel_area(), themed(DrawRole::Path), 0.9 * panel_content_width()), 0);
+}
+
+TEST(PanelScreenshot, EditorTheMapCheckTurnsFromValidToProblems) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Rgba ok{120, 220, 120};  // WorkbenchWindow's kOkText and kErrorText
+  const Rgba error{255, 110, 100};
+  const Shot valid("panel editor\n", "panel-editor.png");
+  ASSERT_SHOT(valid);
+  EXPECT_GT(count_in(valid.image, panel_area(), ok), 50);
+  EXPECT_EQ(count_in(valid.image, panel_area(), error), 0);
+  const Shot broken("panel editor\nedit move stand.yellow.6 10 10\n");  // a stand half off the table
+  ASSERT_SHOT(broken);
+  EXPECT_EQ(count_in(broken.image, panel_area(), ok), 0);
+  EXPECT_GT(count_in(broken.image, panel_area(), error), 50);
+}
+
+TEST(PanelScreenshot, TrainingAFinishedJobFillsItsProgressBar) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Rgba bar = style_colour(ImGuiCol_PlotHistogram);
+  const Shot idle("panel training\n");
+  ASSERT_SHOT(idle);
+  EXPECT_EQ(count_in(idle.image, panel_area(), bar), 0) << "no job, no progress bar";
+  const std::string grid = EUROSIM_MAPS_DIR "/thesis/medium_1.json";
+  const Shot done("train " + grid + " episodes=200 runs=1 seed=1\nwait-training\npanel training\n", "panel-training.png");
+  ASSERT_SHOT(done);
+  EXPECT_GE(longest_in(done.image, panel_area(), bar), 0.98 * panel_content_width());
+}
+
+TEST(PanelScreenshot, LiveAReplayShowsItsSpeedAndTimeSliders) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Rgba grab = style_colour(ImGuiCol_SliderGrab);
+  const Shot none("panel live\n");
+  ASSERT_SHOT(none);
+  // A short match record to replay: the engine's record of the first seconds.
+  static const Map map = load_reference_map();
+  match::MatchConfig c;
+  c.duration_s = 5.0;
+  match::NavMeshNavigatorFactory navigators;
+  match::Match m(map, c, std::ref(navigators));
+  m.run();
+  TempDir dir;
+  const std::string rec = dir.file("short.jsonl");
+  ASSERT_TRUE(write_file_atomically(rec, match::record_to_jsonl(m, {"eurobot2015", 1, "static", "test"})).ok);
+  const Shot replay("replay " + rec + "\npanel live\n", "panel-live.png");
+  ASSERT_SHOT(replay);
+  // Each slider's grab is about 10 x 15 px; without a replay the tab has no slider.
+  EXPECT_LT(count_in(none.image, panel_area(), grab), 30);
+  EXPECT_GT(count_in(replay.image, panel_area(), grab), 2 * 100);
+}
+
+TEST(PanelScreenshot, MapTheElementTableHasItsHeaderRow) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Rgba header = style_colour(ImGuiCol_TableHeaderBg);
+  const Shot map("panel map\n", "panel-map.png");
+  const Shot editor("panel editor\n");  // a panel without tables
+  ASSERT_SHOT(map);
+  ASSERT_SHOT(editor);
+  EXPECT_GE(bands_in(map.image, panel_area(), header, 0.95 * panel_content_width(), 2), 1);
+  EXPECT_EQ(bands_in(editor.image, panel_area(), header, 0.95 * panel_content_width(), 2), 0);
+}
+
+TEST(PanelScreenshot, HelpTheHelpWindowCoversTheBoard) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  const Rgba window = style_colour(ImGuiCol_WindowBg);  // opaque in the workbench
+  const Viewport body{60.0, 200.0, 440.0, 300.0};       // inside the help window at (40, 60), 520 x 460
+  const Shot off("play 1\n");
+  const Shot on("play 1\nhelp on\n", "panel-help.png");
+  ASSERT_SHOT(off);
+  ASSERT_SHOT(on);
+  const double area = body.width_px * body.height_px;
+  EXPECT_GT(count_in(on.image, body, window) / area, 0.8);
+  EXPECT_LT(count_in(off.image, body, window) / area, 0.05);
+}
+
+}  // namespace
 }  // namespace eurosim::render
