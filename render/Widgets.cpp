@@ -35,15 +35,15 @@ void value_bar(double value, double scale, Rgba colour, float height, bool centr
 
 bool drag_left_edge(const char* id, const Viewport& panel, double& width_px) {
   // Debian's ImGui 1.86 has no docking: the handle is a borderless window of its own, so that it gets the
-  // mouse before the board and the panel beneath it.
+  // mouse before the board and the panel beneath it (the panel never comes to the front: a window created
+  // after it without NoBringToFrontOnFocus stays above it).
   ImGui::SetNextWindowPos(im(panel.x_px - kEdgeHandleHalfPx, panel.y_px));
   ImGui::SetNextWindowSize(im(2.0 * kEdgeHandleHalfPx, panel.height_px));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNav;
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
   bool dragging = false;
   if (ImGui::Begin(id, nullptr, flags)) {
     ImGui::InvisibleButton("edge", im(2.0 * kEdgeHandleHalfPx, panel.height_px));

@@ -33,6 +33,7 @@ add_executable(eurosim_tests
   workbench/TrainingJobTest.cpp
   workbench/MatchSessionTest.cpp
   workbench/WorkbenchModelTest.cpp
+  workbench/SettingsTest.cpp
   workbench/LiveViewTest.cpp
   core/TelemetryTest.cpp
   core/ExperimentTest.cpp

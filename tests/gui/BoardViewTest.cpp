@@ -6,45 +6,13 @@
 #include "render/BoardView.h"
 #include "render/Layout.h"
 #include "render/Theme.h"
+#include "tests/gui/NullBackend.h"
 
 namespace eurosim::render {
 namespace {
 
 constexpr int kWidth = 1200;
 constexpr int kHeight = 800;
-
-/// An ImGui context that is fed synthetic mouse input, one frame at a time.
-class NullBackend {
- public:
-  NullBackend() : context_(ImGui::CreateContext()) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(kWidth, kHeight);
-    io.DeltaTime = 1.0f / 60.0f;
-    unsigned char* pixels = nullptr;
-    int w = 0;
-    int h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // NewFrame needs a built font atlas
-  }
-  NullBackend(const NullBackend&) = delete;
-  NullBackend& operator=(const NullBackend&) = delete;
-  ~NullBackend() { ImGui::DestroyContext(context_); }
-
-  /// Runs one frame with the mouse at `mouse` and `extra` called between NewFrame and Render.
-  template <typename F>
-  void frame(Vec2 mouse, F&& extra, float wheel = 0.0f, bool right_down = false) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = ImVec2(static_cast<float>(mouse.x), static_cast<float>(mouse.y));
-    io.MouseWheel = wheel;
-    io.MouseDown[ImGuiMouseButton_Right] = right_down;
-    ImGui::NewFrame();
-    extra();
-    ImGui::Render();
-  }
-
- private:
-  ImGuiContext* context_;
-};
 
 class BoardViewTest : public testing::Test {
  protected:

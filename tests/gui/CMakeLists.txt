@@ -14,6 +14,7 @@ add_executable(eurosim_gui_tests
   BoardViewTest.cpp
   LayoutFileTest.cpp
   ThemeTest.cpp
+  WidgetsTest.cpp
 )
 target_link_libraries(eurosim_gui_tests PRIVATE eurosim::render eurosim::core GTest::gtest_main
   PkgConfig::STB PkgConfig::IMGUI)
