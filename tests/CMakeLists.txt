@@ -37,6 +37,7 @@ add_executable(eurosim_tests
   workbench/MatchSessionTest.cpp
   workbench/WorkbenchModelTest.cpp
   workbench/ScriptCommandsTest.cpp
+  workbench/SettingsTest.cpp
   workbench/LiveViewTest.cpp
   core/TelemetryTest.cpp
   core/ExperimentTest.cpp
