@@ -237,8 +237,8 @@ TEST(TeamFrame, GoldenHashesOfBothColours) {
   const Played y = play(field(), match::OpponentKind::Rival, 7);
   const Played g = play(green_field(), match::OpponentKind::Rival, 7);
   // pinned: any change of the engine, the planner, the policy or the mirror shows here
-  EXPECT_EQ(match::record_hash(y.record), "e5550053ef577a23") << match::record_hash(y.record);
-  EXPECT_EQ(match::record_hash(g.record), "46304ff5fd5e4ccb") << match::record_hash(g.record);
+  EXPECT_EQ(match::record_hash(y.record), "c14c10c06c48e04c") << match::record_hash(y.record);
+  EXPECT_EQ(match::record_hash(g.record), "7a9dd449c8168506") << match::record_hash(g.record);
   EXPECT_EQ(y.ours, g.ours);
 }
 

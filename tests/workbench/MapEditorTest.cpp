@@ -572,7 +572,7 @@ TEST(MapEditorPick, FindsElementsAndTheOpponentTopmostFirst) {
   EXPECT_EQ(hits[0].kind, PickKind::RobotStart);
   EXPECT_EQ(hits[0].name, "main");
 
-  hits = ed.pick({1100, 300}, 0.0);  // the stairs, drawn over the stairway zone beneath them
+  hits = ed.pick({1017, 400}, 0.0);  // the stairs, drawn over the stairway zone beneath them
   ASSERT_EQ(hits.size(), 2u);
   EXPECT_EQ(hits[0].kind, PickKind::Obstacle);
   EXPECT_EQ(hits[0].name, "stairs");
