@@ -17,6 +17,7 @@ constexpr double kWheelZoomStep = 1.15;   // scale factor per wheel notch
 constexpr double kMinZoom = 0.25;         // relative to the fitted view
 constexpr double kMaxZoom = 50.0;
 constexpr double kPickTolerancePx = 4.0;  // how far outside a small footprint the cursor still hits it
+constexpr float kBadgePadPx = 3.0f;        // a label's badge beyond its text, left and right
 
 ImVec2 im(Vec2 p) { return ImVec2(static_cast<float>(p.x), static_cast<float>(p.y)); }
 
@@ -103,7 +104,19 @@ void DrawListSink::segment(Vec2 a, Vec2 b, DrawRole role, Team team) {
 }
 
 void DrawListSink::text(Vec2 at, const std::string& s, DrawRole role) {
-  list_.AddText(im(view_.to_screen(at)), im_colour(theme_.colour_for(role, Team::Common)), s.data(), s.data() + s.size());
+  const Vec2 c = view_.to_screen(at);
+  const ImVec2 size = ImGui::CalcTextSize(s.data(), s.data() + s.size());
+  const ImVec2 corner(static_cast<float>(c.x) - size.x / 2.0f, static_cast<float>(c.y) - size.y / 2.0f);
+  if (!visible(Polygon{{{corner.x, corner.y}, {corner.x + size.x, corner.y + size.y}, {corner.x, corner.y}}})) return;
+  const ImU32 label = im_colour(theme_.colour_for(DrawRole::Label, Team::Common));
+  if (role != DrawRole::Label) {
+    // A badge in the role's colour with the label's colour on it: readable on the field's light colours,
+    // where thin orange digits are not.
+    const float pad = kBadgePadPx;
+    list_.AddRectFilled(ImVec2(corner.x - pad, corner.y), ImVec2(corner.x + size.x + pad, corner.y + size.y),
+                        im_colour(theme_.colour_for(role, Team::Common)), size.y / 2.0f);
+  }
+  list_.AddText(corner, label, s.data(), s.data() + s.size());
 }
 
 void DrawListSink::fill(const Polygon& screen_poly, std::uint32_t colour, bool antialiased) {

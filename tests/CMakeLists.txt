@@ -32,6 +32,7 @@ add_executable(eurosim_tests
   workbench/MapEditorTest.cpp
   workbench/TrainingJobTest.cpp
   workbench/MatchSessionTest.cpp
+  workbench/BoardDrawingTest.cpp
   workbench/WorkbenchModelTest.cpp
   workbench/LiveViewTest.cpp
   core/TelemetryTest.cpp

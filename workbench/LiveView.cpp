@@ -6,6 +6,7 @@
 
 #include "core/motion/MotionModel.h"
 #include "core/world/BoardState.h"
+#include "core/world/DrawOverlays.h"
 
 namespace eurosim::workbench {
 namespace {
@@ -59,7 +60,9 @@ std::vector<Ghost> GhostTracker::ghosts(const telemetry::LiveState& state, doubl
 }
 
 void draw_live(const Map& map, const telemetry::LiveState& state, const std::vector<Ghost>& ghosts,
-               const MatchLayers& layers, DrawSink& sink) {
+               const MatchLayers& layers, DrawSink& table) {
+  // Overlays end at the table's border: a real robot's readings and plans can reach past it.
+  TableClipSink sink(table, map_extent(map));
   draw_board(map, initial_board(map), sink);
   const std::string ours = map.robots.empty() ? std::string() : map.robots.front().name;
   for (const telemetry::RobotView& r : state.robots()) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/world/DrawOverlays.h"
+
 namespace eurosim::workbench {
 namespace {
 
@@ -12,6 +14,14 @@ constexpr int kFastTicksPerUpdate = 150;  // "as fast as possible": 9 match seco
 bool in_place(const Map& map, const BoardState& board, ElementId id) {
   const ElementState& s = board.elements.at(id.index);
   return s.on_table() && s.stack < 0 && !s.placed && s.position_mm == map.element(id).position_mm;
+}
+
+int held_stands(const Map& map, const BoardState& board, const std::string& robot) {
+  int n = 0;
+  for (std::size_t i = 0; i < map.elements.size() && i < board.elements.size(); ++i) {
+    n += map.elements[i].type == ElementType::Stand && board.elements[i].held_by == robot ? 1 : 0;
+  }
+  return n;
 }
 
 Vec2 rotate(Vec2 v, double a) { return {v.x * std::cos(a) - v.y * std::sin(a), v.x * std::sin(a) + v.y * std::cos(a)}; }
@@ -30,12 +40,14 @@ void draw_sensor(const match::SensorSpec& s, const Pose& pose, double reading, D
   if (reading < s.range_mm) sink.circle(end, 12.0, DrawRole::SensorHit, Team::Common, true);
 }
 
-void draw_robot(const match::RobotSnapshot& r, DrawRole role, DrawSink& sink) {
+/// `held_stands`: how many stands the grippers hold (drawn as a stack's height when more than one).
+void draw_robot(const match::RobotSnapshot& r, DrawRole role, int held_stands, DrawSink& sink) {
   const Vec2 c = r.pose.position_mm;
   draw_robot_pose(c, r.pose.theta_rad, r.radius_mm, role, r.team, sink);
   if (r.gripper_closed) {  // the stack in the grippers, at the front edge
     const Vec2 front = add(c, rotate({r.radius_mm * 0.7, 0.0}, r.pose.theta_rad));
     sink.circle(front, 30.0, DrawRole::Stand, r.team, true);
+    draw_stack_height(front, held_stands, r.team, sink);
   }
   if (r.arm_out) {  // the side arm, sticking out on the border side (left of the heading when driving +x)
     const Vec2 root = add(c, rotate({0.0, r.radius_mm}, r.pose.theta_rad));
@@ -163,7 +175,13 @@ int MatchSession::current_decision() const {
 
 std::vector<Vec2> MatchSession::route(int d, int from_step) const {
   std::vector<Vec2> pts;
-  if (d < 0 || static_cast<std::size_t>(d) >= decisions().size()) return pts;
+  for (const RouteLeg& leg : route_legs(d, from_step, {})) pts.insert(pts.end(), leg.points.begin() + 1, leg.points.end());
+  return pts;
+}
+
+std::vector<RouteLeg> MatchSession::route_legs(int d, int from_step, Vec2 from) const {
+  std::vector<RouteLeg> legs;
+  if (d < 0 || static_cast<std::size_t>(d) >= decisions().size()) return legs;
   const match::MatchDecision& dec = decisions()[static_cast<std::size_t>(d)];
   const goap::FieldDomain& domain = match_->domain_of(dec.robot);
   // Replayed from the state the plan was made in: where a load goes down depends on the loads before it.
@@ -171,13 +189,15 @@ std::vector<Vec2> MatchSession::route(int d, int from_step) const {
   for (std::size_t i = 0; i < dec.plan.steps.size(); ++i) {
     const goap::PlanAction a = dec.plan.steps[i].action;
     if (i >= static_cast<std::size_t>(std::max(0, from_step))) {
-      pts.push_back(domain.target_point(s, a));
+      RouteLeg leg{static_cast<int>(legs.size()) + 1, {legs.empty() ? from : legs.back().points.back()}};
+      leg.points.push_back(domain.target_point(s, a));
       const Vec2 f = domain.finish_point(s, a);
-      if (distance(f, pts.back()) > 1e-6) pts.push_back(f);
+      if (distance(f, leg.points.back()) > 1e-6) leg.points.push_back(f);
+      legs.push_back(std::move(leg));
     }
     domain.apply(s, a);
   }
-  return pts;
+  return legs;
 }
 
 std::vector<Vec2> MatchSession::preview(int d, int c) const {
@@ -318,11 +338,13 @@ std::uint64_t MatchSession::navmesh_version() const {
 
 void MatchSession::draw(const MatchLayers& layers, const std::vector<Vec2>& preview_path, DrawSink& table,
                         const std::function<void()>& navmesh_layer) const {
+  // Overlays end at the table's border (a sensor ray that sees nothing is longer than the table is wide).
+  TableClipSink clipped(table, map_extent(map_));
   if (!table_) {
-    draw_engine(layers, preview_path, table, navmesh_layer);
+    draw_engine(layers, preview_path, clipped, navmesh_layer);
     return;
   }
-  MirroredSink mirrored(table, *table_);
+  MirroredSink mirrored(clipped, *table_);
   draw_engine(layers, preview_path, mirrored, navmesh_layer);
 }
 
@@ -350,11 +372,10 @@ void MatchSession::draw_engine(const MatchLayers& layers, const std::vector<Vec2
     polyline(theirs, DrawRole::Trail, now.opponent.team, sink);
   }
   if (layers.route && now.ours.decision >= 0) {
-    std::vector<Vec2> rest = route(now.ours.decision, now.ours.plan_step + 1);
-    if (!rest.empty()) {
-      const std::vector<Vec2> current = route(now.ours.decision, now.ours.plan_step);
-      rest.insert(rest.begin(), current.empty() ? now.ours.pose.position_mm : current.front());
-      polyline(rest, DrawRole::Route, now.ours.team, sink);
+    // From the robot through the action being performed and every one after it, each leg numbered at its target.
+    for (const RouteLeg& leg : route_legs(now.ours.decision, now.ours.plan_step, now.ours.pose.position_mm)) {
+      polyline(leg.points, DrawRole::Route, now.ours.team, sink);
+      sink.text(leg.points[1], std::to_string(leg.number), DrawRole::Route);
     }
   }
   if (layers.path && !now.ours.path.empty()) {
@@ -367,8 +388,8 @@ void MatchSession::draw_engine(const MatchLayers& layers, const std::vector<Vec2
     polyline(preview_path, DrawRole::Preview, now.ours.team, sink);
     sink.circle(preview_path.back(), 45.0, DrawRole::Preview, now.ours.team, false);
   }
-  draw_robot(now.opponent, DrawRole::Opponent, sink);
-  draw_robot(now.ours, DrawRole::Robot, sink);
+  draw_robot(now.opponent, DrawRole::Opponent, held_stands(map_, board(), now.opponent.name), sink);
+  draw_robot(now.ours, DrawRole::Robot, held_stands(map_, board(), now.ours.name), sink);
   if (layers.sensors) {
     const match::SensorConfig& s = config_.sensors;
     draw_sensor(s.front, now.ours.pose, now.sensors[0], sink);

@@ -18,10 +18,17 @@
 namespace eurosim::workbench {
 
 /// Which match layers the board shows.
+/// One leg of the planned route, as the route layer draws it: from the robot (leg 1) or the previous leg's end
+/// to the target of the plan's next action, then along its final drive when it has one. [Units: mm]
+struct RouteLeg {
+  int number = 0;              ///< 1, 2, 3 ... in plan order; drawn at `points[1]`, the action's target
+  std::vector<Vec2> points;    ///< start, the action's approach point, and its finish point when elsewhere
+};
+
 struct MatchLayers {
   bool sensors = true;   ///< rays of the three distance sensors, ending at their readings
   bool path = true;      ///< the path being driven and the current target
-  bool route = true;     ///< the rest of the plan: target to target
+  bool route = true;     ///< the rest of the plan as numbered legs, robot to target to target
   bool trails = true;    ///< where each robot has been over the last `trail_s`
   bool navmesh = false;  ///< our robot's NavMesh: rectangles and portals, as at the shown tick
   double trail_s = 10.0; ///< [Units: s]
@@ -89,6 +96,8 @@ class MatchSession : public Playback {
   /// The rest of decision `d`'s plan from step `from_step`, as the points the robot drives to (each step's
   /// approach and finish points, in order).
   std::vector<Vec2> route(int d, int from_step) const;
+  /// The same steps as legs numbered 1, 2, 3 ..., leg 1 starting at `from` (where the robot is).
+  std::vector<RouteLeg> route_legs(int d, int from_step, Vec2 from) const;
   /// The path our robot would drive from where decision `d` was made to candidate `c` of its explanation,
   /// with the board as it was then. Empty when there is no such candidate or no path.
   std::vector<Vec2> preview(int d, int c) const;

@@ -1,8 +1,11 @@
 #include "core/world/DrawSink.h"
 
 #include "core/world/BoardState.h"
+#include "core/world/DrawOverlays.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace eurosim {
 namespace {
@@ -54,8 +57,14 @@ void draw_table(const Map& map, DrawSink& sink) {
 }
 
 /// Elements where `board` has them; held ones ride on a robot and are not drawn here. Closed clapperboards
-/// and knocked-over elements are drawn as outlines.
+/// and knocked-over elements are drawn as outlines; stacks get their height on top.
 void draw_elements(const Map& map, const BoardState& board, DrawSink& sink) {
+  struct Stack {
+    Vec2 base;
+    Team team = Team::Common;
+    int height = 0;
+  };
+  std::map<int, Stack> stacks;
   for (std::size_t i = 0; i < map.elements.size() && i < board.elements.size(); ++i) {
     const ElementState& s = board.elements[i];
     if (!s.on_table()) continue;
@@ -63,7 +72,15 @@ void draw_elements(const Map& map, const BoardState& board, DrawSink& sink) {
     e.position_mm = s.position_mm;
     const bool solid = s.upright && !s.closed;
     draw_shape(footprint(e), element_role(e.type), e.team, solid, sink);
+    if (s.stack < 0) continue;
+    Stack& st = stacks[s.stack];
+    st.height = std::max(st.height, s.level + 1);
+    if (s.level == 0) {
+      st.base = s.position_mm;
+      st.team = e.team;
+    }
   }
+  for (const auto& [id, st] : stacks) draw_stack_height(st.base, st.height, st.team, sink);
 }
 
 void draw_field(const Map& map, DrawSink& sink) {
@@ -119,6 +136,75 @@ Rect map_extent(const Map& map) {
 void draw_board(const Map& map, const BoardState& board, DrawSink& sink) {
   draw_table(map, sink);
   draw_elements(map, board, sink);
+}
+
+void draw_stack_height(Vec2 base, int height, Team team, DrawSink& sink) {
+  if (height < 2) return;
+  Element stand;
+  stand.position_mm = base;
+  const double stand_radius = std::get<Disc>(footprint(stand)).radius;  // a default Element is a stand
+  for (int k = 1; k < height; ++k) sink.circle(base, stand_radius + k * kStackRingStepMm, DrawRole::Border, team, false);
+  sink.text(base, std::to_string(height), DrawRole::Label);
+}
+
+bool clip_segment(const Rect& r, Vec2& a, Vec2& b) {
+  // a + t (b - a) for t in [t0, t1]; each edge narrows the interval from its side.
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  double t0 = 0.0;
+  double t1 = 1.0;
+  const auto narrow = [&](double p, double q) {  // p t <= q
+    if (p == 0.0) return q >= 0.0;
+    const double t = q / p;
+    if (p < 0.0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    return t0 <= t1;
+  };
+  if (!narrow(-dx, a.x - r.min.x) || !narrow(dx, r.max.x - a.x) || !narrow(-dy, a.y - r.min.y) ||
+      !narrow(dy, r.max.y - a.y)) {
+    return false;
+  }
+  // An end inside stays exactly where it was; a cut end is put on the edge exactly (no rounding past it).
+  const auto on_rect = [&](double t) {
+    return Vec2{std::clamp(a.x + t * dx, r.min.x, r.max.x), std::clamp(a.y + t * dy, r.min.y, r.max.y)};
+  };
+  const Vec2 cut_a = t0 > 0.0 ? on_rect(t0) : a;
+  if (t1 < 1.0) b = on_rect(t1);
+  a = cut_a;
+  return true;
+}
+
+bool is_overlay(DrawRole role) {
+  switch (role) {
+    case DrawRole::Path: case DrawRole::Route: case DrawRole::Trail: case DrawRole::SensorRay:
+    case DrawRole::SensorHit: case DrawRole::NavRect: case DrawRole::NavPortal: case DrawRole::Target:
+    case DrawRole::Preview:
+      return true;
+    default:
+      return false;
+  }
+}
+
+void TableClipSink::polygon(const Polygon& poly, DrawRole role, Team team, bool filled) {
+  inner_.polygon(poly, role, team, filled);
+}
+
+void TableClipSink::circle(Vec2 centre, double radius, DrawRole role, Team team, bool filled) {
+  if (is_overlay(role) && !contains(table_, centre)) return;
+  inner_.circle(centre, radius, role, team, filled);
+}
+
+void TableClipSink::segment(Vec2 a, Vec2 b, DrawRole role, Team team) {
+  if (is_overlay(role) && !clip_segment(table_, a, b)) return;
+  inner_.segment(a, b, role, team);
+}
+
+void TableClipSink::text(Vec2 at, const std::string& s, DrawRole role) {
+  if (is_overlay(role) && !contains(table_, at)) return;
+  inner_.text(at, s, role);
 }
 
 void draw_robot_pose(Vec2 centre, double theta_rad, double radius, DrawRole role, Team team, DrawSink& sink) {

@@ -1,12 +1,15 @@
 // The workbench under a (virtual) display, driven by scripts: pixels of the match at the simulated state,
 // the path between robot and target, the NavMesh overlay, the plan stepper's candidate rows, an edit.
 #include <cmath>
+#include <map>
+#include <memory>
 #include <set>
 
 #include "tests/gui/ScreenshotUtil.h"
 #include "core/learn/PolicyFile.h"
 #include "core/match/MatchRecord.h"
 #include "core/match/NavMeshNavigator.h"
+#include "core/world/DrawOverlays.h"
 #include "workbench/MatchSession.h"
 
 namespace eurosim::render {
@@ -56,15 +59,20 @@ struct Shot {
     ASSERT_NE((shot).image.pixels, nullptr) << "the PNG cannot be decoded";        \
   } while (false)
 
-/// The match the workbench plays (same map, policy and default configuration), shown at `t`.
-match::TickRecord simulated(double t) {
+/// The match the workbench plays (same map, policy and default configuration), at its start.
+std::unique_ptr<workbench::MatchSession> window_match() {
   static const Map map = load_reference_map();
   static const learn::Policy policy = *learn::load_policy_file(EUROSIM_DEFAULT_POLICY).policy;
   match::MatchConfig c;
   c.policy = {&policy.q, policy.features};
-  workbench::MatchSession s(map, c);
-  s.seek(t);
-  return s.tick();
+  return std::make_unique<workbench::MatchSession>(map, c);
+}
+
+/// That match shown at `t`.
+match::TickRecord simulated(double t) {
+  const std::unique_ptr<workbench::MatchSession> s = window_match();
+  s->seek(t);
+  return s->tick();
 }
 
 /// Any pixel within `radius` px of the field point has colour `c`.
@@ -136,6 +144,95 @@ TEST(WorkbenchScreenshot, ThePathIsDrawnBetweenTheRobotAndItsTarget) {
     still += colour_near(off.image, off.view(), {a.x + (b.x - a.x) * d / len, a.y + (b.y - a.y) * d / len}, themed(DrawRole::Path), 1);
   }
   EXPECT_EQ(still, 0);
+}
+
+/// Pixels of colour `c` in the square of `half` px around the field point.
+int count_near(const Image& img, const ViewTransform& view, Vec2 p, Rgba c, int half, int tolerance = kTolerance) {
+  const Vec2 s = view.to_screen(p);
+  int n = 0;
+  for (int dy = -half; dy <= half; ++dy) {
+    for (int dx = -half; dx <= half; ++dx) {
+      const int x = static_cast<int>(s.x) + dx;
+      const int y = static_cast<int>(s.y) + dy;
+      n += x >= 0 && y >= 0 && x < img.width && y < img.height && same(img.at(x, y), c, tolerance);
+    }
+  }
+  return n;
+}
+
+TEST(WorkbenchScreenshot, AStackOnTheTableShowsItsHeight) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  // The first tick of the window's match with a stack of two or more on the table, away from both robots.
+  const std::unique_ptr<workbench::MatchSession> played = window_match();
+  workbench::MatchSession& s = *played;
+  double t = -1.0;
+  Vec2 base;
+  int height = 0;
+  for (double cand = 2.0; cand <= 90.0 && t < 0.0; cand += 1.0) {
+    s.seek(cand);
+    std::map<int, std::pair<Vec2, int>> stacks;
+    for (const ElementState& e : s.board().elements) {
+      if (!e.on_table() || e.stack < 0) continue;
+      auto& st = stacks[e.stack];
+      if (e.level == 0) st.first = e.position_mm;
+      st.second = std::max(st.second, e.level + 1);
+    }
+    for (const auto& [id, st] : stacks) {
+      if (st.second < 2 || distance(st.first, s.tick().ours.pose.position_mm) < 400.0 ||
+          distance(st.first, s.tick().opponent.pose.position_mm) < 400.0) {
+        continue;
+      }
+      t = cand;
+      base = st.first;
+      height = st.second;
+      break;
+    }
+  }
+  ASSERT_GT(t, 0.0) << "the match builds no stack";
+  const Shot shot("play " + std::to_string(t) + "\nlayer sensors off\nlayer route off\nlayer path off\nlayer trails off\n");
+  ASSERT_SHOT(shot);
+  // The height's digit in the label colour on the stack (a single stand is plain team colour there).
+  EXPECT_GE(count_near(shot.image, shot.view(), base, themed(DrawRole::Label), 5, 60), 4) << "height " << height << " at t = " << t;
+  // The first ring around the stand, in the team's border colour, all around.
+  int on_ring = 0;
+  for (int k = 0; k < 12; ++k) {
+    const double a = k * 3.14159265358979323846 / 6.0;
+    const double r = 30.0 + kStackRingStepMm;
+    on_ring += colour_near(shot.image, shot.view(), {base.x + r * std::cos(a), base.y + r * std::sin(a)},
+                           themed(DrawRole::Border, Team::Yellow), 1);
+  }
+  EXPECT_GE(on_ring, 9) << "ring pixels in " << on_ring << " of 12 directions";
+}
+
+TEST(WorkbenchScreenshot, TheRouteShowsItsLegNumbersAtTheTargets) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  // A tick with a plan of three or more actions left whose second target is away from the robots.
+  const std::unique_ptr<workbench::MatchSession> played = window_match();
+  workbench::MatchSession& s = *played;
+  double t = -1.0;
+  std::vector<workbench::RouteLeg> legs;
+  for (double cand = 1.0; cand <= 60.0 && t < 0.0; cand += 0.5) {
+    s.seek(cand);
+    const match::RobotSnapshot& r = s.tick().ours;
+    if (r.decision < 0) continue;
+    legs = s.route_legs(r.decision, r.plan_step, r.pose.position_mm);
+    if (legs.size() >= 3 && distance(legs[1].points[1], r.pose.position_mm) > 400.0 &&
+        distance(legs[1].points[1], s.tick().opponent.pose.position_mm) > 400.0 &&
+        distance(legs[1].points[1], legs[2].points[1]) > 200.0 && distance(legs[1].points[1], legs[0].points[1]) > 200.0) {
+      t = cand;
+    }
+  }
+  ASSERT_GT(t, 0.0) << "no plan with three legs found";
+  const Shot shot("play " + std::to_string(t) + "\nlayer sensors off\nlayer path off\nlayer trails off\n");
+  ASSERT_SHOT(shot);
+  const Shot off("play " + std::to_string(t) + "\nlayer sensors off\nlayer path off\nlayer trails off\nlayer route off\n");
+  ASSERT_SHOT(off);
+  // Leg 2's badge: a patch of the route's colour around its target (a 2 px line alone covers far less) with
+  // the digit in the label colour on it; none of it without the route layer.
+  const Vec2 p = legs[1].points[1];
+  EXPECT_GE(count_near(shot.image, shot.view(), p, themed(DrawRole::Route), 5), 40) << "t = " << t;
+  EXPECT_GE(count_near(shot.image, shot.view(), p, themed(DrawRole::Label), 5, 60), 4) << "t = " << t;
+  EXPECT_EQ(count_near(off.image, off.view(), p, themed(DrawRole::Route), 5), 0);
 }
 
 TEST(WorkbenchScreenshot, TheNavMeshOverlayChangesThePixels) {
@@ -255,9 +352,9 @@ TEST(WorkbenchScreenshot, AGreenMatchIsDrawnAsTheMirrorImageOfTheYellowOne) {
   EXPECT_FALSE(pixel_is(shot.image, shot.view(), inside(yellow), themed(DrawRole::Robot, Team::Yellow)));
   // The opponent is yellow now and waits at the yellow start.
   EXPECT_TRUE(pixel_is(shot.image, shot.view(), {250, 1060}, themed(DrawRole::Opponent, Team::Yellow)));
-  // The green carpets lie on the green walkways (x 1500..2033), none on the yellow ones.
-  EXPECT_TRUE(pixel_is(shot.image, shot.view(), {1900, 300}, themed(DrawRole::Carpet)));
-  EXPECT_FALSE(pixel_is(shot.image, shot.view(), {1100, 300}, themed(DrawRole::Carpet)));
+  // The green carpets lie on the green walkways (x 1500..1600 and 1933..2033), none on the yellow ones.
+  EXPECT_TRUE(pixel_is(shot.image, shot.view(), {1983, 440}, themed(DrawRole::Carpet)));
+  EXPECT_FALSE(pixel_is(shot.image, shot.view(), {1017, 440}, themed(DrawRole::Carpet)));
 }
 
 TEST(WorkbenchScreenshot, TheEditorsMirrorCommandPutsTheImageForTheOtherTeam) {
