@@ -35,6 +35,7 @@ add_executable(eurosim_tests
   workbench/MapEditorTest.cpp
   workbench/TrainingJobTest.cpp
   workbench/MatchSessionTest.cpp
+  workbench/BoardDrawingTest.cpp
   workbench/WorkbenchModelTest.cpp
   workbench/ScriptCommandsTest.cpp
   workbench/SettingsTest.cpp
