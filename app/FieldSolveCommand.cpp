@@ -13,6 +13,7 @@
 #include "app/Cli.h"
 #include "core/world/TeamFrame.h"
 #include "app/ExitCodes.h"
+#include "core/common/Hash.h"
 #include "core/field/FieldModel.h"
 #include "core/field/FieldSolver.h"
 #include "core/field/PlanFile.h"
@@ -92,7 +93,7 @@ int solve_field_map(const std::string& path, const Map& table, const FieldSolveO
   const match::Match& played = *match;
   const Team team = table.robots[0].team;
   const ScoreBreakdown score = played.score(map.robots[0].team);
-  field::PlanFile file = field::make_plan_file(model.domain(), learn::content_hash(serialize_map(table)), s.steps);
+  field::PlanFile file = field::make_plan_file(model.domain(), content_hash(serialize_map(table)), s.steps);
   file.team = team;
   file.bound = s.bound;
   file.optimal = s.optimal;

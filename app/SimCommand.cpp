@@ -13,6 +13,7 @@
 #include "app/ExitCodes.h"
 #include "core/Version.h"
 #include "core/common/AtomicFile.h"
+#include "core/common/Hash.h"
 #include "core/common/JsonReader.h"
 #include "core/field/FieldModel.h"
 #include "core/field/PlanFile.h"
@@ -54,7 +55,7 @@ bool load_plan_reporting(const std::string& path, const Map& map, const Map& tab
     for (const std::string& line : problems.format(path)) std::cerr << line << "\n";
     return false;
   }
-  if (!r.plan->map_hash.empty() && r.plan->map_hash != learn::content_hash(serialize_map(table))) {
+  if (!r.plan->map_hash.empty() && r.plan->map_hash != content_hash(serialize_map(table))) {
     std::cerr << path << ": map_hash: made for another version of map " << describe_json(Json(r.plan->map)) << "; playing it anyway\n";
   }
   out = *actions;

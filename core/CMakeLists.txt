@@ -5,6 +5,7 @@ add_library(eurosim_core
   common/JsonReader.cpp
   common/Text.cpp
   common/Statistics.cpp
+  common/Hash.cpp
   world/BoardState.cpp
   world/Geometry.cpp
   world/Map.cpp

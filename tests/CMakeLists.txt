@@ -19,6 +19,7 @@ add_executable(eurosim_tests
   core/SarsaTest.cpp
   core/StableLearningTest.cpp
   core/PolicyFileTest.cpp
+  core/HashTest.cpp
   core/TrainingTest.cpp
   core/IncludeGraphTest.cpp
   core/PlannerTest.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/common/Hash.h"
 #include "core/common/Random.h"
 #include "core/goap/FieldFeatures.h"
 #include "core/learn/EligibilityTraces.h"
@@ -212,7 +213,7 @@ learn::PolicyRecipe field_recipe(const FieldTrainConfig& config, const Map& file
   r.params = config.params;
   r.seed = config.seed;
   r.select_every = config.select_every;
-  r.maps.push_back({file_map.name, learn::content_hash(serialize_map(file_map))});
+  r.maps.push_back({file_map.name, content_hash(serialize_map(file_map))});
   for (match::OpponentKind o : config.opponents) r.opponents.push_back(match::to_string(o));
   r.match_s = config.durations.empty() ? 0.0 : *std::max_element(config.durations.begin(), config.durations.end());
   return r;

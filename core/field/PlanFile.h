@@ -28,7 +28,7 @@ struct PlanFileStep {
 
 struct PlanFile {
   std::string map;           ///< the map's name
-  std::string map_hash;      ///< content hash of the canonical map text (learn::content_hash)
+  std::string map_hash;      ///< content hash of the canonical map text (core/common/Hash.h)
   std::string robot;         ///< the robot's id in the map
   Team team = Team::Yellow;
   double duration_s = 90.0;  ///< match length the plan was made for [Units: s]

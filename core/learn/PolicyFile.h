@@ -57,7 +57,4 @@ PolicyLoadResult load_policy_file(const std::string& path);
 std::string serialize_policy(const Policy& p);
 WriteResult save_policy_file(const std::string& path, const Policy& p);
 
-/// FNV-1a 64-bit hash of a text, as 16 hex digits (content hashes of maps in policy files).
-std::string content_hash(const std::string& text);
-
 }  // namespace eurosim::learn

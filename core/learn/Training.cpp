@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "core/Version.h"
+#include "core/common/Hash.h"
 #include "core/common/Random.h"
 #include "core/world/MapFile.h"
 

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/learn/PolicyFile.h"
+#include "core/common/Hash.h"
 
 namespace eurosim::match {
 namespace {
@@ -50,6 +50,6 @@ std::string record_to_jsonl(const Match& m, const RecordHeader& h) {
   return out;
 }
 
-std::string record_hash(const std::string& jsonl) { return learn::content_hash(jsonl); }
+std::string record_hash(const std::string& jsonl) { return content_hash(jsonl); }
 
 }  // namespace eurosim::match

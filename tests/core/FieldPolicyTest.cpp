@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "tests/core/TestUtil.h"
+#include "core/common/Hash.h"
 #include "core/common/Random.h"
 #include "core/goap/FieldPolicyRater.h"
 #include "core/goap/Planner.h"
@@ -80,12 +81,12 @@ TEST(FieldTraining, TheSameSeedGivesTheSamePolicyBitForBitAndAGoldenHash) {
   EXPECT_GT(a.decisions, 300u);
   EXPECT_TRUE(a.q.finite());
   const std::string text = policy_text(c, a);
-  const std::string hash = learn::content_hash(text);
+  const std::string hash = content_hash(text);
   EXPECT_EQ(hash, "96cf24dd177b5ba9") << hash;  // pinned: any change of the field learner, features or match shows here
   // The file says its frame (last key); without it the text is the one pinned before frames existed.
   const std::string tail = ",\n  \"frame\": \"team\"\n}\n";
   ASSERT_EQ(text.substr(text.size() - tail.size()), tail);
-  EXPECT_EQ(learn::content_hash(text.substr(0, text.size() - tail.size()) + "\n}\n"), "4a6342be9135d0a5");
+  EXPECT_EQ(content_hash(text.substr(0, text.size() - tail.size()) + "\n}\n"), "4a6342be9135d0a5");
   const field::FieldTrainConfig other = short_training(8);
   EXPECT_NE(policy_text(other, field::train_field(shipped(), other)), policy_text(c, a));
 }

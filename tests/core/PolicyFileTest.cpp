@@ -80,12 +80,6 @@ TEST(PolicyFile, BadFilesNameTheProblem) {
   }
 }
 
-TEST(PolicyFile, ContentHashIsStableAndSensitive) {
-  EXPECT_EQ(content_hash(""), "cbf29ce484222325");
-  EXPECT_NE(content_hash("a"), content_hash("b"));
-  EXPECT_EQ(content_hash("eurosim").size(), 16u);
-}
-
 TEST(PolicyFile, SarsaLambdaParametersRoundTripAndSarsaZeroFilesStayAsTheyWere) {
   Policy p = sample(WeightsMode::PerAction);
   EXPECT_EQ(serialize_policy(p).find("lambda"), std::string::npos);  // SARSA(0): the format it always had
