@@ -47,6 +47,7 @@ add_library(eurosim_core
   match/MatchRecord.cpp
   telemetry/Telemetry.cpp
   telemetry/PayloadReader.cpp
+  telemetry/PayloadWriter.cpp
   telemetry/Commands.cpp
   telemetry/LiveState.cpp
   telemetry/Recording.cpp

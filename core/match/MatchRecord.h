@@ -1,7 +1,8 @@
 #pragma once
-/// Match records as JSON Lines: a header line, then one message per line in the topic schema the live
-/// telemetry uses (`{"t": seconds, "topic": ..., "payload": {..., "v": 1}}`), so one replay path serves a
-/// simulated match and a recorded robot.
+/// Match records as JSON Lines: a header line (`"format"` and `"version"`: telemetry::kMatchRecordFormat and
+/// kMatchRecordVersion), then one message per line in the topic schema the live telemetry uses
+/// (`{"t": seconds, "topic": ..., "payload": {..., "v": 1}}`, written by telemetry::match_record_line), so
+/// one writer and one replay path serve a simulated match and a recorded robot.
 #include <cstdint>
 #include <string>
 
@@ -9,8 +10,6 @@
 #include "core/world/TeamFrame.h"
 
 namespace eurosim::match {
-
-inline constexpr int kRecordVersion = 1;
 
 struct RecordHeader {
   std::string map;

@@ -9,6 +9,7 @@
 #include "core/common/AtomicFile.h"
 #include "core/common/JsonReader.h"
 #include "core/telemetry/PayloadReader.h"
+#include "core/telemetry/PayloadWriter.h"
 
 namespace eurosim::telemetry {
 namespace {
@@ -16,7 +17,6 @@ namespace {
 using detail::OJson;
 using detail::PayloadReader;
 
-constexpr const char* kMatchRecordFormat = "eurosim-record";
 constexpr const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
 /// Writes `bytes` under `key`, or base64 under `key_b64` when they are not UTF-8.
@@ -76,17 +76,20 @@ bool parse_header(const std::string& line, RecordingContents& c, std::string& er
   if (problem != Problem::None) return false;
   PayloadReader r("header", j, FieldSpec{});
   c.format = r.string("format");
-  const bool known = c.format == kRecordingFormat || c.format == kMatchRecordFormat;
-  if (r.ok() && !known) {
-    r.fail(Problem::BadField, "format",
-           quote_for_message(c.format) + " is not a recording (expected \"eurosim-recording\" or \"eurosim-record\")");
-  }
-  const std::int64_t version = r.integer("version", 0, std::numeric_limits<int>::max());
-  if (r.ok() && version != kRecordingVersion) {
-    r.fail(Problem::BadVersion, "version",
-           "version " + std::to_string(version) + " is not supported (this build reads version 1)");
-  }
   const bool recording = c.format == kRecordingFormat;
+  if (r.ok() && !recording && c.format != kMatchRecordFormat) {
+    r.fail(Problem::BadField, "format",
+           quote_for_message(c.format) + " is not a recording (expected \"" + kRecordingFormat + "\" or \"" +
+               kMatchRecordFormat + "\")");
+  }
+  // Each format has its own version: a match record is checked against the match record's.
+  const int supported = recording ? kRecordingVersion : kMatchRecordVersion;
+  const std::int64_t version = r.integer("version", 0, std::numeric_limits<int>::max());
+  if (r.ok() && version != supported) {
+    r.fail(Problem::BadVersion, "version",
+           "version " + std::to_string(version) + " is not supported (this build reads " + quote_for_message(c.format) +
+               " version " + std::to_string(supported) + ")");
+  }
   c.source = r.string(recording ? "source" : "map", false, true, kMaxRecordingLineBytes);
   if (recording) c.started = r.string("started", false, true, kMaxRecordingLineBytes);
   error = r.error();
@@ -108,6 +111,11 @@ std::string recording_frame_line(double rx_s, const Frame& f) {
   put_bytes(j, "payload", f.payload);
   put_bytes(j, "ts", f.timestamp);
   return dump_json(j) + "\n";
+}
+
+std::string match_record_line(double t_s, const Message& m) {
+  const OJson line = {{"t", t_s}, {"topic", to_string(topic_of(m))}, {"payload", detail::payload_json(m)}};
+  return dump_json(line) + "\n";
 }
 
 RecordingWriter::RecordingWriter(const std::string& path, const std::string& source, const std::string& started)

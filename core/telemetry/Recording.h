@@ -25,6 +25,9 @@ namespace eurosim::telemetry {
 
 inline constexpr int kRecordingVersion = 1;
 inline constexpr const char* kRecordingFormat = "eurosim-recording";
+/// Match records (core/match/MatchRecord.h): the header's "format" and "version", written and read here.
+inline constexpr const char* kMatchRecordFormat = "eurosim-record";
+inline constexpr int kMatchRecordVersion = 1;
 /// Longer lines are malformed (a frame is at most kMaxPayloadBytes, base64 and escaping included). [Units: bytes]
 inline constexpr std::size_t kMaxRecordingLineBytes = 8 * kMaxPayloadBytes;
 
@@ -36,6 +39,9 @@ struct RecordedFrame {
 /// The header line and one frame line, each ending in "\n". `rx_s` must be finite.
 std::string recording_header_line(const std::string& source, const std::string& started);
 std::string recording_frame_line(double rx_s, const Frame& f);
+/// One line of a match record after its header, ending in "\n": `{"t": t_s, "topic": ..., "payload": {...}}`
+/// with the payload object encode() sends (one writer of the schema for both). `t_s` must be finite.
+std::string match_record_line(double t_s, const Message& m);
 
 /// Appends frames to a recording file, one complete line per write, flushed at once: a process killed
 /// mid-stream leaves a file readable up to its last complete line.

@@ -9,14 +9,16 @@
 ///   pose        {"robot": str, "x_mm": num, "y_mm": num, "theta_rad": num, "moving": bool?}
 ///   sensors     {"robot": str, "front_mm": num, "rear_left_mm": num, "rear_right_mm": num}
 ///   actuators   {"robot": str, "gripper_closed": bool, "arm_out": bool, "angles_rad": {name: num}?}
-///   controller  {"robot": str, "state": str, "target": str?, "driving": bool?, "queue_length": int?,
-///                "gripper_closed": bool?, "arm_out": bool?, "final_drive": bool?}
+///   controller  {"robot": str, "state": str, "target": str?, "gripper_closed": bool?, "arm_out": bool?,
+///                "final_drive": bool?, "driving": bool?, "queue_length": int?}
+///                (driving and queue_length are written only when one of them is set: true or > 0)
 ///   plan        {"robot": str, "target": str, "steps": [str], "path_mm": [[x, y], ...]}
 ///   match       {"time_s": num, "score": int, "opponent_score": int}
 ///   opponent    {"x_mm": num, "y_mm": num, "radius_mm": num, "source": str?}
 ///   event       {"robot": str, "kind": str, "detail": str}
 /// The timestamp part is the sender's clock as ASCII seconds ("12.345"). Match records (`eurosim sim
-/// --record`) use the same topics and payloads, one `{"t": s, "topic": ..., "payload": {...}}` per line.
+/// --record`) use the same topics and payloads, one `{"t": s, "topic": ..., "payload": {...}}` per line;
+/// one writer (PayloadWriter.h) makes the payloads of both.
 #include <cstdint>
 #include <optional>
 #include <string>

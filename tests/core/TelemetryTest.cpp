@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <set>
 
 #include "tests/core/TestUtil.h"
 #include "core/match/Match.h"
@@ -16,6 +17,7 @@
 #include "core/telemetry/LiveState.h"
 #include "core/telemetry/Recording.h"
 #include "core/telemetry/Telemetry.h"
+#include "core/world/TeamFrame.h"
 
 using namespace eurosim;
 using namespace eurosim::telemetry;
@@ -452,6 +454,58 @@ TEST(Recording, AMatchRecordReadsAsFramesThatAllDecode) {
   const auto pose = std::find_if(c.frames.begin(), c.frames.end(), [](const RecordedFrame& f) { return f.frame.topic == "pose"; });
   EXPECT_NE(jsonl.find("\"payload\":" + pose->frame.payload + "}"), std::string::npos) ;
   EXPECT_EQ(encode(*decode_frame(pose->frame).message, 0).payload, pose->frame.payload);
+}
+
+TEST(Recording, EveryPayloadOfAMatchRecordIsWhatEncodeWrites) {
+  // One writer of the schema: a record's payloads are the bytes the live telemetry sends for the same message.
+  for (const bool green : {false, true}) {
+    std::string error;
+    const std::optional<Map> table = play_as(test::eurobot2015(), green ? Team::Green : Team::Yellow, error);
+    ASSERT_TRUE(table) << error;
+    const OwnFrame frame = own_frame(*table);  // green: the engine plays the mirror image, the record is in table coordinates
+    match::Match m(frame.map, match::MatchConfig{}, match::make_navmesh_navigator);
+    for (int i = 0; i < 300 && !m.finished(); ++i) m.step();
+    const RecordingContents c =
+        parse_recording(match::record_to_jsonl(m, {"eurobot2015", 1, "static", "test", green ? "green" : "yellow", &frame}), "m.jsonl");
+    ASSERT_TRUE(c.ok) << c.error;
+    std::set<std::string> topics;
+    for (const RecordedFrame& f : c.frames) {
+      const Decoded d = decode_frame(f.frame);
+      ASSERT_TRUE(d.message) << f.frame.payload << ": " << d.error;
+      EXPECT_EQ(encode(*d.message, f.rx_s).payload, f.frame.payload);
+      EXPECT_EQ(match_record_line(f.rx_s, *d.message),
+                "{\"t\":" + nlohmann::json(f.rx_s).dump() + ",\"topic\":\"" + f.frame.topic + "\",\"payload\":" + f.frame.payload + "}\n");
+      topics.insert(f.frame.topic);
+    }
+    EXPECT_EQ(topics, (std::set<std::string>{"controller", "event", "match", "pose", "sensors"}));
+  }
+}
+
+TEST(Recording, AMatchRecordIsCheckedAgainstTheMatchRecordsVersion) {
+  const auto header = [](const char* format, int version) {
+    return "{\"format\":\"" + std::string(format) + "\",\"version\":" + std::to_string(version) + ",\"map\":\"m\"}\n";
+  };
+  // An unknown version is rejected naming the field, the format and the version this build reads.
+  const RecordingContents future = parse_recording(header(kMatchRecordFormat, kMatchRecordVersion + 1), "rec.jsonl");
+  EXPECT_FALSE(future.ok);
+  EXPECT_EQ(future.error, "rec.jsonl:1: header: version: version " + std::to_string(kMatchRecordVersion + 1) +
+                              " is not supported (this build reads \"eurosim-record\" version " +
+                              std::to_string(kMatchRecordVersion) + ")");
+  const RecordingContents old_recording = parse_recording(header(kRecordingFormat, kRecordingVersion + 1), "rec.jsonl");
+  EXPECT_EQ(old_recording.error, "rec.jsonl:1: header: version: version " + std::to_string(kRecordingVersion + 1) +
+                                     " is not supported (this build reads \"eurosim-recording\" version " +
+                                     std::to_string(kRecordingVersion) + ")");
+  // The current version loads, by hand and as the engine writes it.
+  const RecordingContents now =
+      parse_recording(header(kMatchRecordFormat, kMatchRecordVersion) + match_record_line(1.5, EventMsg{"main", "pick", "x"}), "rec.jsonl");
+  ASSERT_TRUE(now.ok) << now.error;
+  ASSERT_EQ(now.frames.size(), 1u);
+  EXPECT_EQ(decode_frame(now.frames[0].frame).problem, Problem::None);
+  match::Match m(test::eurobot2015(), match::MatchConfig{}, match::make_navmesh_navigator);
+  m.step();
+  const std::string written = match::record_to_jsonl(m, {"eurobot2015", 1, "static", "test"});
+  EXPECT_EQ(written.rfind("{\"format\":\"eurosim-record\",\"version\":" + std::to_string(kMatchRecordVersion) + ",", 0), 0u) << written;
+  EXPECT_TRUE(parse_recording(written, "rec.jsonl").ok);
 }
 
 // ---------------------------------------------------------------------------------------------------------
