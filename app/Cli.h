@@ -1,9 +1,8 @@
 #pragma once
 /// The `eurosim` command line: subcommands registered on one CLI11 app, each returning an exit code.
 #include <functional>
-#include <string>
-
 #include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -86,12 +85,15 @@ int open_default_gui();
 /// True when this build has the GUI and a display is available.
 bool gui_possible();
 
+// --- Shared by the commands (app/Cli.cpp): loading their inputs with every problem printed, the defaults.
+
 /// Loads a map, or prints every problem to stderr as `FILE: WHERE: WHAT` and returns nullopt.
 std::optional<Map> load_map_reporting(const std::string& path);
 
 /// `--team yellow|green` on a command (empty: the colour the map gives our robot).
 void add_team_option(CLI::App* cmd, std::string& team);
-/// The field map loaded with our robot on `team` (play_as; empty keeps the map's colour), or nullopt after
+/// The map loaded with our robot on `team` (play_as; empty keeps the map's colour, and grid maps or maps
+/// without a robot are returned as they are), or nullopt after
 /// printing `FILE: robots[0].team: why`. A map with parts that have no mirror image gets a warning when
 /// played as the other colour. `as_file`, when given, gets the map as the file has it (its hash names the file).
 std::optional<Map> load_map_for_team(const std::string& path, const std::string& team, Map* as_file = nullptr);
@@ -109,7 +111,8 @@ bool policy_fits_map(const std::string& path, const learn::Policy& policy, const
 
 /// Path of the default map: $EUROSIM_MAP when set, else maps/eurobot2015.json of the data folder (DataPaths.h).
 std::string default_map_path();
-/// The policy the workbench opens with: $EUROSIM_POLICY, else policies/default.json of the data folder.
+/// The policy the workbench and `eurosim sim` open with: $EUROSIM_POLICY, else policies/default.json of the
+/// data folder.
 std::string default_policy_path();
 
 }  // namespace eurosim::app
