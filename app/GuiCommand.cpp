@@ -68,7 +68,7 @@ int run(const GuiArgs& args) {
   options.team = args.team;
   options.script = args.inline_script;
   options.theme_path = data_dirs().file("assets/theme/board.json");
-  options.template_map_path = data_dirs().file("maps/eurobot2015.json");
+  options.template_map_path = default_map_path();  // as the CLI: $EUROSIM_MAP, else the shipped field
   options.maps_dir = data_dirs().maps();
   options.default_policy_path = default_policy_path();
   options.live_connector = net::connect_live;

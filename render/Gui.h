@@ -18,7 +18,7 @@ struct GuiOptions {
   int frames = 3;                 ///< frames to render before the screenshot [Limit: >= 1]
   std::string policy_path;        ///< policy for the match ("" for none: A* goal by goal)
   std::string theme_path;         ///< the board theme (assets/theme/board.json of the data folder) [required]
-  std::string template_map_path;  ///< File > New field map starts from this map (the shipped real field)
+  std::string template_map_path;  ///< File > New field map starts from this map (the default map: $EUROSIM_MAP, else the shipped field)
   std::string maps_dir;           ///< the shipped maps, for the forms' starting values ("": relative paths)
   std::string default_policy_path;  ///< the comparison form's starting policy ("": assets/policies/default.json)
   std::string team;               ///< our colour, "yellow" or "green" ("": the map's)

@@ -308,6 +308,24 @@ TEST(Cli, SimPrintsTheTimelineAndTheScoreBreakdown) {
   EXPECT_EQ(nlohmann::json::parse(stats.out)["runs"], 5);
 }
 
+TEST(Cli, TheWindowOpensTheDefaultMapOfTheCli) {
+  // gui and replay take default_map_path() as sim does: $EUROSIM_MAP, else the shipped field. Headless, the
+  // map is loaded before the window would open, so a broken $EUROSIM_MAP is reported by name with exit 2.
+  const std::string bad = temp_path("gui_default_map.json");
+  std::ofstream(bad) << "{\"format\": \"eurosim-map\"}";
+  for (const std::string command : {"sim", "gui", "replay record.jsonl"}) {
+    EXPECT_NE(run_eurosim(command + " --help", "EUROSIM_MAP=" + bad).out.find("--map TEXT=" + bad), std::string::npos)
+        << command;
+  }
+  for (const std::string command : {"gui", "replay record.jsonl"}) {
+    const CliRun r = run_eurosim(command + " --screenshot " + temp_path("never.png"), "EUROSIM_MAP=" + bad);
+    if (r.err.find("this build has no GUI") != std::string::npos) continue;  // -DEUROSIM_GUI=OFF: no window, no map
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
+    EXPECT_EQ(r.err.rfind(bad + ": ", 0), 0u) << command << ": " << r.err;
+  }
+  std::filesystem::remove(bad);
+}
+
 TEST(Cli, SimRejectsImpossibleValues) {
   EXPECT_EQ(run_eurosim("sim --map " + kMap + " --opponent ghost").exit_code, 2);
   EXPECT_EQ(run_eurosim("sim --map " + kMap + " --runs 0").exit_code, 2);
