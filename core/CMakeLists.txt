@@ -6,6 +6,7 @@ add_library(eurosim_core
   common/Text.cpp
   common/Statistics.cpp
   common/ChartModel.cpp
+  common/Hash.cpp
   world/BoardState.cpp
   world/Geometry.cpp
   world/Map.cpp
@@ -47,6 +48,7 @@ add_library(eurosim_core
   match/MatchRecord.cpp
   telemetry/Telemetry.cpp
   telemetry/PayloadReader.cpp
+  telemetry/PayloadWriter.cpp
   telemetry/Commands.cpp
   telemetry/Teleop.cpp
   telemetry/Signals.cpp
