@@ -1,5 +1,7 @@
 #include "net/RobotEmulator.h"
 
+#include "core/match/MatchRecord.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -182,6 +184,31 @@ void RobotEmulator::sample_match(double t_s, double wall_s) {
   for (; events_sent_ < events.size(); ++events_sent_) {
     const match::MatchEvent& e = events[events_sent_];
     queue_frame(telemetry::EventMsg{e.robot, e.kind, e.detail}, wall_s);
+  }
+  // The board as it changed: every element that moved, was taken, flipped or filled, and the scores per rule.
+  const OwnFrame* frame = frame_.mirrored ? &frame_ : nullptr;
+  for (const auto& changes = match_->element_changes(); elements_sent_ < changes.size(); ++elements_sent_) {
+    queue_frame(match::element_message(*match_, changes[elements_sent_], frame), wall_s);
+  }
+  for (const auto& changes = match_->score_changes(); scores_sent_ < changes.size(); ++scores_sent_) {
+    queue_frame(match::score_message(changes[scores_sent_], frame), wall_s);
+  }
+  // Once a second, the latest state of every element that changed and both scores again: a viewer that
+  // joined late (or lost messages) has the whole board within a second.
+  if (t_s - last_board_resend_s_ >= 1.0) {
+    last_board_resend_s_ = t_s;
+    std::vector<const match::ElementChange*> latest(map_.elements.size(), nullptr);
+    for (const match::ElementChange& c : match_->element_changes()) {
+      if (c.element < latest.size()) latest[c.element] = &c;
+    }
+    for (const match::ElementChange* c : latest) {
+      if (c != nullptr) queue_frame(match::element_message(*match_, *c, frame), wall_s);
+    }
+    std::array<const match::ScoreChange*, 2> scores{};
+    for (const match::ScoreChange& c : match_->score_changes()) scores[static_cast<std::size_t>(c.team) % 2] = &c;
+    for (const match::ScoreChange* c : scores) {
+      if (c != nullptr) queue_frame(match::score_message(*c, frame), wall_s);
+    }
   }
 }
 

@@ -91,6 +91,9 @@ class RobotEmulator {
   match::NavMeshNavigatorFactory navigators_;
   std::unique_ptr<match::Match> match_;  // autonomous mode
   std::size_t events_sent_ = 0;
+  std::size_t elements_sent_ = 0;
+  std::size_t scores_sent_ = 0;
+  double last_board_resend_s_ = -1e9;
   std::vector<TruePose> log_;
   std::vector<Delayed> delayed_;  // in due order
   Rng rng_;

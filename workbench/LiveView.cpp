@@ -72,11 +72,36 @@ std::vector<Ghost> GhostTracker::ghosts(const telemetry::LiveState& state, doubl
   return out;
 }
 
+BoardState board_from_telemetry(const Map& map, const telemetry::LiveState& state) {
+  BoardState board = initial_board(map);
+  for (std::size_t i = 0; i < map.elements.size(); ++i) {
+    const auto it = state.elements().find(map.elements[i].name);
+    if (it == state.elements().end()) continue;
+    const telemetry::ElementMsg& e = it->second;
+    ElementState& s = board.elements[i];
+    s.position_mm = e.position_mm;
+    s.held_by = e.held_by;
+    s.upright = e.upright;
+    s.popcorn = e.popcorn;
+    s.closed = e.closed;
+    s.stack = e.stack;
+    s.level = e.level;
+    s.walkway = e.walkway;
+    s.steps_covered = e.steps_covered;
+    s.placed = e.placed;
+    // A held element rides with its robot: where telemetry last put that robot.
+    if (const telemetry::RobotView* r = s.held_by.empty() ? nullptr : state.robot(s.held_by); r != nullptr && r->pose) {
+      s.position_mm = r->pose->pose.position_mm;
+    }
+  }
+  return board;
+}
+
 void draw_live(const Map& map, const telemetry::LiveState& state, const std::vector<Ghost>& ghosts,
                const MatchLayers& layers, DrawSink& table) {
   // Overlays end at the table's border: a real robot's readings and plans can reach past it.
   TableClipSink sink(table, map_extent(map));
-  draw_board(map, initial_board(map), sink);
+  draw_board(map, board_from_telemetry(map, state), sink);
   const std::string ours = map.robots.empty() ? std::string() : map.robots.front().name;
   for (const telemetry::RobotView& r : state.robots()) {
     const RobotSpec* spec = spec_for(map, r.name);

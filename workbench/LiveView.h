@@ -15,6 +15,7 @@
 #include "core/telemetry/Recording.h"
 #include "workbench/MatchSession.h"
 #include "workbench/Playback.h"
+#include "core/world/BoardState.h"
 #include "core/world/DrawSink.h"
 
 namespace eurosim::workbench {
@@ -41,6 +42,10 @@ struct DecisionDrift {
   double drift_mm = 0.0;
   double drift_deg = 0.0;
 };
+
+/// The board as the link reports it: the map's starting board with every element the element topic
+/// mentioned where it said (held ones at their robot's latest pose); ids the map does not have are ignored.
+BoardState board_from_telemetry(const Map& map, const telemetry::LiveState& state);
 
 /// Everything drawn of the link's robots at one moment: shared by live mode and replay.
 void draw_live(const Map& map, const telemetry::LiveState& state, const std::vector<Ghost>& ghosts,

@@ -703,6 +703,31 @@ void Match::check_collision() {
 
 ScoreBreakdown Match::score(Team team) const { return score_eurobot2015(map_, board_, team); }
 
+static bool same_state(const ElementState& a, const ElementState& b) {
+  return a.position_mm.x == b.position_mm.x && a.position_mm.y == b.position_mm.y && a.held_by == b.held_by &&
+         a.upright == b.upright && a.popcorn == b.popcorn && a.closed == b.closed && a.stack == b.stack && a.level == b.level &&
+         a.walkway == b.walkway && a.steps_covered == b.steps_covered && a.placed == b.placed;
+}
+
+static bool same_score(const ScoreBreakdown& a, const ScoreBreakdown& b) { return a.rows() == b.rows() && a.total == b.total; }
+
+void Match::log_board_changes() {
+  if (!logged_once_) logged_board_ = initial_board(map_);
+  for (std::size_t i = 0; i < board_.elements.size() && i < logged_board_.elements.size(); ++i) {
+    if (same_state(board_.elements[i], logged_board_.elements[i])) continue;
+    element_changes_.push_back({t_, i, board_.elements[i]});
+    logged_board_.elements[i] = board_.elements[i];
+  }
+  for (Team team : {Team::Yellow, Team::Green}) {
+    const ScoreBreakdown now = score(team);
+    ScoreBreakdown& last = logged_scores_[static_cast<std::size_t>(team)];
+    if (logged_once_ && same_score(now, last)) continue;
+    score_changes_.push_back({t_, team, now});
+    last = now;
+  }
+  logged_once_ = true;
+}
+
 void Match::record_tick() {
   TickRecord r;
   r.t = t_;
@@ -721,6 +746,7 @@ void Match::record_tick() {
     score_ours_ = score(ours_->team()).total;
     score_opponent_ = score(opposite(ours_->team())).total;
     scored_revision_ = board_revision_;
+    log_board_changes();
   }
   r.score_ours = score_ours_;
   r.score_opponent = score_opponent_;

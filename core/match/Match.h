@@ -2,6 +2,7 @@
 /// A full 90 s match on the 2015 field (sections 4.1, 4.4–4.6): our robot driven by the controller FSM and
 /// the GOAP planner, an opponent with a selectable behaviour, sensors, the emergency stop, board effects and
 /// Eurobot 2015 scoring. A Match owns all of its state: several run side by side in one process.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -146,6 +147,20 @@ struct TickRecord {
   int score_opponent = 0;
 };
 
+/// One element's new state, logged whenever the board changes (the element topic of records and telemetry).
+struct ElementChange {
+  double t = 0.0;
+  std::size_t element = 0;  ///< index into the map's elements
+  ElementState state;
+};
+
+/// A team's score per rule after it changed (the score topic).
+struct ScoreChange {
+  double t = 0.0;
+  Team team = Team::Yellow;
+  ScoreBreakdown score;
+};
+
 class Match {
  public:
   /// `navigators` makes a navigator for a robot radius and team (one per robot). The map must outlive the match.
@@ -166,6 +181,9 @@ class Match {
   ScoreBreakdown score(Team team) const;
   const std::vector<MatchEvent>& events() const { return events_; }
   const std::vector<TickRecord>& record() const { return record_; }
+  /// Every element change and score change so far, in time order (the first tick logs both teams' scores).
+  const std::vector<ElementChange>& element_changes() const { return element_changes_; }
+  const std::vector<ScoreChange>& score_changes() const { return score_changes_; }
   int collisions() const { return collisions_; }
   int emergency_stops() const { return emergency_stops_; }
   const std::vector<ActionTiming>& action_timings() const { return timings_; }
@@ -184,6 +202,7 @@ class Match {
   void update_opponent();
   void check_collision();
   void record_tick();
+  void log_board_changes();  // element_changes_ and score_changes_ after the board changed
   Disc disc_of(const Robot& r) const;
 
   const Map& map_;
@@ -203,6 +222,11 @@ class Match {
   Rng rng_;
   std::vector<MatchEvent> events_;
   std::vector<TickRecord> record_;
+  std::vector<ElementChange> element_changes_;
+  std::vector<ScoreChange> score_changes_;
+  BoardState logged_board_;                      // the board as element_changes_ last left it
+  std::array<ScoreBreakdown, 2> logged_scores_{};
+  bool logged_once_ = false;
   std::vector<ActionTiming> timings_;
   std::vector<MatchDecision> decisions_;
   int collisions_ = 0;

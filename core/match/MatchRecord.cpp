@@ -38,16 +38,40 @@ std::string tick_lines(const TickRecord& r, const RecordHeader& h) {
 
 }  // namespace
 
+telemetry::ElementMsg element_message(const Match& m, const ElementChange& c, const OwnFrame* frame) {
+  const ElementState& s = c.state;
+  return {m.map().elements[c.element].name, frame != nullptr ? frame->point(s.position_mm) : s.position_mm, s.held_by, s.upright,
+          s.popcorn, s.closed, s.stack, s.level, s.walkway, s.steps_covered, s.placed};
+}
+
+telemetry::ScoreMsg score_message(const ScoreChange& c, const OwnFrame* frame) {
+  // The engine plays a green robot as yellow on the mirror image: its yellow is the table's green.
+  const Team team = frame != nullptr && frame->mirrored ? opposite(c.team) : c.team;
+  const ScoreBreakdown& b = c.score;
+  return {to_string(team), b.stands, b.spotlights, b.clapperboards, b.popcorn, b.carpets, b.climbing, b.bonus, b.penalties, b.total};
+}
+
 std::string record_to_jsonl(const Match& m, const RecordHeader& h) {
   std::string out = header_line(h);
-  std::size_t e = 0;
+  std::size_t e = 0, el = 0, sc = 0;
   const auto& events = m.events();
+  const auto& elements = m.element_changes();
+  const auto& scores = m.score_changes();
+  // Up to time `t`: the events in the order they happened, then the element and score changes.
+  const auto until = [&](double t) {
+    for (; e < events.size() && events[e].t <= t + 1e-9; ++e) out += telemetry::match_record_line(events[e].t, event_message(events[e]));
+    for (; el < elements.size() && elements[el].t <= t + 1e-9; ++el) {
+      out += telemetry::match_record_line(elements[el].t, element_message(m, elements[el], h.frame));
+    }
+    for (; sc < scores.size() && scores[sc].t <= t + 1e-9; ++sc) {
+      out += telemetry::match_record_line(scores[sc].t, score_message(scores[sc], h.frame));
+    }
+  };
   for (const TickRecord& r : m.record()) {
-    // Events up to this tick's time come first, in the order they happened.
-    for (; e < events.size() && events[e].t <= r.t + 1e-9; ++e) out += telemetry::match_record_line(events[e].t, event_message(events[e]));
+    until(r.t);
     out += tick_lines(r, h);
   }
-  for (; e < events.size(); ++e) out += telemetry::match_record_line(events[e].t, event_message(events[e]));
+  until(1e300);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/match/Match.h"
+#include "core/telemetry/Telemetry.h"
 #include "core/world/TeamFrame.h"
 
 namespace eurosim::match {
@@ -23,8 +24,14 @@ struct RecordHeader {
 };
 
 /// Every tick as "pose" (both robots), "controller", "sensors" and "match" messages, plus every event as an
-/// "event" message at its time, in time order.
+/// "event" message, every element change as an "element" message and every score change as a "score"
+/// message at its time, in time order.
 std::string record_to_jsonl(const Match& m, const RecordHeader& header);
+
+/// The telemetry of an element change and of a score change, in table coordinates (`frame` mirrors back a
+/// green robot's match; null: as played). The emulator sends them and records store them.
+telemetry::ElementMsg element_message(const Match& m, const ElementChange& c, const OwnFrame* frame);
+telemetry::ScoreMsg score_message(const ScoreChange& c, const OwnFrame* frame);
 
 /// FNV-1a 64 of the record text, as 16 hex digits: the golden hash of determinism tests.
 std::string record_hash(const std::string& jsonl);

@@ -8,12 +8,13 @@
 namespace eurosim::telemetry {
 namespace {
 
-/// The robot a message is about, or nullptr for the field-wide topics (match, opponent, event).
+/// The robot a message is about, or nullptr for the field-wide topics (match, opponent, event, element, score).
 const std::string* robot_of(const Message& m) {
   return std::visit(
       [](const auto& msg) -> const std::string* {
         using T = std::decay_t<decltype(msg)>;
-        if constexpr (std::is_same_v<T, MatchMsg> || std::is_same_v<T, OpponentMsg> || std::is_same_v<T, EventMsg>) {
+        if constexpr (std::is_same_v<T, MatchMsg> || std::is_same_v<T, OpponentMsg> || std::is_same_v<T, EventMsg> ||
+                      std::is_same_v<T, ElementMsg> || std::is_same_v<T, ScoreMsg>) {
           return nullptr;
         } else {
           return &msg.robot;
@@ -104,6 +105,19 @@ void LiveState::apply_message(double rx_s, const Message& m) {
   if (const auto* match = std::get_if<MatchMsg>(&m)) match_ = *match;
   if (const auto* opponent = std::get_if<OpponentMsg>(&m)) opponent_ = *opponent;
   if (const auto* event = std::get_if<EventMsg>(&m)) events_.push({rx_s, *event});
+  if (const auto* element = std::get_if<ElementMsg>(&m)) {
+    // A sender naming ever new elements cannot grow the state without bound: past the limit, new ids are
+    // ignored (known ones still update).
+    const auto it = elements_.find(element->id);
+    if (it != elements_.end()) {
+      it->second = *element;
+    } else if (elements_.size() < kMaxElementStates) {
+      elements_.emplace(element->id, *element);
+    } else {
+      ++counters_.elements_ignored;
+    }
+  }
+  if (const auto* score = std::get_if<ScoreMsg>(&m)) scores_[score->team == "green" ? 1 : 0] = *score;
 }
 
 void LiveState::count_rate(double rx_s) {

@@ -5,6 +5,7 @@
 /// receiver's clock passed in by the caller, so tests give exact times.
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -85,6 +86,7 @@ struct LinkCounters {
   std::uint64_t version_mismatches = 0; ///< payloads with a "v" that is a number other than kProtocolVersion
   int last_version_seen = 0;            ///< the last such "v" (0 when none)
   std::uint64_t ignored_robots = 0;     ///< valid messages about robots beyond LiveConfig::max_robots
+  std::uint64_t elements_ignored = 0;   ///< element messages about new ids beyond LiveState::kMaxElementStates
 };
 
 class LiveState {
@@ -116,6 +118,12 @@ class LiveState {
   const std::optional<MatchMsg>& match() const { return match_; }
   const std::optional<OpponentMsg>& opponent() const { return opponent_; }
   const Ring<TimedEvent>& events() const { return events_; }
+  /// The latest state of every element the link reported (element topic), by id.
+  const std::map<std::string, ElementMsg>& elements() const { return elements_; }
+  /// The latest score per rule of each team (score topic): [0] yellow, [1] green.
+  const std::array<std::optional<ScoreMsg>, 2>& scores() const { return scores_; }
+  /// Distinct element ids kept at most.
+  static constexpr std::size_t kMaxElementStates = 1000;
   /// The last rejection's message (for the status line), empty when none; always printable (Text.h).
   const std::string& last_error() const { return last_error_; }
   const LiveConfig& config() const { return config_; }
@@ -134,6 +142,8 @@ class LiveState {
   std::optional<MatchMsg> match_;
   std::optional<OpponentMsg> opponent_;
   Ring<TimedEvent> events_;
+  std::map<std::string, ElementMsg> elements_;
+  std::array<std::optional<ScoreMsg>, 2> scores_;
   Ring<double> latencies_s_;
   std::optional<double> last_valid_rx_s_;
   std::array<std::int64_t, kRateBuckets> bucket_index_{};

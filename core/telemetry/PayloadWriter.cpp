@@ -52,6 +52,17 @@ OJson to_json(const OpponentMsg& m) {
   return j;
 }
 OJson to_json(const EventMsg& m) { return {{"robot", m.robot}, {"kind", m.kind}, {"detail", m.detail}}; }
+OJson to_json(const ElementMsg& m) {
+  return {{"id", m.id},           {"x_mm", m.position_mm.x}, {"y_mm", m.position_mm.y}, {"held_by", m.held_by},
+          {"upright", m.upright}, {"popcorn", m.popcorn},    {"closed", m.closed},       {"stack", m.stack},
+          {"level", m.level},     {"walkway", m.walkway},    {"steps_covered", m.steps_covered}, {"placed", m.placed}};
+}
+OJson to_json(const ScoreMsg& m) {
+  return {{"team", m.team},           {"stands", m.stands},       {"spotlights", m.spotlights},
+          {"clapperboards", m.clapperboards}, {"popcorn", m.popcorn}, {"carpets", m.carpets},
+          {"climbing", m.climbing},   {"bonus", m.bonus},         {"penalties", m.penalties},
+          {"total", m.total}};
+}
 
 }  // namespace
 

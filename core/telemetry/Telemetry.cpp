@@ -15,8 +15,8 @@ namespace {
 using detail::OJson;
 using detail::PayloadReader;
 
-constexpr std::array<const char*, kTopicCount> kTopicNames = {"pose",  "sensors",  "actuators", "controller",
-                                                              "plan",  "match",    "opponent",  "event"};
+constexpr std::array<const char*, kTopicCount> kTopicNames = {"pose",  "sensors",  "actuators", "controller", "plan",
+                                                              "match", "opponent", "event",     "element",    "score"};
 /// Sensor readings above this are not distances but garbage. [Units: mm]
 constexpr double kMaxSensorMm = 100'000.0;
 constexpr std::int64_t kMaxScore = 1'000'000;
@@ -107,9 +107,40 @@ Message read_event(PayloadReader& r) {
   return m;
 }
 
+Message read_element(PayloadReader& r) {
+  ElementMsg m;
+  m.id = r.string("id");
+  m.position_mm = r.position("x_mm", "y_mm");
+  m.held_by = r.string("held_by", false, true);
+  m.upright = r.boolean("upright", false, true);
+  m.popcorn = static_cast<int>(r.integer("popcorn", 0, 1000, false));
+  m.closed = r.boolean("closed", false);
+  m.stack = static_cast<int>(r.integer("stack", -1, 1000, false, -1));
+  m.level = static_cast<int>(r.integer("level", 0, 1000, false));
+  m.walkway = static_cast<int>(r.integer("walkway", -1, 1000, false, -1));
+  m.steps_covered = static_cast<int>(r.integer("steps_covered", 0, 4, false));
+  m.placed = r.boolean("placed", false);
+  return m;
+}
+
+Message read_score(PayloadReader& r) {
+  ScoreMsg m;
+  m.team = r.string("team");
+  if (r.ok() && m.team != "yellow" && m.team != "green") {
+    r.fail(Problem::BadField, "team", quote_for_message(m.team) + " is not a team (expected \"yellow\" or \"green\")");
+  }
+  for (auto [key, field] : {std::pair{"stands", &m.stands}, {"spotlights", &m.spotlights}, {"clapperboards", &m.clapperboards},
+                            {"popcorn", &m.popcorn}, {"carpets", &m.carpets}, {"climbing", &m.climbing}, {"bonus", &m.bonus},
+                            {"penalties", &m.penalties}, {"total", &m.total}}) {
+    *field = static_cast<int>(r.integer(key, -kMaxScore, kMaxScore));
+  }
+  return m;
+}
+
 using TopicReader = Message (*)(PayloadReader&);
-constexpr std::array<TopicReader, kTopicCount> kReaders = {read_pose,  read_sensors, read_actuators, read_controller,
-                                                           read_plan,  read_match,   read_opponent,  read_event};
+constexpr std::array<TopicReader, kTopicCount> kReaders = {read_pose,     read_sensors, read_actuators, read_controller,
+                                                           read_plan,     read_match,   read_opponent,  read_event,
+                                                           read_element,  read_score};
 
 Decoded rejected(Problem p, std::string error) {
   Decoded d;
@@ -186,7 +217,7 @@ Decoded decode(std::string_view topic, std::string_view payload, std::string_vie
   const std::optional<Topic> t = parse_topic(topic);
   if (!t) {
     return rejected(Problem::BadTopic, "topic: unknown topic " + quote_for_message(topic) +
-                                           " (expected pose, sensors, actuators, controller, plan, match, opponent or event)");
+                                           " (expected pose, sensors, actuators, controller, plan, match, opponent, event, element or score)");
   }
   const std::string name = to_string(*t);
   if (payload.size() > kMaxPayloadBytes) {

@@ -36,8 +36,8 @@ inline constexpr int kProtocolVersion = 1;
 /// Larger payloads are rejected (and the subscriber socket drops them: ZMQ_MAXMSGSIZE). [Units: bytes]
 inline constexpr std::size_t kMaxPayloadBytes = 64 * 1024;
 
-enum class Topic : std::uint8_t { Pose, Sensors, Actuators, Controller, Plan, Match, Opponent, Event };
-inline constexpr int kTopicCount = 8;
+enum class Topic : std::uint8_t { Pose, Sensors, Actuators, Controller, Plan, Match, Opponent, Event, Element, Score };
+inline constexpr int kTopicCount = 10;
 const char* to_string(Topic t);
 std::optional<Topic> parse_topic(std::string_view name);
 
@@ -91,7 +91,31 @@ struct EventMsg {
   std::string detail;
 };
 
-using Message = std::variant<PoseMsg, SensorsMsg, ActuatorsMsg, ControllerMsg, PlanMsg, MatchMsg, OpponentMsg, EventMsg>;
+/// One game element's state, sent when it changes (picked, released, stacked, flipped, filled, laid), so a
+/// viewer's board shows every element where it is. `id` is the element's name in the map.
+struct ElementMsg {
+  std::string id;
+  Vec2 position_mm;           ///< within the field + margin
+  std::string held_by;        ///< the robot holding it, "" when on the table
+  bool upright = true;
+  int popcorn = 0;            ///< cups and machines [Limit: 0..1000]
+  bool closed = false;        ///< clapperboards
+  int stack = -1;             ///< stack number, -1 when not stacked [Limit: -1..1000]
+  int level = 0;              ///< place in its stack, 0 = bottom [Limit: 0..1000]
+  int walkway = -1;           ///< carpets: the stairway zone it lies on, -1 when none [Limit: -1..1000]
+  int steps_covered = 0;      ///< carpets [Limit: 0..4]
+  bool placed = false;        ///< put down on purpose (a delivered cup)
+};
+
+/// One team's score per rule (docs/rules.md), sent when it changes.
+struct ScoreMsg {
+  std::string team;  ///< "yellow" or "green"
+  int stands = 0, spotlights = 0, clapperboards = 0, popcorn = 0, carpets = 0, climbing = 0, bonus = 0, penalties = 0;
+  int total = 0;
+};
+
+using Message = std::variant<PoseMsg, SensorsMsg, ActuatorsMsg, ControllerMsg, PlanMsg, MatchMsg, OpponentMsg, EventMsg,
+                             ElementMsg, ScoreMsg>;
 Topic topic_of(const Message& m);
 
 /// The three parts of one ZeroMQ message.

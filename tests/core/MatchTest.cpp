@@ -233,9 +233,13 @@ TEST(Match, GoldenHashOfAReferenceMatch) {
   c.seed = 7;
   Match m(field(), c, make_navmesh_navigator);
   m.run();
-  const std::string hash = record_hash(record_to_jsonl(m, {"eurobot2015", 7, "rival", "golden"}));
-  // pinned: any change of the engine, planner or NavMesh shows here (re-pinned when records gained the team)
-  EXPECT_EQ(hash, "e9d7a9835b13f0d4") << hash;
+  const std::string record = record_to_jsonl(m, {"eurobot2015", 7, "rival", "golden"});
+  const std::string hash = record_hash(record);
+  // pinned: any change of the engine, planner or NavMesh shows here (re-pinned when records gained the team,
+  // and again when they gained the element and score topics)
+  EXPECT_EQ(hash, "31a0b8a52d773486") << hash;
+  // Without those two topics the record is the one pinned before them: the match itself did not change.
+  EXPECT_EQ(record_hash(test::without_topics(record, {"element", "score"})), "e9d7a9835b13f0d4");
 }
 
 TEST(Match, MatchesSharingAFactoryAreTheMatchesOfFreshOnes) {

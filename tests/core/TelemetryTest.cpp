@@ -39,7 +39,9 @@ std::vector<Message> one_of_each() {
           p,
           MatchMsg{42.06, 17, 9, "green"},
           OpponentMsg{{2100.0, 1300.0}, 175.0, "lidar"},
-          EventMsg{"main", "pick", "stand.yellow.1"}};
+          EventMsg{"main", "pick", "stand.yellow.1"},
+          ElementMsg{"stand.yellow.3", {850.0, 1750.5}, "main", true, 0, false, 2, 1, -1, 0, false},
+          ScoreMsg{"yellow", 6, 3, 10, 4, 12, 0, 5, -10, 30}};
 }
 
 /// Re-encoding the decoded message gives the same bytes: every field survived.
@@ -114,7 +116,7 @@ TEST(Telemetry, EveryProblemHasItsMessage) {
       {"pose", R"({"v":1,"robot":"","x_mm":1,"y_mm":2,"theta_rad":0})", "1", Problem::BadField, "pose: robot: must not be empty"},
       {"event", big, "1", Problem::Oversized, "event: payload of 65578 bytes is over the limit of 65536"},
       {"posture", "{}", "1", Problem::BadTopic,
-       "topic: unknown topic \"posture\" (expected pose, sensors, actuators, controller, plan, match, opponent or event)"},
+       "topic: unknown topic \"posture\" (expected pose, sensors, actuators, controller, plan, match, opponent, event, element or score)"},
       {"match", R"({"v":1,"time_s":1,)", "1", Problem::BadJson, "match: invalid JSON: "},
       {"match", "[1,2]", "1", Problem::BadJson, "match: expected a JSON object, got an array of 2 items"},
       {"match", R"({"time_s":1,"score":0,"opponent_score":0})", "1", Problem::BadVersion,
@@ -384,7 +386,8 @@ TEST(Recording, TruncatedLastLineIsReportedNotFatal) {
   const RecordingContents c = parse_recording(text, "rec.jsonl");
   ASSERT_TRUE(c.ok) << c.error;
   EXPECT_EQ(c.frames.size(), sample_frames().size());
-  EXPECT_EQ(c.truncated.rfind("rec.jsonl:13: incomplete last line (30 bytes without a newline), ignored", 0), 0u)
+  const std::string last_line = std::to_string(sample_frames().size() + 2);  // the header, then one line per frame
+  EXPECT_EQ(c.truncated.rfind("rec.jsonl:" + last_line + ": incomplete last line (30 bytes without a newline), ignored", 0), 0u)
       << c.truncated;
   // A complete last line without its newline is still read.
   const RecordingContents d = parse_recording(full.substr(0, full.size() - 1), "rec.jsonl");
@@ -477,7 +480,7 @@ TEST(Recording, EveryPayloadOfAMatchRecordIsWhatEncodeWrites) {
                 "{\"t\":" + nlohmann::json(f.rx_s).dump() + ",\"topic\":\"" + f.frame.topic + "\",\"payload\":" + f.frame.payload + "}\n");
       topics.insert(f.frame.topic);
     }
-    EXPECT_EQ(topics, (std::set<std::string>{"controller", "event", "match", "pose", "sensors"}));
+    EXPECT_EQ(topics, (std::set<std::string>{"controller", "element", "event", "match", "pose", "score", "sensors"}));
   }
 }
 

@@ -2,7 +2,9 @@
 // Helpers shared by the engine tests.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/common/AtomicFile.h"
 #include "core/world/MapFile.h"
@@ -37,6 +39,22 @@ inline const Map& eurobot2015() {
 inline std::string all_problems(const MapLoadResult& r) {
   std::string out;
   for (const auto& line : r.problems.format("map")) out += line + "\n";
+  return out;
+}
+
+/// A match record without the lines of `topics` (to check a record against a hash pinned before those
+/// topics existed).
+inline std::string without_topics(const std::string& record, const std::vector<std::string>& topics) {
+  std::string out;
+  std::size_t from = 0;
+  while (from < record.size()) {
+    const std::size_t end = std::min(record.find('\n', from), record.size() - 1) + 1;
+    const std::string line = record.substr(from, end - from);
+    bool drop = false;
+    for (const std::string& t : topics) drop = drop || line.find("\"topic\":\"" + t + "\"") != std::string::npos;
+    if (!drop) out += line;
+    from = end;
+  }
   return out;
 }
 

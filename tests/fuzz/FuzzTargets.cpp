@@ -106,7 +106,14 @@ std::string check_message_strings(const telemetry::Message& msg) {
   std::visit(
       [&](const auto& m) {
         using T = std::decay_t<decltype(m)>;
-        if constexpr (!std::is_same_v<T, telemetry::MatchMsg> && !std::is_same_v<T, telemetry::OpponentMsg>) names.push_back(m.robot);
+        if constexpr (std::is_same_v<T, telemetry::ElementMsg>) {
+          names.push_back(m.id);
+          if (!m.held_by.empty()) names.push_back(m.held_by);
+        } else if constexpr (std::is_same_v<T, telemetry::ScoreMsg>) {
+          names.push_back(m.team);
+        } else if constexpr (!std::is_same_v<T, telemetry::MatchMsg> && !std::is_same_v<T, telemetry::OpponentMsg>) {
+          names.push_back(m.robot);
+        }
         if constexpr (std::is_same_v<T, telemetry::ActuatorsMsg>) for (const auto& [n, a] : m.angles_rad) names.push_back(n);
         if constexpr (std::is_same_v<T, telemetry::ControllerMsg>) names.insert(names.end(), {m.state, m.target});
         if constexpr (std::is_same_v<T, telemetry::PlanMsg>) {

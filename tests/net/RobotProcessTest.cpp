@@ -80,9 +80,13 @@ TEST(RobotProcess, LiveExitCodesAndRecording) {
   const telemetry::RecordingContents rec = telemetry::read_recording(record);
   ASSERT_TRUE(rec.ok) << rec.error;
   EXPECT_GT(rec.frames.size(), 20u);
-  bool has_match = false;
-  for (const auto& f : rec.frames) has_match = has_match || f.frame.topic == "match";
+  bool has_match = false, has_score = false;
+  for (const auto& f : rec.frames) {
+    has_match = has_match || f.frame.topic == "match";
+    has_score = has_score || f.frame.topic == "score";
+  }
   EXPECT_TRUE(has_match) << "an autonomous robot publishes the match";
+  EXPECT_TRUE(has_score) << "and its score per rule (again every second, for viewers that joined late)";
   std::filesystem::remove(record);
 }
 
