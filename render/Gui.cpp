@@ -8,6 +8,7 @@
 #include <stb_image_write.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cfloat>
 #include <cstdio>
 #include <cstdlib>
@@ -227,13 +228,30 @@ bool check_drawable_size(SDL_Window* window, const GuiOptions& o, std::string& e
   return false;
 }
 
-void render_frame(SDL_Window* window, Rgba clear) {
+/// Clears the frame to `clear` and `panel` (when given, in window pixels) to the windows' background
+/// colour, then draws the UI. Clearing is a fill the rasteriser does at memory speed; the same area drawn
+/// as a window background goes through blending and texturing for every pixel.
+void render_frame(SDL_Window* window, Rgba clear, const Viewport* panel = nullptr) {
   int w = 0;
   int h = 0;
   SDL_GL_GetDrawableSize(window, &w, &h);
   glViewport(0, 0, w, h);
   glClearColor(clear.r / 255.0f, clear.g / 255.0f, clear.b / 255.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
+  if (panel != nullptr && panel->width_px > 0 && panel->height_px > 0) {
+    // The colour ImGui would have drawn, through the same 8-bit packing (pixel for pixel the same frame).
+    const ImU32 bg = ImGui::GetColorU32(ImGuiCol_WindowBg);
+    const auto channel = [&](int shift) { return static_cast<float>((bg >> shift) & 0xFF) / 255.0f; };
+    const auto x0 = static_cast<GLint>(std::lround(panel->x_px));
+    const auto y0 = static_cast<GLint>(std::lround(panel->y_px));
+    const auto x1 = static_cast<GLint>(std::lround(panel->x_px + panel->width_px));
+    const auto y1 = static_cast<GLint>(std::lround(panel->y_px + panel->height_px));
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, h - y1, x1 - x0, y1 - y0);  // GL counts rows from the bottom
+    glClearColor(channel(IM_COL32_R_SHIFT), channel(IM_COL32_G_SHIFT), channel(IM_COL32_B_SHIFT), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
@@ -251,7 +269,8 @@ std::string frame_stats(std::vector<double> ms) {
 /// work finished (glFinish), for frame statistics. [Units: ms]
 /// `ui_ms`, when given, receives the part spent building the UI (our code and ImGui, on the CPU).
 template <typename Ui>
-double timed_frame(SDL_Window* window, Rgba clear, bool interactive, Ui&& ui, double* ui_ms = nullptr) {
+double timed_frame(SDL_Window* window, Rgba clear, bool interactive, Ui&& ui, double* ui_ms = nullptr,
+                   const Viewport* panel = nullptr) {
   const auto ms_since = [](Uint64 t) {
     return 1000.0 * static_cast<double>(SDL_GetPerformanceCounter() - t) / static_cast<double>(SDL_GetPerformanceFrequency());
   };
@@ -264,7 +283,7 @@ double timed_frame(SDL_Window* window, Rgba clear, bool interactive, Ui&& ui, do
   ui(io);
   ImGui::Render();
   if (ui_ms != nullptr) *ui_ms = ms_since(start);
-  render_frame(window, clear);
+  render_frame(window, clear, panel);
   glFinish();
   return ms_since(start);
 }
@@ -328,7 +347,7 @@ int main_loop(const GuiOptions& options, const Theme& theme, SDL_Window* window,
     double ui_ms = 0.0;
     const double ms = timed_frame(window, theme.frame_clear(), interactive, [&](ImGuiIO& io) {
       workbench.frame(io.DisplaySize.x, io.DisplaySize.y, std::min(dt, 0.25), interactive);
-    }, &ui_ms);
+    }, &ui_ms, &workbench.side_panel_area());
     if (frame > 10) {  // the first frames build fonts and shaders
       frame_ms.push_back(ms);
       build_ms.push_back(ui_ms);

@@ -39,8 +39,16 @@ bool OverlayTexture::ensure_size(int width_px, int height_px) {
   return complete;
 }
 
+namespace {
+
+/// Draw-list callback: the next primitives replace what is under them (an opaque picture needs no blending,
+/// which a software rasteriser pays for per pixel).
+void disable_blending(const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }
+
+}  // namespace
+
 void OverlayTexture::draw(ImDrawList& target, const Viewport& viewport, std::uint64_t version,
-                          const std::function<void(ImDrawList&)>& paint) {
+                          const std::function<void(ImDrawList&)>& paint, const Rgba* backdrop) {
   const int w = static_cast<int>(std::lround(viewport.width_px));
   const int h = static_cast<int>(std::lround(viewport.height_px));
   if (w <= 0 || h <= 0) return;
@@ -77,7 +85,11 @@ void OverlayTexture::draw(ImDrawList& target, const Viewport& viewport, std::uin
     glGetFloatv(GL_COLOR_CLEAR_VALUE, last_clear);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     glViewport(0, 0, w, h);
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    if (backdrop != nullptr) {
+      glClearColor(backdrop->r / 255.0f, backdrop->g / 255.0f, backdrop->b / 255.0f, 1.0f);
+    } else {
+      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    }
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(&data);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(last_fbo));
@@ -88,7 +100,9 @@ void OverlayTexture::draw(ImDrawList& target, const Viewport& viewport, std::uin
   // GL textures start at the bottom row: flip v.
   const ImVec2 lo(static_cast<float>(viewport.x_px), static_cast<float>(viewport.y_px));
   const ImVec2 hi(lo.x + static_cast<float>(w), lo.y + static_cast<float>(h));
+  if (backdrop != nullptr) target.AddCallback(disable_blending, nullptr);
   target.AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture_)), lo, hi, ImVec2(0, 1), ImVec2(1, 0));
+  if (backdrop != nullptr) target.AddCallback(ImDrawCallback_ResetRenderState, nullptr);
 }
 
 }  // namespace eurosim::render

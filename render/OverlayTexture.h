@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "render/Theme.h"
 #include "render/ViewTransform.h"
 
 struct ImDrawList;
@@ -22,8 +23,10 @@ class OverlayTexture {
   /// Adds the layer to `target` over `viewport` (screen pixels). When `version` or the viewport differ from
   /// the last call, first redraws the texture: `paint` adds the layer's primitives (in screen pixels) to the
   /// draw list it is given. Falls back to painting into `target` directly when no texture can be made.
+  /// With `backdrop`, the texture is painted over that colour and shown opaque, without blending (the
+  /// cheaper path: use it when the layer covers its viewport, like the board over the table).
   void draw(ImDrawList& target, const Viewport& viewport, std::uint64_t version,
-            const std::function<void(ImDrawList&)>& paint);
+            const std::function<void(ImDrawList&)>& paint, const Rgba* backdrop = nullptr);
 
  private:
   bool ensure_size(int width_px, int height_px);

@@ -205,11 +205,12 @@ void WorkbenchWindow::menu_bar() {
 // ---- Side panel ----------------------------------------------------------------------------------------------
 
 void WorkbenchWindow::side_panel(const Viewport& area) {
+  panel_area_ = area;
   ImGui::SetNextWindowPos(im(area.x_px, area.y_px));
   ImGui::SetNextWindowSize(im(area.width_px, area.height_px));
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                  ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
-                                 ImGuiWindowFlags_NoTitleBar;
+                                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBackground;  // cleared instead
   if (ImGui::Begin("Workbench", nullptr, flags) && ImGui::BeginTabBar("panels")) {
     // The model's panel selects the tab (scripts, settings, the first frame); clicking a tab changes the
     // model. A selection asked for takes effect on the next frame, so clicks count only when none is pending.
@@ -290,11 +291,12 @@ void WorkbenchWindow::board_frame(const Viewport& area, bool interactive) {
       const Viewport table{x0, y0, x1 - x0, y1 - y0};
       std::uint64_t version = s->navmesh_version() * 2 + (model_.layers.navmesh ? 1 : 0);
       for (double v : {a.x, a.y, view.scale_px_per_unit()}) version = version * 1099511628211ull ^ std::hash<double>{}(v);
+      const Rgba backdrop = theme_.frame_clear();  // the table's colour: the picture is opaque, drawn without blending
       ui_->board_cache.draw(*ImGui::GetBackgroundDrawList(), table, version, [&](ImDrawList& list) {
         DrawListSink inner(list, view, table, theme_);
         inner.set_table_cleared(true);
         s->draw_board_layer(model_.layers.navmesh, inner);
-      });
+      }, &backdrop);
     }
     workbench::MatchLayers dynamic = model_.layers;
     dynamic.board = false;

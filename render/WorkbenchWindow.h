@@ -40,10 +40,15 @@ class WorkbenchWindow {
   bool quit_confirmed() const { return quit_confirmed_; }
 
   const BoardView& board() const { return board_; }
+  /// Where the side panel was laid out in the last frame. The panel draws no background of its own: the
+  /// frame is cleared to the panel's colour there (a clear costs a software rasteriser nearly nothing, a
+  /// filled window ~2 ms), see render/Gui.cpp.
+  const Viewport& side_panel_area() const { return panel_area_; }
   /// Saves the remembered settings (on exit); errors become messages.
   void save_settings();
 
  private:
+  Viewport panel_area_{};
   struct Ui;
   void shortcuts();
   void menu_bar();
