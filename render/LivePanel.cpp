@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "render/Plots.h"
 #include "render/Widgets.h"
 #include "render/WorkbenchUi.h"
 
@@ -83,6 +84,7 @@ void WorkbenchWindow::live_tab() {
     }
     ImGui::TextDisabled("%zu of %zu frames applied", r->frames_applied(), r->frames().size());
     live_details(r->state(), r->ghosts());
+    replay_timeline(*r);
   }
 }
 
@@ -116,11 +118,70 @@ void WorkbenchWindow::live_details(const telemetry::LiveState& state, const std:
       if (r.controller) ImGui::Text("%s %s", r.controller->state.c_str(), r.controller->target.c_str());
       ImGui::TableNextColumn();
       for (const workbench::Ghost& g : ghosts) {
-        if (g.robot == r.name) ImGui::Text("%s mm", num(g.drift_mm, 0).c_str());
+        if (g.robot != r.name) continue;
+        ImGui::TextColored(im4(g.warning ? kWarningText : kOkText), "%s mm, %s deg", num(g.drift_mm, 0).c_str(),
+                           num(g.drift_deg, 0).c_str());
+        if (ImGui::IsItemHovered()) {
+          ImGui::SetTooltip("where the robot is against where its latest plan says it should be; warned past %.0f mm or %.0f deg",
+                            workbench::kGhostDriftWarnMm, workbench::kGhostDriftWarnDeg);
+        }
       }
     }
     ImGui::EndTable();
   }
+  // The score per rule, as the link's score topic last said it.
+  const auto& scores = state.scores();
+  if ((scores[0] || scores[1]) && ImGui::BeginTable("rules", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+    for (const char* h : {"score", "yellow", "green"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    const auto row = [&](const char* name, int telemetry::ScoreMsg::*field) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name);
+      for (const auto& sc : scores) {
+        ImGui::TableNextColumn();
+        if (sc) ImGui::Text("%d", (*sc).*field);
+      }
+    };
+    row("stands", &telemetry::ScoreMsg::stands);
+    row("spotlights", &telemetry::ScoreMsg::spotlights);
+    row("clapperboards", &telemetry::ScoreMsg::clapperboards);
+    row("popcorn", &telemetry::ScoreMsg::popcorn);
+    row("carpets", &telemetry::ScoreMsg::carpets);
+    row("climbing", &telemetry::ScoreMsg::climbing);
+    row("not forfeit", &telemetry::ScoreMsg::bonus);
+    row("penalties", &telemetry::ScoreMsg::penalties);
+    row("total", &telemetry::ScoreMsg::total);
+    ImGui::EndTable();
+  }
+}
+
+void WorkbenchWindow::replay_timeline(workbench::ReplaySession& r) {
+  // The score over time (our team and the opponent), then the event list: a click seeks to the event.
+  if (!r.scores().empty()) {
+    chart::Series ours{"score", {}, {}, {}, {}, chart::palette(0), 2.0};
+    chart::Series theirs{"opponent", {}, {}, {}, {}, chart::palette(1), 1.5};
+    for (const workbench::ReplayScore& sc : r.scores()) {
+      ours.x.push_back(sc.t_s - r.start_s());
+      ours.y.push_back(sc.score);
+      theirs.x.push_back(sc.t_s - r.start_s());
+      theirs.y.push_back(sc.opponent_score);
+    }
+    line_chart("replay score", {ours, theirs}, 130.0f, {"time", "s"}, {"score", "points"});
+  }
+  if (r.events().empty()) return;
+  ImGui::TextUnformatted("events (click to jump)");
+  const std::optional<std::size_t> current = r.event_at_cursor();
+  if (ImGui::BeginChild("replay events", ImVec2(0, 150), true)) {
+    for (std::size_t i = 0; i < r.events().size(); ++i) {
+      const workbench::ReplayEvent& e = r.events()[i];
+      const std::string line = num(e.t_s - r.start_s(), 2, 7) + "  " + e.robot + "  " + e.kind + "  " + e.detail;
+      ImGui::PushID(static_cast<int>(i));
+      if (ImGui::Selectable(line.c_str(), current && *current == i)) r.seek_event(i);
+      ImGui::PopID();
+    }
+  }
+  ImGui::EndChild();
 }
 
 }  // namespace eurosim::render

@@ -60,6 +60,7 @@ class WorkbenchWindow {
   void training_tab();
   void live_tab();
   void live_details(const telemetry::LiveState& state, const std::vector<workbench::Ghost>& ghosts);
+  void replay_timeline(workbench::ReplaySession& replay);
   void board_frame(const Viewport& area, bool interactive);
   void editor_mouse();
   void help_overlay();

@@ -238,7 +238,18 @@ ReplaySession::ReplaySession(const Map& map, telemetry::RecordingContents record
 
 bool ReplaySession::seek_event(std::size_t index) {
   if (index >= events_.size()) return false;
-  seek(events_[index].t_s);
+  // An event happens within a tick; the board it changed comes with that tick's messages, the next match
+  // message at or after it (the event's own time when there is none).
+  const double at = events_[index].t_s;
+  double to = at;
+  bool found = false;
+  for (const ReplayScore& s : scores_) {
+    if (s.t_s >= at && (!found || s.t_s < to)) {
+      to = s.t_s;
+      found = true;
+    }
+  }
+  seek(to);
   return true;
 }
 

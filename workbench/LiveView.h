@@ -157,7 +157,8 @@ class ReplaySession : public Playback {
   const std::vector<ReplayEvent>& events() const { return events_; }
   /// Every valid match message's score, in file order: the score over time.
   const std::vector<ReplayScore>& scores() const { return scores_; }
-  /// Moves the cursor to event `index` (clicking it in the list). False when there is no such event.
+  /// Moves the cursor to event `index` (clicking it in the list): to the first match message at or after it,
+  /// the end of the tick that brought the event and its board. False when there is no such event.
   bool seek_event(std::size_t index);
   /// Index of the last event at or before the cursor, or nullopt before the first.
   std::optional<std::size_t> event_at_cursor() const;

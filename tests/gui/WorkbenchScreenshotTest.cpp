@@ -328,6 +328,46 @@ TEST(WorkbenchScreenshot, AReplayedMatchRecordDrawsTheRobotWhereTheRecordHasIt) 
   EXPECT_TRUE(pixel_is(shot.image, shot.view(), p, themed(DrawRole::Robot, Team::Yellow)));
 }
 
+TEST(WorkbenchScreenshot, AReplayShowsTheBoardAsTheRecordLeftItAtTheChosenEvent) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  static const Map map = load_reference_map();
+  static const learn::Policy policy = *learn::load_policy_file(EUROSIM_DEFAULT_POLICY).policy;
+  match::MatchConfig c;
+  c.policy = {&policy.q, policy.features};
+  c.duration_s = 20.0;
+  match::NavMeshNavigatorFactory navigators;
+  match::Match m(map, c, std::ref(navigators));
+  m.run();
+  TempDir dir;
+  const std::string rec = dir.file("match.jsonl");
+  ASSERT_TRUE(write_file_atomically(rec, match::record_to_jsonl(m, {"eurobot2015", 1, "static", "test"})).ok);
+  // The first carpet the robot lays, and the event index the replay's list gives it.
+  std::size_t index = 0;
+  while (index < m.events().size() && m.events()[index].kind != "carpet") ++index;
+  ASSERT_LT(index, m.events().size()) << "the match lays a carpet";
+  const std::string walkway = m.events()[index].detail;
+  const auto zone = std::find_if(map.zones.begin(), map.zones.end(), [&](const Zone& z) { return z.name == walkway; });
+  ASSERT_NE(zone, map.zones.end()) << walkway;
+  ASSERT_FALSE(zone->shapes.empty());
+  const Rect box = bounds(zone->shapes.front());
+  const Vec2 on_walkway{(box.min.x + box.max.x) / 2, (box.min.y + box.max.y) / 2};
+  const Shot before("replay " + rec + "\npanel live\nreplay-event " + std::to_string(index - 1) + "\n", "replay-before.png");
+  const Shot after("replay " + rec + "\npanel live\nreplay-event " + std::to_string(index) + "\n", "replay-after.png");
+  ASSERT_SHOT(before);
+  ASSERT_SHOT(after);
+  EXPECT_FALSE(pixel_is(before.image, before.view(), on_walkway, themed(DrawRole::Carpet))) << walkway;
+  EXPECT_TRUE(pixel_is(after.image, after.view(), on_walkway, themed(DrawRole::Carpet))) << walkway;
+  // The event list highlights the chosen event: the side panel differs between the two pictures.
+  int differing = 0;
+  for (int y = 0; y < after.image.height; ++y) {
+    for (int x = after.image.width * 3 / 4; x < after.image.width; ++x) {
+      const Rgba a = before.image.at(x, y), b = after.image.at(x, y);
+      differing += a.r != b.r || a.g != b.g || a.b != b.b;
+    }
+  }
+  EXPECT_GT(differing, 100);
+}
+
 TEST(WorkbenchScreenshot, ABadScriptLineIsAnErrorWithItsLine) {
   REQUIRE_DISPLAY_OR_SKIP();
   const Shot shot("play 3\nfly away\n");

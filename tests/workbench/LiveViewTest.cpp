@@ -145,9 +145,11 @@ TEST(ReplaySession, TheEventListAndTheScoreOverTimeAreTheMatchRecordsAndSeekToAn
   EXPECT_FALSE(r.event_at_cursor());  // before the first event
   const std::size_t k = r.events().size() / 2;
   ASSERT_TRUE(r.seek_event(k));
-  EXPECT_DOUBLE_EQ(r.cursor_s(), r.events()[k].t_s);
+  // At the end of the tick that brought the event: the first match message not before it.
+  EXPECT_GE(r.cursor_s(), r.events()[k].t_s);
+  EXPECT_LT(r.cursor_s(), r.events()[k].t_s + c.tick_s + 1e-9);
   ASSERT_TRUE(r.event_at_cursor());
-  EXPECT_DOUBLE_EQ(r.events()[*r.event_at_cursor()].t_s, r.events()[k].t_s);
+  EXPECT_GE(*r.event_at_cursor(), k);
   EXPECT_FALSE(r.seek_event(r.events().size()));
 }
 
