@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/common/AtomicFile.h"
 #include "render/Plots.h"
 #include "render/Widgets.h"
 #include "render/WorkbenchUi.h"
@@ -167,7 +168,41 @@ void WorkbenchWindow::replay_timeline(workbench::ReplaySession& r) {
       theirs.x.push_back(sc.t_s - r.start_s());
       theirs.y.push_back(sc.opponent_score);
     }
-    line_chart("replay score", {ours, theirs}, 130.0f, {"time", "s"}, {"score", "points"});
+    line_chart("replay score", {ours, theirs}, 130.0f, {"time", "s"}, {"score", "points"},
+               std::make_pair(0.0, r.end_s() - r.start_s()), r.cursor_s() - r.start_s());
+  }
+  // Signals over time: stacked, one time axis, the cursor across them.
+  Ui& u = *ui_;
+  ImGui::SetNextItemWidth(260);
+  if (ImGui::BeginCombo("##addsignal", "add a signal to plot")) {
+    for (const std::string& name : r.available_signals()) {
+      if (!ImGui::Selectable(name.c_str())) continue;
+      std::string names;
+      for (const telemetry::SignalSeries& s : r.signals()) names += s.ref.name() + ",";
+      std::string error;
+      if (!r.set_signals(names + name, error)) model_.report(true, error);
+    }
+    ImGui::EndCombo();
+  }
+  if (!r.signals().empty()) {
+    ImGui::SameLine();
+    std::string error;
+    if (ImGui::Button("Clear##signals")) r.set_signals("", error);
+    int k = 0;
+    for (const telemetry::SignalSeries& s : r.signals()) {
+      chart::Series line{s.ref.name(), {}, s.value, {}, {}, chart::palette(k), 1.5};
+      for (double t : s.t_s) line.x.push_back(t - r.start_s());
+      const std::string id = "signal " + std::to_string(k++);
+      line_chart(id.c_str(), {line}, 110.0f, {"time", "s"}, {s.ref.name(), ""}, std::make_pair(0.0, r.end_s() - r.start_s()),
+                 r.cursor_s() - r.start_s());
+    }
+    ImGui::SetNextItemWidth(240);
+    ImGui::InputText("##signalscsv", &u.signals_csv_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Export CSV")) {
+      const WriteResult w = write_file_atomically(u.signals_csv_path, r.signals_csv());
+      model_.report(!w.ok, w.ok ? "wrote " + u.signals_csv_path : w.error);
+    }
   }
   if (r.events().empty()) return;
   ImGui::TextUnformatted("events (click to jump)");

@@ -115,7 +115,7 @@ void dashed_line(ImDrawList& dl, ImVec2 a, float x_end, Rgba colour) {
 }  // namespace
 
 void line_chart(const char* id, const std::vector<chart::Series>& series, float height_px, const chart::AxisTitle& x,
-                const chart::AxisTitle& y) {
+                const chart::AxisTitle& y, std::optional<std::pair<double, double>> x_span, std::optional<double> cursor_x) {
   bool hovered = false;
   const ImVec2 at = reserve(id, height_px, hovered);
   const float w = ImGui::GetItemRectSize().x;
@@ -134,7 +134,7 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
   const std::string y_title = y.text();
   dl.AddText(at, col(kAxis), y_title.c_str());
   Plot p;
-  p.x = ticks.x;
+  p.x = x_span && x_span->second > x_span->first ? chart::nice_ticks(x_span->first, x_span->second) : ticks.x;
   p.y = ticks.y;
   p.x0 = std::round(at.x + widest_tick(p.y) + kGap + kTickLength + 2);
   p.x1 = std::round(at.x + w - std::max(8.0f, widest_tick(p.x) / 2 + 2));
@@ -161,6 +161,10 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
       else flush();
     }
     flush();
+  }
+  if (cursor_x && std::isfinite(*cursor_x)) {
+    const float cx = std::round(p.px(*cursor_x));
+    dl.AddLine(ImVec2(cx, p.y0), ImVec2(cx, p.y1), col(kAxis), 1.5f);
   }
   dl.PopClipRect();
   if (!hovered) return;

@@ -6,6 +6,7 @@
 /// its area as one ImGui item and shows values under the cursor as a tooltip.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/common/ChartModel.h"
@@ -28,8 +29,11 @@ constexpr Rgba to_rgba(chart::Colour c) { return {c.r, c.g, c.b, c.a}; }
 
 /// A line chart of `series` with x and y axes from chart::line_ticks, tick labels, the axis titles and,
 /// for two or more labelled series, a legend row above the plot. `height_px` is the whole item.
+/// With `x_span` the x axis covers [first, second] whatever the data (stacked charts that share one time
+/// axis); with `cursor_x` a vertical line marks that x (the replay's cursor).
 void line_chart(const char* id, const std::vector<chart::Series>& series, float height_px, const chart::AxisTitle& x,
-                const chart::AxisTitle& y);
+                const chart::AxisTitle& y, std::optional<std::pair<double, double>> x_span = std::nullopt,
+                std::optional<double> cursor_x = std::nullopt);
 
 /// The training job's learning curves as model series: per run its raw curve (thin, translucent, no legend
 /// entry) and its moving average (bold, labelled "run N"), both in chart::palette(run); x is the episodes

@@ -27,6 +27,7 @@ struct WorkbenchWindow::Ui {
   std::string live_endpoint = "tcp://127.0.0.1:5556";
   std::string record_path = "live-recording.jsonl";
   std::string replay_path = "live-recording.jsonl";
+  std::string signals_csv_path = "signals.csv";
   OverlayTexture board_cache;  ///< the field, elements and NavMesh overlay of the shown tick
   // Match form.
   int seed = 1;

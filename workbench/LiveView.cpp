@@ -231,9 +231,28 @@ ReplaySession::ReplaySession(const Map& map, telemetry::RecordingContents record
     if (const auto* e = std::get_if<telemetry::EventMsg>(&*d.message)) events_.push_back({f.rx_s, e->robot, e->kind, e->detail});
     if (const auto* m = std::get_if<telemetry::MatchMsg>(&*d.message)) scores_.push_back({f.rx_s, m->score, m->opponent_score});
   }
+  available_ = telemetry::available_signals(recording_.frames);
   cursor_s_ = start_s_;
   checkpoints_.push_back({0, *state_, ghosts_});
   apply_until(cursor_s_);
+}
+
+bool ReplaySession::set_signals(const std::string& names, std::string& error) {
+  if (names.empty() || names == "none") {
+    signals_.clear();
+    return true;
+  }
+  const std::optional<std::vector<telemetry::SignalRef>> refs = telemetry::parse_signal_list(names, error);
+  if (!refs) return false;
+  std::vector<telemetry::SignalSeries> series = telemetry::extract_signals(recording_.frames, *refs);
+  for (const telemetry::SignalSeries& s : series) {
+    if (s.t_s.empty()) {
+      error = "the file has no value of " + s.ref.name() + " (replay FILE --signals lists them)";
+      return false;
+    }
+  }
+  signals_ = std::move(series);
+  return true;
 }
 
 bool ReplaySession::seek_event(std::size_t index) {

@@ -13,6 +13,7 @@
 #include "core/telemetry/LiveState.h"
 #include "core/telemetry/FrameSource.h"
 #include "core/telemetry/Recording.h"
+#include "core/telemetry/Signals.h"
 #include "workbench/MatchSession.h"
 #include "workbench/Playback.h"
 #include "core/world/BoardState.h"
@@ -163,6 +164,15 @@ class ReplaySession : public Playback {
   /// Index of the last event at or before the cursor, or nullopt before the first.
   std::optional<std::size_t> event_at_cursor() const;
 
+  /// The signals the file offers (telemetry::available_signals), and the ones chosen for the plots.
+  const std::vector<std::string>& available_signals() const { return available_; }
+  /// Chooses the plotted signals (`TOPIC.FIELD` or `TOPIC[ROBOT].FIELD`, comma-separated; "" for none);
+  /// false with `error` for a bad name or one without any value in the file.
+  bool set_signals(const std::string& names, std::string& error);
+  const std::vector<telemetry::SignalSeries>& signals() const { return signals_; }
+  /// The chosen signals as CSV (telemetry::signals_csv).
+  std::string signals_csv() const { return telemetry::signals_csv(signals_); }
+
  private:
   void apply_until(double t_s);
 
@@ -170,6 +180,8 @@ class ReplaySession : public Playback {
   telemetry::RecordingContents recording_;
   std::vector<ReplayEvent> events_;
   std::vector<ReplayScore> scores_;
+  std::vector<std::string> available_;
+  std::vector<telemetry::SignalSeries> signals_;
   telemetry::LiveConfig config_;
   std::unique_ptr<telemetry::LiveState> state_;
   GhostTracker ghosts_;

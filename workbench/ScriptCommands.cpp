@@ -1,5 +1,7 @@
 #include "workbench/ScriptCommands.h"
 
+#include "core/common/AtomicFile.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -622,6 +624,25 @@ void cmd_replay_event(WorkbenchModel& w, ScriptArgs& a) {
   }
 }
 
+void cmd_replay_signals(WorkbenchModel& w, ScriptArgs& a) {
+  const std::string names = a.word();
+  ReplaySession* r = need_replay(w, a);
+  std::string error;
+  if (r != nullptr && !r->set_signals(names, error)) a.fail("replay-signals: " + error);
+}
+
+void cmd_replay_csv(WorkbenchModel& w, ScriptArgs& a) {
+  const std::string path = a.word();
+  ReplaySession* r = need_replay(w, a);
+  if (r == nullptr) return;
+  if (r->signals().empty()) {
+    a.fail("replay-csv: no signals chosen (replay-signals NAME,... first)");
+    return;
+  }
+  const WriteResult wr = write_file_atomically(path, r->signals_csv());
+  if (!wr.ok) a.fail("replay-csv: " + wr.error);
+}
+
 void cmd_replay_speed(WorkbenchModel& w, ScriptArgs& a) {
   const double v = a.number();
   if (ReplaySession* r = need_replay(w, a)) r->set_speed(v);
@@ -734,6 +755,10 @@ std::vector<ScriptCommand> make_table() {
       {"replay-event", kLive, "I", "the replay at its event I (0: the first; the event list's order)", {"event index"}, 1, 1,
        cmd_replay_event},
       {"replay-speed", kLive, "X", "the replay's speed", {"speed"}, 1, 1, cmd_replay_speed},
+      {"replay-signals", kLive, "NAME,...|none",
+       "plot these signals of the replay over time (TOPIC.FIELD or TOPIC[ROBOT].FIELD; eurosim replay FILE --signals lists them)",
+       {"signal names"}, 1, 1, cmd_replay_signals},
+      {"replay-csv", kLive, "PATH", "write the plotted signals as CSV (atomically)", {"CSV file"}, 1, 1, cmd_replay_csv},
       {"board", kLive, "match|live|replay", "what the board shows: the match, the live robot or the replay",
        {"board mode (match, live, replay)"}, 1, 1, cmd_board},
   };

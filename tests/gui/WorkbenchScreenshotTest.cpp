@@ -5,12 +5,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <set>
 #include <vector>
 
 #include "tests/gui/ScreenshotUtil.h"
+#include "core/common/ChartModel.h"
 #include "core/learn/PolicyFile.h"
 #include "core/match/MatchRecord.h"
 #include "core/match/NavMeshNavigator.h"
@@ -37,7 +40,11 @@ struct Shot {
   int exit_code = -1;
   Image image;
 
-  explicit Shot(const std::string& script, const std::string& name = "shot.png") {
+  int width_px = kW;
+  int height_px = kH;
+
+  explicit Shot(const std::string& script, const std::string& name = "shot.png", int width = kW, int height = kH)
+      : width_px(width), height_px(height) {
     GuiOptions o;
     o.map = map;
     o.map_path = EUROSIM_MAPS_DIR "/eurobot2015.json";
@@ -45,8 +52,8 @@ struct Shot {
     o.theme_path = EUROSIM_THEME;
     o.script = script;
     o.screenshot_path = dir.file(name);
-    o.width_px = kW;
-    o.height_px = kH;
+    o.width_px = width_px;
+    o.height_px = height_px;
     o.frames = 2;
     exit_code = run_gui(o, error);
     if (exit_code == 0) image = Image::load(o.screenshot_path);
@@ -55,7 +62,7 @@ struct Shot {
       fs::copy_file(o.screenshot_path, fs::path(keep) / name, fs::copy_options::overwrite_existing, ec);
     }
   }
-  ViewTransform view() const { return board_view_for(map, kW, kH); }
+  ViewTransform view() const { return board_view_for(map, width_px, height_px); }
 };
 
 #define ASSERT_SHOT(shot)                                                          \
@@ -366,6 +373,41 @@ TEST(WorkbenchScreenshot, AReplayShowsTheBoardAsTheRecordLeftItAtTheChosenEvent)
     }
   }
   EXPECT_GT(differing, 100);
+}
+
+TEST(WorkbenchScreenshot, AReplayPlotsThreeSignalsOnOneTimeAxisAndExportsThem) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  static const Map map = load_reference_map();
+  match::MatchConfig c;
+  c.duration_s = 15.0;
+  match::NavMeshNavigatorFactory navigators;
+  match::Match m(map, c, std::ref(navigators));
+  m.run();
+  TempDir dir;
+  const std::string rec = dir.file("match.jsonl");
+  ASSERT_TRUE(write_file_atomically(rec, match::record_to_jsonl(m, {"eurobot2015", 1, "static", "test"})).ok);
+  const std::string csv = dir.file("signals.csv");
+  const std::string names = "pose[main].x_mm,pose[main].y_mm,sensors[main].front_mm";
+  const Shot shot("replay " + rec + "\npanel live\nreplay-seek 7\nreplay-signals " + names + "\nreplay-csv " + csv + "\n",
+                  "signals.png", 1280, 1300);
+  ASSERT_SHOT(shot);
+  // Each plotted signal draws its line in its palette colour, in the side panel.
+  for (int k = 0; k < 3; ++k) {
+    const chart::Colour want = chart::palette(k);
+    int found = 0;
+    for (int y = 0; y < shot.image.height; ++y) {
+      for (int x = shot.image.width * 2 / 3; x < shot.image.width; ++x) {
+        const Rgba p = shot.image.at(x, y);
+        found += std::abs(p.r - want.r) <= 3 && std::abs(p.g - want.g) <= 3 && std::abs(p.b - want.b) <= 3;
+      }
+    }
+    EXPECT_GT(found, 20) << "signal " << k;
+  }
+  // The export is what `eurosim replay --csv` prints for the same names.
+  std::ifstream in(csv);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(text.rfind("t_s," + names + "\n", 0), 0u) << text.substr(0, 200);
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 200);
 }
 
 TEST(WorkbenchScreenshot, ABadScriptLineIsAnErrorWithItsLine) {
