@@ -226,12 +226,13 @@ ReplaySession::ReplaySession(const Map& map, telemetry::RecordingContents record
     }
   }
   for (const telemetry::RecordedFrame& f : recording_.frames) {
+    // Only the event and match topics feed the list and the score: the rest is decoded when it is applied.
+    if (f.frame.topic != "event" && f.frame.topic != "match") continue;
     const telemetry::Decoded d = telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, map_.field);
     if (!d.message) continue;
     if (const auto* e = std::get_if<telemetry::EventMsg>(&*d.message)) events_.push_back({f.rx_s, e->robot, e->kind, e->detail});
     if (const auto* m = std::get_if<telemetry::MatchMsg>(&*d.message)) scores_.push_back({f.rx_s, m->score, m->opponent_score});
   }
-  available_ = telemetry::available_signals(recording_.frames);
   cursor_s_ = start_s_;
   checkpoints_.push_back({0, *state_, ghosts_});
   apply_until(cursor_s_);

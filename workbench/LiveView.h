@@ -165,7 +165,11 @@ class ReplaySession : public Playback {
   std::optional<std::size_t> event_at_cursor() const;
 
   /// The signals the file offers (telemetry::available_signals), and the ones chosen for the plots.
-  const std::vector<std::string>& available_signals() const { return available_; }
+  /// Worked out on the first call (when the signal list is first opened), not when the file is opened.
+  const std::vector<std::string>& available_signals() const {
+    if (!available_) available_ = telemetry::available_signals(recording_.frames);
+    return *available_;
+  }
   /// Chooses the plotted signals (`TOPIC.FIELD` or `TOPIC[ROBOT].FIELD`, comma-separated; "" for none);
   /// false with `error` for a bad name or one without any value in the file.
   bool set_signals(const std::string& names, std::string& error);
@@ -180,7 +184,7 @@ class ReplaySession : public Playback {
   telemetry::RecordingContents recording_;
   std::vector<ReplayEvent> events_;
   std::vector<ReplayScore> scores_;
-  std::vector<std::string> available_;
+  mutable std::optional<std::vector<std::string>> available_;
   std::vector<telemetry::SignalSeries> signals_;
   telemetry::LiveConfig config_;
   std::unique_ptr<telemetry::LiveState> state_;
