@@ -7,6 +7,7 @@
 #include "app/DataPaths.h"
 #include "app/ExitCodes.h"
 #include "core/common/AtomicFile.h"
+#include "workbench/LiveView.h"
 #include "workbench/ScriptCommands.h"
 #include "workbench/Settings.h"
 #include "core/common/JsonReader.h"
@@ -116,24 +117,32 @@ int run(const GuiArgs& args) {
 
 /// `eurosim replay FILE --summary`: checks a recording (or match record) and summarises it headless.
 /// `replay FILE --csv SIGNALS` (and `--signals`): signals over time, headless (core/telemetry/Signals.h).
-int replay_signals(const std::string& path, const std::string& signals, bool list) {
+/// The ghost drift (`ghost[ROBOT].drift_mm`) is worked out on `map_path`'s field, as the workbench's replay does.
+int replay_signals(const std::string& path, const std::string& signals, bool list, const std::string& map_path) {
   const telemetry::RecordingContents rec = telemetry::read_recording(path);
   if (!rec.ok) {
     std::cerr << rec.error << "\n";
     return kExitBadInput;
   }
-  const std::vector<std::string> available = telemetry::available_signals(rec.frames);
+  const std::vector<std::string> available = workbench::with_ghost_signals(telemetry::available_signals(rec.frames));
   if (list) {
     for (const std::string& name : available) std::cout << name << "\n";
     return kExitOk;
   }
   std::string error;
-  const std::optional<std::vector<telemetry::SignalRef>> refs = telemetry::parse_signal_list(signals, error);
+  const std::optional<std::vector<telemetry::SignalRef>> refs = workbench::parse_signals(signals, error);
   if (!refs) {
     std::cerr << "eurosim replay: --csv: " << error << "\n";
     return kExitBadInput;
   }
-  const std::vector<telemetry::SignalSeries> series = telemetry::extract_signals(rec.frames, *refs);
+  std::vector<telemetry::SignalSeries> series;
+  if (std::any_of(refs->begin(), refs->end(), [](const auto& r) { return r.topic == workbench::kGhostTopic; })) {
+    const std::optional<Map> map = load_map_reporting(map_path);
+    if (!map) return kExitBadInput;
+    series = workbench::extract_signals_with_ghosts(*map, rec.frames, *refs);
+  } else {
+    series = telemetry::extract_signals(rec.frames, *refs);
+  }
   for (const telemetry::SignalSeries& s : series) {
     if (!s.t_s.empty()) continue;
     std::cerr << "eurosim replay: --csv: " << printable(path) << " has no value of " << s.ref.name() << "; its signals of topic "
@@ -241,11 +250,12 @@ void add_replay_command(CLI::App& app, Action& action) {
   cmd->add_option("--size", a->size, "Window size as WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--csv", a->csv,
                   "Print these signals over time as CSV, headless: TOPIC.FIELD or TOPIC[ROBOT].FIELD, comma-separated "
-                  "(e.g. pose[main].x_mm,match.score,pose.latency_ms)");
+                  "(e.g. pose[main].x_mm,match.score,pose.latency_ms; ghost[main].drift_mm and .drift_deg: the ghost drift "
+                  "on --map's field)");
   cmd->add_flag("--signals", a->signals, "List every signal the file offers (for --csv), headless");
   cmd->callback([&action, a] {
     action = [a] {
-      if (a->signals || !a->csv.empty()) return replay_signals(a->file, a->csv, a->signals);
+      if (a->signals || !a->csv.empty()) return replay_signals(a->file, a->csv, a->signals, a->map);
       if (a->summary) return replay_summary(a->file, a->map, a->json);
       GuiArgs g;
       g.map_path = a->map;

@@ -4,8 +4,13 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/common/AtomicFile.h"
 #include "render/Plots.h"
@@ -13,6 +18,87 @@
 #include "render/WorkbenchUi.h"
 
 namespace eurosim::render {
+namespace {
+
+/// Signals over time of a live link or a replay: what the plots show and how the selection changes.
+struct SignalPlots {
+  const char* id = "";                              ///< "live" or "replay": keeps both sections' widgets apart
+  const std::vector<telemetry::SignalSeries>* series = nullptr;
+  std::function<std::vector<std::string>()> available;  ///< asked only while the list is open
+  std::function<bool(const std::string&, std::string&)> set;
+  std::function<std::string()> csv;
+  double t0_s = 0.0;                                ///< x = receive time − t0
+  std::pair<double, double> x_span;                 ///< the shared time axis, in x
+  std::optional<double> cursor_x;
+  chart::AxisTitle x_title{"time", "s"};
+  std::string* csv_path = nullptr;
+};
+
+/// The "add a signal" list, Clear, one chart per signal stacked on one time axis, the CSV export.
+void signal_plots(const SignalPlots& p, workbench::WorkbenchModel& model) {
+  ImGui::PushID(p.id);
+  ImGui::SetNextItemWidth(260);
+  if (ImGui::BeginCombo("##addsignal", "add a signal to plot")) {
+    for (const std::string& name : p.available()) {
+      if (!ImGui::Selectable(name.c_str())) continue;
+      std::string names;
+      for (const telemetry::SignalSeries& s : *p.series) names += s.ref.name() + ",";
+      std::string error;
+      if (!p.set(names + name, error)) model.report(true, error);
+    }
+    ImGui::EndCombo();
+  }
+  if (!p.series->empty()) {
+    ImGui::SameLine();
+    std::string error;
+    const bool clear = ImGui::Button("Clear##signals");
+    int k = 0;
+    for (const telemetry::SignalSeries& s : *p.series) {
+      chart::Series line{s.ref.name(), {}, s.value, {}, {}, chart::palette(k), 1.5};
+      for (double t : s.t_s) line.x.push_back(t - p.t0_s);
+      const std::string id = "signal " + std::to_string(k++);
+      line_chart(id.c_str(), {line}, 110.0f, p.x_title, {s.ref.name(), ""}, p.x_span, p.cursor_x);
+    }
+    ImGui::SetNextItemWidth(240);
+    ImGui::InputText("##signalscsv", p.csv_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Export CSV")) {
+      const WriteResult w = write_file_atomically(*p.csv_path, p.csv());
+      model.report(!w.ok, w.ok ? "wrote " + *p.csv_path : w.error);
+    }
+    // After the charts: the series they drew from stay alive through this frame.
+    if (clear) p.set("", error);
+  }
+  ImGui::PopID();
+}
+
+/// A live link's signals: the last kLiveWindowS following now, or all of the view's history.
+void live_signals(workbench::LiveView& live, bool& all_history, std::string& csv_path, workbench::WorkbenchModel& model) {
+  constexpr double kLiveWindowS = 30.0;
+  ImGui::TextUnformatted("signals:");
+  ImGui::SameLine();
+  int all = all_history ? 1 : 0;
+  ImGui::RadioButton("last 30 s", &all, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("all history", &all, 1);
+  all_history = all == 1;
+  const double now = live.now();
+  double from = -kLiveWindowS;
+  if (all_history && !live.history().empty()) from = std::min(from, live.history().front().rx_s - now);
+  SignalPlots p;
+  p.id = "live";
+  p.series = &live.signals();
+  p.available = [&] { return live.available_signals(); };
+  p.set = [&](const std::string& names, std::string& error) { return live.set_signals(names, error); };
+  p.csv = [&] { return live.signals_csv(); };
+  p.t0_s = now;
+  p.x_span = {from, 0.0};
+  p.x_title = {"time before now", "s"};
+  p.csv_path = &csv_path;
+  signal_plots(p, model);
+}
+
+}  // namespace
 
 void WorkbenchWindow::live_tab() {
   Ui& u = *ui_;
@@ -63,6 +149,7 @@ void WorkbenchWindow::live_tab() {
       live->stop_recording();
     }
     live_details(live->state(), live->ghosts());
+    live_signals(*live, u.live_signals_all_history, u.live_signals_csv_path, model_);
   }
   ImGui::Separator();
   ImGui::TextUnformatted("Replay a recording or a match record (eurosim sim --record)");
@@ -172,38 +259,17 @@ void WorkbenchWindow::replay_timeline(workbench::ReplaySession& r) {
                std::make_pair(0.0, r.end_s() - r.start_s()), r.cursor_s() - r.start_s());
   }
   // Signals over time: stacked, one time axis, the cursor across them.
-  Ui& u = *ui_;
-  ImGui::SetNextItemWidth(260);
-  if (ImGui::BeginCombo("##addsignal", "add a signal to plot")) {
-    for (const std::string& name : r.available_signals()) {
-      if (!ImGui::Selectable(name.c_str())) continue;
-      std::string names;
-      for (const telemetry::SignalSeries& s : r.signals()) names += s.ref.name() + ",";
-      std::string error;
-      if (!r.set_signals(names + name, error)) model_.report(true, error);
-    }
-    ImGui::EndCombo();
-  }
-  if (!r.signals().empty()) {
-    ImGui::SameLine();
-    std::string error;
-    if (ImGui::Button("Clear##signals")) r.set_signals("", error);
-    int k = 0;
-    for (const telemetry::SignalSeries& s : r.signals()) {
-      chart::Series line{s.ref.name(), {}, s.value, {}, {}, chart::palette(k), 1.5};
-      for (double t : s.t_s) line.x.push_back(t - r.start_s());
-      const std::string id = "signal " + std::to_string(k++);
-      line_chart(id.c_str(), {line}, 110.0f, {"time", "s"}, {s.ref.name(), ""}, std::make_pair(0.0, r.end_s() - r.start_s()),
-                 r.cursor_s() - r.start_s());
-    }
-    ImGui::SetNextItemWidth(240);
-    ImGui::InputText("##signalscsv", &u.signals_csv_path);
-    ImGui::SameLine();
-    if (ImGui::Button("Export CSV")) {
-      const WriteResult w = write_file_atomically(u.signals_csv_path, r.signals_csv());
-      model_.report(!w.ok, w.ok ? "wrote " + u.signals_csv_path : w.error);
-    }
-  }
+  SignalPlots p;
+  p.id = "replay";
+  p.series = &r.signals();
+  p.available = [&] { return r.available_signals(); };
+  p.set = [&](const std::string& names, std::string& error) { return r.set_signals(names, error); };
+  p.csv = [&] { return r.signals_csv(); };
+  p.t0_s = r.start_s();
+  p.x_span = {0.0, r.end_s() - r.start_s()};
+  p.cursor_x = r.cursor_s() - r.start_s();
+  p.csv_path = &ui_->signals_csv_path;
+  signal_plots(p, model_);
   if (r.events().empty()) return;
   ImGui::TextUnformatted("events (click to jump)");
   const std::optional<std::size_t> current = r.event_at_cursor();

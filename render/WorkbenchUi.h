@@ -28,6 +28,8 @@ struct WorkbenchWindow::Ui {
   std::string record_path = "live-recording.jsonl";
   std::string replay_path = "live-recording.jsonl";
   std::string signals_csv_path = "signals.csv";
+  std::string live_signals_csv_path = "live-signals.csv";
+  bool live_signals_all_history = false;  ///< the live signals' time axis: all the history, not the last 30 s
   OverlayTexture board_cache;  ///< the field, elements and NavMesh overlay of the shown tick
   // Match form.
   int seed = 1;

@@ -20,8 +20,17 @@ const RobotSpec* spec_for(const Map& map, const std::string& robot) {
   return map.robots.empty() ? nullptr : &map.robots.front();
 }
 
-void apply_frame(telemetry::LiveState& state, const Map& map, const telemetry::RecordedFrame& f) {
-  state.apply(f.rx_s, telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, map.field));
+/// Applies `f` to `state`; the robot of a valid pose message ("" for any other message).
+std::string apply_frame(telemetry::LiveState& state, const Map& map, const telemetry::RecordedFrame& f) {
+  const telemetry::Decoded d = telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, map.field);
+  state.apply(f.rx_s, d);
+  const auto* pose = d.message ? std::get_if<telemetry::PoseMsg>(&*d.message) : nullptr;
+  return pose != nullptr ? pose->robot : std::string();
+}
+
+/// What a kept frame costs (LiveHistoryLimits::max_bytes).
+std::size_t frame_bytes(const telemetry::RecordedFrame& f) {
+  return sizeof(telemetry::RecordedFrame) + f.frame.topic.size() + f.frame.payload.size() + f.frame.timestamp.size();
 }
 
 Vec2 ahead(const Pose& p, double forward, double left) {
@@ -62,6 +71,13 @@ std::optional<Ghost> GhostTracker::ghost_of(const Track& t, const telemetry::Liv
   g.drift_deg = std::abs(turn) * 180.0 / M_PI;
   g.warning = g.drift_mm > kGhostDriftWarnMm || g.drift_deg > kGhostDriftWarnDeg;
   return g;
+}
+
+std::optional<Ghost> GhostTracker::ghost(const telemetry::LiveState& state, const std::string& robot, double now_s) const {
+  for (const Track& t : tracks_) {
+    if (t.robot == robot) return ghost_of(t, state, now_s);
+  }
+  return std::nullopt;
 }
 
 std::vector<Ghost> GhostTracker::ghosts(const telemetry::LiveState& state, double now_s) const {
@@ -152,10 +168,78 @@ void draw_live(const Map& map, const telemetry::LiveState& state, const std::vec
   }
 }
 
+// ---- Signals of the ghost ------------------------------------------------------------------------------------
+
+std::vector<std::string> with_ghost_signals(std::vector<std::string> names) {
+  const std::string plan = "plan[";
+  const std::string ghost = std::string(kGhostTopic);
+  // A link's own "ghost" topic offers nothing: the derived signals take its name.
+  names.erase(std::remove_if(names.begin(), names.end(),
+                             [&](const std::string& n) { return n.compare(0, ghost.size(), ghost) == 0 && n.size() > ghost.size() &&
+                                                                (n[ghost.size()] == '.' || n[ghost.size()] == '['); }),
+              names.end());
+  std::vector<std::string> ghosts;
+  for (const std::string& n : names) {
+    const std::size_t close = n.find("].");
+    if (n.compare(0, plan.size(), plan) != 0 || close == std::string::npos) continue;
+    const std::string robot = n.substr(plan.size(), close - plan.size());
+    for (const char* field : {".drift_deg", ".drift_mm"}) ghosts.push_back(std::string(kGhostTopic) + "[" + robot + "]" + field);
+  }
+  names.insert(names.end(), ghosts.begin(), ghosts.end());
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+std::optional<std::vector<telemetry::SignalRef>> parse_signals(const std::string& names, std::string& error) {
+  std::optional<std::vector<telemetry::SignalRef>> refs = telemetry::parse_signal_list(names, error);
+  if (!refs) return std::nullopt;
+  for (const telemetry::SignalRef& r : *refs) {
+    if (r.topic != kGhostTopic) continue;
+    if (r.robot.empty() || (r.field != "drift_mm" && r.field != "drift_deg")) {
+      error = "signal \"" + r.name() + "\": the ghost's signals are ghost[ROBOT].drift_mm and ghost[ROBOT].drift_deg";
+      return std::nullopt;
+    }
+  }
+  return refs;
+}
+
+telemetry::SignalExtractor signal_extractor(const std::vector<telemetry::SignalRef>& refs) {
+  return telemetry::SignalExtractor(refs, {kGhostTopic});
+}
+
+void append_ghost(telemetry::SignalExtractor& x, const Ghost& g, double t_s) {
+  for (std::size_t i = 0; i < x.series().size(); ++i) {
+    const telemetry::SignalRef& r = x.series()[i].ref;
+    if (r.topic != kGhostTopic || r.robot != g.robot) continue;
+    x.append(i, t_s, r.field == "drift_mm" ? g.drift_mm : g.drift_deg);
+  }
+}
+
+std::vector<telemetry::SignalSeries> extract_signals_with_ghosts(const Map& map,
+                                                                const std::vector<telemetry::RecordedFrame>& frames,
+                                                                const std::vector<telemetry::SignalRef>& refs,
+                                                                telemetry::LiveConfig config) {
+  const bool ghosts_wanted = std::any_of(refs.begin(), refs.end(), [](const auto& r) { return r.topic == kGhostTopic; });
+  if (!ghosts_wanted) return telemetry::extract_signals(frames, refs);
+  telemetry::SignalExtractor x = signal_extractor(refs);
+  telemetry::LiveState state(config);
+  GhostTracker tracker(map);
+  for (const telemetry::RecordedFrame& f : frames) {
+    const std::string posed = apply_frame(state, map, f);
+    tracker.observe(state, f.rx_s);
+    x.add(f);
+    if (posed.empty()) continue;
+    if (const std::optional<Ghost> g = tracker.ghost(state, posed, f.rx_s)) append_ghost(x, *g, f.rx_s);
+  }
+  return x.take();
+}
+
 // ---- Live ---------------------------------------------------------------------------------------------------
 
-LiveView::LiveView(const Map& map, std::unique_ptr<telemetry::FrameSource> source, telemetry::LiveConfig config)
-    : map_(map), source_(std::move(source)), state_(config), ghosts_(map) {}
+LiveView::LiveView(const Map& map, std::unique_ptr<telemetry::FrameSource> source, telemetry::LiveConfig config,
+                   LiveHistoryLimits history)
+    : map_(map), source_(std::move(source)), state_(config), ghosts_(map), limits_(history) {}
 
 LiveView::~LiveView() = default;
 
@@ -164,13 +248,23 @@ void LiveView::update(double now_s) {
   scratch_.clear();
   source_->poll(scratch_);
   for (const telemetry::RecordedFrame& f : scratch_) {
-    apply_frame(state_, map_, f);
+    const std::string posed = apply_frame(state_, map_, f);
     ghosts_.observe(state_, f.rx_s);
     if (writer_ && !writer_->append(f.rx_s, f.frame)) {
       error_ = writer_->error();
       writer_.reset();
     }
+    // The signals: appended frame by frame, the drift at every pose of a robot with a ghost.
+    catalog_.add(f);
+    signals_.add(f);
+    keep(f);
+    if (posed.empty()) continue;
+    if (const std::optional<Ghost> g = ghosts_.ghost(state_, posed, f.rx_s)) {
+      drifts_.push_back({f.rx_s, *g});
+      append_ghost(signals_, *g, f.rx_s);
+    }
   }
+  forget_old(now_s);
   const std::uint64_t dropped = source_->dropped();
   if (dropped > dropped_seen_) {
     state_.add_dropped(dropped - dropped_seen_);
@@ -181,6 +275,40 @@ void LiveView::update(double now_s) {
     state_.add_bad_framing(bad_framing - bad_framing_seen_);
     bad_framing_seen_ = bad_framing;
   }
+}
+
+void LiveView::keep(const telemetry::RecordedFrame& f) {
+  history_.push_back(f);
+  history_bytes_ += frame_bytes(f);
+}
+
+void LiveView::forget_old(double now_s) {
+  const std::size_t before = history_.size();
+  while (!history_.empty() && (history_.size() > limits_.max_frames || history_bytes_ > limits_.max_bytes ||
+                               history_.front().rx_s < now_s - limits_.max_age_s)) {
+    history_bytes_ -= frame_bytes(history_.front());
+    history_.pop_front();
+  }
+  if (history_.size() == before) return;
+  // The samples go with their frames: nothing older than the oldest frame kept (everything when none is).
+  const double oldest = history_.empty() ? INFINITY : history_.front().rx_s;
+  while (!drifts_.empty() && drifts_.front().t_s < oldest) drifts_.pop_front();
+  signals_.drop_before(oldest);
+}
+
+bool LiveView::set_signals(const std::string& names, std::string& error) {
+  if (names.empty() || names == "none") {
+    signals_ = signal_extractor({});
+    return true;
+  }
+  const std::optional<std::vector<telemetry::SignalRef>> refs = parse_signals(names, error);
+  if (!refs) return false;
+  // The history's samples at once: its frames, and the drift of its poses.
+  telemetry::SignalExtractor x = signal_extractor(*refs);
+  for (const telemetry::RecordedFrame& f : history_) x.add(f);
+  for (const DriftSample& d : drifts_) append_ghost(x, d.ghost, d.t_s);
+  signals_ = std::move(x);
+  return true;
 }
 
 bool LiveView::start_recording(const std::string& path, const std::string& started) {
@@ -243,9 +371,9 @@ bool ReplaySession::set_signals(const std::string& names, std::string& error) {
     signals_.clear();
     return true;
   }
-  const std::optional<std::vector<telemetry::SignalRef>> refs = telemetry::parse_signal_list(names, error);
+  const std::optional<std::vector<telemetry::SignalRef>> refs = parse_signals(names, error);
   if (!refs) return false;
-  std::vector<telemetry::SignalSeries> series = telemetry::extract_signals(recording_.frames, *refs);
+  std::vector<telemetry::SignalSeries> series = extract_signals_with_ghosts(map_, recording_.frames, *refs, config_);
   for (const telemetry::SignalSeries& s : series) {
     if (s.t_s.empty()) {
       error = "the file has no value of " + s.ref.name() + " (replay FILE --signals lists them)";

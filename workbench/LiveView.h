@@ -5,6 +5,7 @@
 /// telemetry last put them, their trails, sensor rays, the plan's path, the detected opponent, and a ghost of
 /// where the motion model predicts the robot from its latest plan, so that drift is visible.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,6 +61,8 @@ class GhostTracker {
   /// robot's pose at `rx_s`). Call after every applied frame, with its receive time.
   void observe(const telemetry::LiveState& state, double rx_s);
   std::vector<Ghost> ghosts(const telemetry::LiveState& state, double now_s) const;
+  /// The ghost of `robot` at `now_s`, or nullopt when it has no plan (or no pose) yet.
+  std::optional<Ghost> ghost(const telemetry::LiveState& state, const std::string& robot, double now_s) const;
   /// Every finished decision's drift, oldest first (the last kMaxDecisionDrifts).
   const std::vector<DecisionDrift>& decision_drifts() const { return drifts_; }
   static constexpr std::size_t kMaxDecisionDrifts = 1000;
@@ -78,10 +81,48 @@ class GhostTracker {
   std::vector<DecisionDrift> drifts_;
 };
 
+/// The ghost drift as signals (docs/telemetry.md): `ghost[ROBOT].drift_mm` and `ghost[ROBOT].drift_deg`, one
+/// sample at every applied pose message of ROBOT once it has a ghost, the drift at that message's receive
+/// time (GhostTracker::ghost). "ghost" is no topic of the link: the workbench derives it from the pose and
+/// plan topics with the map's motion model, for live links and replays alike.
+inline constexpr const char* kGhostTopic = "ghost";
+
+/// `names` (a file's or a link's signals, sorted) with both drift signals of every robot that has plan
+/// messages (a `plan[ROBOT].` name) added, still sorted.
+std::vector<std::string> with_ghost_signals(std::vector<std::string> names);
+
+/// Parses a signal list as telemetry::parse_signal_list and checks its ghost names (ROBOT given, field
+/// drift_mm or drift_deg); nullopt with `error` naming the bad one.
+std::optional<std::vector<telemetry::SignalRef>> parse_signals(const std::string& names, std::string& error);
+
+/// The extractor for `refs` with the ghost topic as a derived one (see telemetry::SignalExtractor).
+telemetry::SignalExtractor signal_extractor(const std::vector<telemetry::SignalRef>& refs);
+
+/// Appends `g` (the ghost of a robot at time `t_s`) to the matching ghost series of `x`.
+void append_ghost(telemetry::SignalExtractor& x, const Ghost& g, double t_s);
+
+/// Signals of `frames` (a recording) as telemetry::extract_signals gives them, the ghost drift included:
+/// with ghost names the frames are applied to a LiveState on `map` with a GhostTracker, as a replay does.
+std::vector<telemetry::SignalSeries> extract_signals_with_ghosts(const Map& map,
+                                                                const std::vector<telemetry::RecordedFrame>& frames,
+                                                                const std::vector<telemetry::SignalRef>& refs,
+                                                                telemetry::LiveConfig config = {});
+
+/// How much of a live link the view keeps for its signal plots: the frames of the last max_age_s, at most
+/// max_frames of them and max_bytes of their bytes (whichever bound is reached drops the oldest frames, and
+/// the signals' samples older than the oldest frame kept). Against a hostile fast sender the bytes bound
+/// holds: a frame is at most kMaxPayloadBytes of payload plus its topic and timestamp.
+struct LiveHistoryLimits {
+  double max_age_s = 600.0;              ///< ten minutes: several matches [Units: s] [Limit: > 0]
+  std::size_t max_frames = 200'000;      ///< [Limit: >= 1]
+  std::size_t max_bytes = 64u << 20;     ///< topic, payload, timestamp and sizeof(RecordedFrame) per frame [Units: bytes]
+};
+
 class LiveView {
  public:
   /// `map` (the field the robot plays on) must outlive the view.
-  LiveView(const Map& map, std::unique_ptr<telemetry::FrameSource> source, telemetry::LiveConfig config = {});
+  LiveView(const Map& map, std::unique_ptr<telemetry::FrameSource> source, telemetry::LiveConfig config = {},
+           LiveHistoryLimits history = {});
   ~LiveView();
 
   /// Takes what the source received and applies it; `now_s` is the receiver's clock. Frames are also written
@@ -102,11 +143,38 @@ class LiveView {
   std::string status_line() const;
   void draw(const MatchLayers& layers, DrawSink& sink) const;
 
+  /// The frames kept for the signals, oldest first (see LiveHistoryLimits), and their bytes as counted there.
+  const std::deque<telemetry::RecordedFrame>& history() const { return history_; }
+  std::size_t history_bytes() const { return history_bytes_; }
+  const LiveHistoryLimits& history_limits() const { return limits_; }
+  /// The signals the link has offered so far (telemetry::SignalCatalog, with the ghost drift).
+  std::vector<std::string> available_signals() const { return with_ghost_signals(catalog_.names()); }
+  /// Chooses the plotted signals (as ReplaySession::set_signals; "" or "none" for none): their samples are
+  /// taken from the history at once, then appended as frames arrive. A name the link has not sent yet is
+  /// accepted (its values may come); false with `error` only for a bad name.
+  bool set_signals(const std::string& names, std::string& error);
+  /// The chosen signals over the history: receive times on the view's clock.
+  const std::vector<telemetry::SignalSeries>& signals() const { return signals_.series(); }
+  std::string signals_csv() const { return telemetry::signals_csv(signals_.series()); }
+
  private:
+  struct DriftSample {
+    double t_s;
+    Ghost ghost;
+  };
+  void keep(const telemetry::RecordedFrame& f);
+  void forget_old(double now_s);
+
   const Map& map_;
   std::unique_ptr<telemetry::FrameSource> source_;
   telemetry::LiveState state_;
   GhostTracker ghosts_;
+  LiveHistoryLimits limits_;
+  std::deque<telemetry::RecordedFrame> history_;
+  std::size_t history_bytes_ = 0;
+  std::deque<DriftSample> drifts_;  ///< every pose's ghost over the history, for signals chosen later
+  telemetry::SignalCatalog catalog_;
+  telemetry::SignalExtractor signals_;
   std::unique_ptr<telemetry::RecordingWriter> writer_;
   std::vector<telemetry::RecordedFrame> scratch_;
   std::uint64_t dropped_seen_ = 0;
@@ -167,7 +235,7 @@ class ReplaySession : public Playback {
   /// The signals the file offers (telemetry::available_signals), and the ones chosen for the plots.
   /// Worked out on the first call (when the signal list is first opened), not when the file is opened.
   const std::vector<std::string>& available_signals() const {
-    if (!available_) available_ = telemetry::available_signals(recording_.frames);
+    if (!available_) available_ = with_ghost_signals(telemetry::available_signals(recording_.frames));
     return *available_;
   }
   /// Chooses the plotted signals (`TOPIC.FIELD` or `TOPIC[ROBOT].FIELD`, comma-separated; "" for none);

@@ -3,9 +3,11 @@
 #include "core/common/AtomicFile.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <thread>
 
 #include "workbench/WorkbenchModel.h"
 
@@ -600,6 +602,53 @@ void cmd_record(WorkbenchModel& w, ScriptArgs& a) {
   else if (!w.live()->start_recording(path, "script")) a.fail(w.live()->error());
 }
 
+/// The live view, or none with a message naming the command.
+LiveView* need_live(WorkbenchModel& w, ScriptArgs& a) {
+  if (a.ok() && !w.live()) a.fail(a.command() + ": not connected (connect ENDPOINT first)");
+  return a.ok() ? w.live() : nullptr;
+}
+
+void cmd_live_wait(WorkbenchModel& w, ScriptArgs& a) {
+  const int n = a.integer();
+  LiveView* live = need_live(w, a);
+  if (live == nullptr) return;
+  // Polls the link as the window's frames would, until n valid messages came or kLiveWaitS passed.
+  constexpr double kLiveWaitS = 20.0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kLiveWaitS);
+  while (live->state().counters().valid < static_cast<std::uint64_t>(std::max(0, n))) {
+    if (std::chrono::steady_clock::now() > end) {
+      a.fail("live-wait: " + std::to_string(live->state().counters().valid) + " of " + std::to_string(n) +
+             " messages arrived in " + std::to_string(static_cast<int>(kLiveWaitS)) + " s");
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    w.update_live(0.0);
+  }
+}
+
+void cmd_live_signals(WorkbenchModel& w, ScriptArgs& a) {
+  const std::string names = a.word();
+  LiveView* live = need_live(w, a);
+  std::string error;
+  if (live != nullptr && !live->set_signals(names, error)) a.fail("live-signals: " + error);
+}
+
+/// live-csv and replay-csv: the chosen `signals` as CSV into `path`; `chooser` is the command that chooses them.
+void write_signals_csv(ScriptArgs& a, const std::string& path, const std::vector<telemetry::SignalSeries>& signals,
+                       const std::string& chooser) {
+  if (signals.empty()) {
+    a.fail(a.command() + ": no signals chosen (" + chooser + " NAME,... first)");
+    return;
+  }
+  const WriteResult wr = write_file_atomically(path, telemetry::signals_csv(signals));
+  if (!wr.ok) a.fail(a.command() + ": " + wr.error);
+}
+
+void cmd_live_csv(WorkbenchModel& w, ScriptArgs& a) {
+  const std::string path = a.word();
+  if (LiveView* live = need_live(w, a)) write_signals_csv(a, path, live->signals(), "live-signals");
+}
+
 void cmd_replay(WorkbenchModel& w, ScriptArgs& a) {
   if (!w.open_replay(a.word())) fail_with_report(w, a);
 }
@@ -633,14 +682,7 @@ void cmd_replay_signals(WorkbenchModel& w, ScriptArgs& a) {
 
 void cmd_replay_csv(WorkbenchModel& w, ScriptArgs& a) {
   const std::string path = a.word();
-  ReplaySession* r = need_replay(w, a);
-  if (r == nullptr) return;
-  if (r->signals().empty()) {
-    a.fail("replay-csv: no signals chosen (replay-signals NAME,... first)");
-    return;
-  }
-  const WriteResult wr = write_file_atomically(path, r->signals_csv());
-  if (!wr.ok) a.fail("replay-csv: " + wr.error);
+  if (ReplaySession* r = need_replay(w, a)) write_signals_csv(a, path, r->signals(), "replay-signals");
 }
 
 void cmd_replay_speed(WorkbenchModel& w, ScriptArgs& a) {
@@ -749,6 +791,13 @@ std::vector<ScriptCommand> make_table() {
       {"disconnect", kLive, "", "stop watching the live robot", {}, 0, 0, cmd_disconnect},
       {"record", kLive, "FILE|off", "record the live telemetry into FILE, or stop recording",
        {"recording file (or off)"}, 1, 1, cmd_record},
+      {"live-wait", kLive, "N", "poll the live link until N valid messages have arrived (at most 20 s; for scripts)",
+       {"message count"}, 1, 1, cmd_live_wait},
+      {"live-signals", kLive, "NAME,...|none",
+       "plot these signals of the live link over time (as replay-signals; the ghost drift is ghost[ROBOT].drift_mm and .drift_deg)",
+       {"signal names"}, 1, 1, cmd_live_signals},
+      {"live-csv", kLive, "PATH", "write the live link's plotted signals over its history as CSV (atomically)", {"CSV file"},
+       1, 1, cmd_live_csv},
       {"replay", kLive, "FILE", "open a recording (eurosim live --record) or match record for replay",
        {"recording or match record file"}, 1, 1, cmd_replay},
       {"replay-seek", kLive, "T", "the replay at T seconds from its start", {"time in seconds"}, 1, 1, cmd_replay_seek},

@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <deque>
-#include <map>
-#include <set>
 
 #include "core/common/JsonReader.h"
 #include "core/common/Text.h"
@@ -126,58 +123,95 @@ std::optional<std::vector<SignalRef>> parse_signal_list(std::string_view text, s
   return out;
 }
 
-std::vector<SignalSeries> extract_signals(const std::vector<RecordedFrame>& frames, const std::vector<SignalRef>& refs) {
-  std::vector<SignalSeries> out;
-  for (const SignalRef& r : refs) out.push_back({r, {}, {}});
-  // Receive times of the last second, per topic and robot (for rate_hz).
-  std::map<std::pair<std::string, std::string>, std::deque<double>> recent;
-  for (const RecordedFrame& rf : frames) {
-    bool wanted = false;
-    for (const SignalRef& r : refs) wanted = wanted || r.topic == rf.frame.topic;
-    if (!wanted) continue;
-    const std::optional<Json> j = payload_object(rf.frame.payload);
-    if (!j) continue;
-    const std::string robot = robot_of(*j);
-    std::deque<double>& window = recent[{rf.frame.topic, robot}];
-    window.push_back(rf.rx_s);
-    while (!window.empty() && window.front() <= rf.rx_s - 1.0) window.pop_front();
-    for (SignalSeries& s : out) {
-      if (s.ref.topic != rf.frame.topic || (!s.ref.robot.empty() && s.ref.robot != robot)) continue;
-      std::optional<double> v;
-      if (s.ref.field == "latency_ms") {
-        if (const std::optional<double> ts = timestamp_of(rf.frame)) v = (rf.rx_s - *ts) * 1000.0;
-      } else if (s.ref.field == "rate_hz") {
-        v = static_cast<double>(window.size());
-      } else {
-        v = number_at(*j, s.ref.field);
-      }
-      if (!v) continue;
-      s.t_s.push_back(rf.rx_s);
-      s.value.push_back(*v);
+SignalExtractor::SignalExtractor(std::vector<SignalRef> refs, std::vector<std::string> derived_topics) {
+  for (SignalRef& r : refs) {
+    derived_.push_back(std::find(derived_topics.begin(), derived_topics.end(), r.topic) != derived_topics.end());
+    if (r.field == "rate_hz" && !derived_.back()) rate_topics_.push_back(r.topic);
+    series_.push_back({std::move(r), {}, {}});
+  }
+}
+
+bool SignalExtractor::wants(std::string_view topic) const {
+  for (std::size_t i = 0; i < series_.size(); ++i) {
+    if (!derived_[i] && series_[i].ref.topic == topic) return true;
+  }
+  return false;
+}
+
+void SignalExtractor::add(const RecordedFrame& rf) {
+  if (!wants(rf.frame.topic)) return;
+  const std::optional<Json> j = payload_object(rf.frame.payload);
+  if (!j) return;
+  const std::string robot = robot_of(*j);
+  // Receive times of the last second of this topic and robot (for rate_hz).
+  std::deque<double>* window = nullptr;
+  if (std::find(rate_topics_.begin(), rate_topics_.end(), rf.frame.topic) != rate_topics_.end()) {
+    const auto key = std::make_pair(rf.frame.topic, robot);
+    auto it = recent_.find(key);
+    if (it == recent_.end() && recent_.size() < kMaxRateWindows) it = recent_.emplace(key, std::deque<double>{}).first;
+    if (it != recent_.end()) {
+      window = &it->second;
+      window->push_back(rf.rx_s);
+      while (!window->empty() && window->front() <= rf.rx_s - 1.0) window->pop_front();
     }
   }
+  for (std::size_t i = 0; i < series_.size(); ++i) {
+    SignalSeries& s = series_[i];
+    if (derived_[i] || s.ref.topic != rf.frame.topic || (!s.ref.robot.empty() && s.ref.robot != robot)) continue;
+    std::optional<double> v;
+    if (s.ref.field == "latency_ms") {
+      if (const std::optional<double> ts = timestamp_of(rf.frame)) v = (rf.rx_s - *ts) * 1000.0;
+    } else if (s.ref.field == "rate_hz") {
+      if (window != nullptr) v = static_cast<double>(window->size());
+    } else {
+      v = number_at(*j, s.ref.field);
+    }
+    if (v) append(i, rf.rx_s, *v);
+  }
+}
+
+void SignalExtractor::append(std::size_t index, double t_s, double value) {
+  series_[index].t_s.push_back(t_s);
+  series_[index].value.push_back(value);
+}
+
+void SignalExtractor::drop_before(double t_s) {
+  for (SignalSeries& s : series_) {
+    std::size_t n = 0;
+    while (n < s.t_s.size() && s.t_s[n] < t_s) ++n;
+    if (n == 0) continue;
+    s.t_s.erase(s.t_s.begin(), s.t_s.begin() + static_cast<std::ptrdiff_t>(n));
+    s.value.erase(s.value.begin(), s.value.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+}
+
+std::vector<SignalSeries> extract_signals(const std::vector<RecordedFrame>& frames, const std::vector<SignalRef>& refs) {
+  SignalExtractor x(refs);
+  for (const RecordedFrame& rf : frames) x.add(rf);
+  return x.take();
+}
+
+void SignalCatalog::add(const RecordedFrame& rf) {
+  if (names_.size() >= limit_ || seen_.size() >= limit_ || !valid_part(rf.frame.topic)) return;
+  const std::optional<Json> j = payload_object(rf.frame.payload);
+  if (!j) return;
+  const std::string robot = valid_part(robot_of(*j)) ? robot_of(*j) : std::string();
+  if (!seen_.insert({rf.frame.topic, robot}).second) return;
+  std::vector<std::string> leaves{"latency_ms", "rate_hz"};
+  collect_leaves(*j, "", 0, leaves);
+  for (const std::string& leaf : leaves) names_.insert(rf.frame.topic + (robot.empty() ? "" : "[" + robot + "]") + "." + leaf);
+}
+
+std::vector<std::string> SignalCatalog::names() const {
+  std::vector<std::string> out(names_.begin(), names_.end());
+  if (out.size() > limit_) out.resize(limit_);
   return out;
 }
 
 std::vector<std::string> available_signals(const std::vector<RecordedFrame>& frames, std::size_t limit) {
-  std::set<std::string> names;
-  std::set<std::pair<std::string, std::string>> seen;  // (topic, robot) whose fields were collected
-  for (const RecordedFrame& rf : frames) {
-    if (names.size() >= limit) break;
-    if (!valid_part(rf.frame.topic)) continue;
-    const std::optional<Json> j = payload_object(rf.frame.payload);
-    if (!j) continue;
-    const std::string robot = valid_part(robot_of(*j)) ? robot_of(*j) : std::string();
-    if (!seen.insert({rf.frame.topic, robot}).second) continue;
-    std::vector<std::string> leaves{"latency_ms", "rate_hz"};
-    collect_leaves(*j, "", 0, leaves);
-    for (const std::string& leaf : leaves) {
-      names.insert(rf.frame.topic + (robot.empty() ? "" : "[" + robot + "]") + "." + leaf);
-    }
-  }
-  std::vector<std::string> out(names.begin(), names.end());
-  if (out.size() > limit) out.resize(limit);
-  return out;
+  SignalCatalog catalog(limit);
+  for (const RecordedFrame& rf : frames) catalog.add(rf);
+  return catalog.names();
 }
 
 std::string signals_csv(const std::vector<SignalSeries>& series) {

@@ -1,11 +1,16 @@
 // Signals over time from telemetry frames (core/telemetry/Signals.h) and `eurosim replay --csv`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 
+#include "core/match/MatchRecord.h"
+#include "core/match/NavMeshNavigator.h"
 #include "core/telemetry/Signals.h"
 #include "tests/cli/CliRun.h"
+#include "tests/core/TestUtil.h"
 
 using namespace eurosim;
 using namespace eurosim::telemetry;
@@ -107,4 +112,60 @@ TEST(Signals, ReplayCsvOfAMatchRecordEndsOnTheMatchScore) {
   EXPECT_NE(unknown.err.find("has no value of pose.z_mm; its signals of topic pose: pose[main].latency_ms"), std::string::npos)
       << unknown.err;
   std::remove(record.c_str());
+}
+
+TEST(Signals, FrameByFrameTheSeriesAreTheWholeFilesAndOldSamplesDropOff) {
+  // A match record's frames fed a few at a time give exactly extract_signals over all of them.
+  match::NavMeshNavigatorFactory navigators;
+  match::MatchConfig c;
+  c.duration_s = 10.0;
+  match::Match m(test::eurobot2015(), c, std::ref(navigators));
+  m.run();
+  const RecordingContents rec = parse_recording(match::record_to_jsonl(m, {"eurobot2015", 1, "static", "test"}), "match");
+  ASSERT_TRUE(rec.ok) << rec.error;
+  const std::vector<SignalRef> r =
+      refs("pose[main].x_mm,pose.rate_hz,sensors[main].front_mm,controller[main].latency_ms,match.score,pose[opponent].y_mm");
+  const std::vector<SignalSeries> whole = extract_signals(rec.frames, r);
+  SignalExtractor x(r);
+  for (const RecordedFrame& f : rec.frames) x.add(f);
+  ASSERT_EQ(x.series().size(), whole.size());
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    EXPECT_GT(whole[i].t_s.size(), 10u) << whole[i].ref.name();
+    EXPECT_EQ(x.series()[i].t_s, whole[i].t_s) << whole[i].ref.name();
+    EXPECT_EQ(x.series()[i].value, whole[i].value) << whole[i].ref.name();
+  }
+  // Dropping the first 4 s leaves the samples from 4 s on, unchanged.
+  x.drop_before(4.0);
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    const auto from = std::lower_bound(whole[i].t_s.begin(), whole[i].t_s.end(), 4.0) - whole[i].t_s.begin();
+    EXPECT_EQ(x.series()[i].t_s, std::vector<double>(whole[i].t_s.begin() + from, whole[i].t_s.end()));
+    EXPECT_EQ(x.series()[i].value, std::vector<double>(whole[i].value.begin() + from, whole[i].value.end()));
+  }
+  EXPECT_EQ(available_signals(rec.frames), [&] {
+    SignalCatalog catalog;
+    for (const RecordedFrame& f : rec.frames) catalog.add(f);
+    return catalog.names();
+  }());
+}
+
+TEST(Signals, AFloodOfNewTopicsAndRobotsStaysWithinTheBounds) {
+  // Every frame a new topic and robot: the catalogue stops at its limit, rate_hz at its number of windows.
+  SignalCatalog catalog(100);
+  SignalExtractor x(refs("pose.rate_hz"));
+  for (int i = 0; i < 5000; ++i) {
+    const std::string robot = "r" + std::to_string(i);
+    catalog.add(frame(i * 0.001, "t" + std::to_string(i), R"({"robot":")" + robot + R"(","a":1,"b":2})"));
+    x.add(frame(i * 0.001, "pose", R"({"robot":")" + robot + R"(","x_mm":1})"));
+  }
+  EXPECT_EQ(catalog.names().size(), 100u);
+  EXPECT_LE(catalog.pairs_seen(), 100u);
+  EXPECT_EQ(x.series()[0].value.size(), SignalExtractor::kMaxRateWindows);  // one sample per robot with a window
+  // A derived topic's signal takes no sample from a frame that claims the topic, only what is appended.
+  SignalExtractor derived(refs("ghost[main].drift_mm,pose[main].x_mm"), {"ghost"});
+  derived.add(frame(1.0, "ghost", R"({"robot":"main","drift_mm":5})"));
+  derived.add(frame(1.0, "pose", R"({"robot":"main","x_mm":5})"));
+  derived.append(0, 1.5, 7.0);
+  EXPECT_EQ(derived.series()[0].value, (std::vector<double>{7.0}));
+  EXPECT_EQ(derived.series()[1].value, (std::vector<double>{5.0}));
+  EXPECT_FALSE(derived.wants("ghost"));
 }

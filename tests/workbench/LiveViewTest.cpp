@@ -2,8 +2,11 @@
 // records replayed at the poses the match had, the ghost's prediction, and the model's commands.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <deque>
 
+#include "tests/cli/CliRun.h"
 #include "tests/core/TestUtil.h"
 #include "core/match/MatchRecord.h"
 #include "core/match/NavMeshNavigator.h"
@@ -335,6 +338,17 @@ TEST(WorkbenchModel, LiveAndReplayCommands) {
   w.update_live(0.016);
   ASSERT_NE(w.live(), nullptr);
   EXPECT_EQ(w.live()->state().counters().valid, 1u);
+  // The live signals by script: wait for messages, choose, export.
+  for (int i = 1; i <= 4; ++i) feed.push_back(pose_frame(5.0 + 0.1 * i, 900.0 + i, 900.0));
+  clock = 5.4;
+  ASSERT_EQ(w.command("live-wait 5"), "");
+  EXPECT_EQ(w.live()->state().counters().valid, 5u);
+  EXPECT_EQ(w.command("live-csv x.csv"), "live-csv: no signals chosen (live-signals NAME,... first)");
+  EXPECT_EQ(w.command("live-signals pose[main].x_mm,pose.y_mm"), "");
+  const std::string live_csv = temp_file("model_live.csv");
+  ASSERT_EQ(w.command("live-csv " + live_csv), "");
+  EXPECT_EQ(test::read_text(live_csv), "t_s,pose[main].x_mm,pose.y_mm\n5,900,900\n5.1,901,900\n5.2,902,900\n5.3,903,900\n5.4,904,900\n");
+  EXPECT_EQ(w.command("live-signals pose"), "live-signals: signal \"pose\": expected TOPIC.FIELD or TOPIC[ROBOT].FIELD");
   EXPECT_EQ(w.command("replay /nonexistent/rec.jsonl").find("/nonexistent/rec.jsonl"), 0u);
   const std::string path = temp_file("model_match.jsonl");
   ASSERT_TRUE(write_file_atomically(path, match_record().second).ok);
@@ -347,4 +361,197 @@ TEST(WorkbenchModel, LiveAndReplayCommands) {
   EXPECT_EQ(w.board_mode, WorkbenchModel::BoardMode::Match);
   EXPECT_EQ(w.command("board live"), "board: expected match, live (when connected) or replay (with a recording), got \"live\"");
   EXPECT_EQ(w.command("record x.jsonl"), "record: not connected (connect ENDPOINT first)");
+}
+
+namespace {
+
+/// A robot driving its plans badly: a plan every 2 s, poses at 20 Hz off the ghost by a growing amount.
+std::vector<telemetry::RecordedFrame> drifting_robot() {
+  std::vector<telemetry::RecordedFrame> out;
+  for (int i = 0; i < 120; ++i) {
+    const double t = 10.0 + i * 0.05;
+    if (i % 40 == 0) {
+      const telemetry::PlanMsg plan{"main", "t", {"Go"}, {{500.0 + 20.0 * i, 1200.0}, {1500.0, 1500.0}}};
+      out.push_back({t, telemetry::encode(plan, t)});
+    }
+    out.push_back(pose_frame(t, 500.0 + 3.0 * i, 1000.0 + (i % 7) * 4.0, 0.01 * i));
+  }
+  return out;
+}
+
+std::vector<telemetry::SignalRef> signal_refs(const std::string& names) {
+  std::string error;
+  const auto r = parse_signals(names, error);
+  EXPECT_TRUE(r) << error;
+  return r.value_or(std::vector<telemetry::SignalRef>{});
+}
+
+void expect_same_series(const std::vector<telemetry::SignalSeries>& a, const std::vector<telemetry::SignalSeries>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].ref.name(), b[i].ref.name());
+    EXPECT_EQ(a[i].t_s, b[i].t_s) << a[i].ref.name();
+    EXPECT_EQ(a[i].value, b[i].value) << a[i].ref.name();
+  }
+}
+
+}  // namespace
+
+TEST(LiveView, ALiveLinksSignalsGrowFrameByFrameAsTheWholeStreamsWouldGive) {
+  // A match record arriving live, a few frames per update; the signals are chosen a third of the way in.
+  const telemetry::RecordingContents source = telemetry::parse_recording(match_record().second, "m");
+  std::vector<telemetry::RecordedFrame> frames;
+  for (const telemetry::RecordedFrame& f : source.frames) frames.push_back({f.rx_s + 1000.0, f.frame});
+  std::deque<telemetry::RecordedFrame> feed;
+  LiveView live(field(), std::make_unique<FakeSource>(&feed));
+  const std::string names = "pose[main].x_mm,pose.rate_hz,sensors[main].front_mm,match.score,controller[main].latency_ms";
+  std::string error;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    feed.push_back(frames[i]);
+    if (i % 7 == 6 || i + 1 == frames.size()) live.update(frames[i].rx_s);
+    if (i == frames.size() / 3) {
+      live.update(frames[i].rx_s);
+      ASSERT_TRUE(live.set_signals(names, error)) << error;
+    }
+  }
+  EXPECT_EQ(live.history().size(), frames.size());
+  const std::vector<telemetry::SignalSeries> whole = telemetry::extract_signals(frames, signal_refs(names));
+  for (const telemetry::SignalSeries& s : whole) EXPECT_GT(s.t_s.size(), 100u) << s.ref.name();
+  expect_same_series(live.signals(), whole);
+  EXPECT_EQ(live.signals_csv(), telemetry::signals_csv(whole));
+  const std::vector<std::string> offered = live.available_signals();
+  EXPECT_EQ(offered, telemetry::available_signals(frames));  // no plan messages: no ghost
+  // A bad name says why; a name the link has not sent yet is taken (it may come), "none" clears.
+  EXPECT_FALSE(live.set_signals("pose.x..y", error));
+  EXPECT_NE(error.find("every field part"), std::string::npos) << error;
+  EXPECT_FALSE(live.set_signals("ghost[main].speed", error));
+  EXPECT_NE(error.find("the ghost's signals are ghost[ROBOT].drift_mm and ghost[ROBOT].drift_deg"), std::string::npos) << error;
+  EXPECT_TRUE(live.set_signals("lidar[main].range_mm", error)) << error;
+  ASSERT_EQ(live.signals().size(), 1u);
+  EXPECT_TRUE(live.signals()[0].t_s.empty());
+  EXPECT_TRUE(live.set_signals("none", error));
+  EXPECT_TRUE(live.signals().empty());
+}
+
+TEST(LiveView, TheHistoryAndItsSignalsStayWithinTheirBoundsAgainstAFlood) {
+  // The documented defaults, then small bounds to flood them.
+  const LiveHistoryLimits defaults;
+  EXPECT_EQ(defaults.max_age_s, 600.0);
+  EXPECT_EQ(defaults.max_frames, 200'000u);
+  EXPECT_EQ(defaults.max_bytes, 64u << 20);
+  LiveHistoryLimits limits;
+  limits.max_age_s = 5.0;
+  limits.max_frames = 1000;
+  limits.max_bytes = 1u << 20;
+  std::deque<telemetry::RecordedFrame> feed;
+  LiveView live(field(), std::make_unique<FakeSource>(&feed), {}, limits);
+  std::string error;
+  ASSERT_TRUE(live.set_signals("pose[main].x_mm", error)) << error;
+  // Many small frames: the frame count holds.
+  for (int i = 0; i < 20000; ++i) feed.push_back(pose_frame(100.0 + i * 1e-4, 500.0 + (i % 100), 900.0));
+  live.update(102.0);
+  EXPECT_EQ(live.history().size(), 1000u);
+  ASSERT_EQ(live.signals()[0].t_s.size(), 1000u);
+  EXPECT_EQ(live.signals()[0].t_s.front(), live.history().front().rx_s);
+  // Frames of the largest payload: the bytes hold.
+  const std::string big(telemetry::kMaxPayloadBytes, 'x');
+  for (int i = 0; i < 100; ++i) feed.push_back({102.0 + i * 1e-3, {"pose", big, "102"}});
+  live.update(102.1);
+  EXPECT_LE(live.history_bytes(), limits.max_bytes);
+  EXPECT_GE(live.history_bytes(), limits.max_bytes - telemetry::kMaxPayloadBytes - 200);
+  EXPECT_EQ(live.history().size(), 15u);
+  EXPECT_TRUE(live.signals()[0].t_s.empty());  // its samples went with their frames
+  // And the age: 5 s later nothing of that is left.
+  feed.push_back(pose_frame(107.5, 600.0, 900.0));
+  live.update(107.5);
+  ASSERT_EQ(live.history().size(), 1u);
+  EXPECT_EQ(live.signals()[0].value, (std::vector<double>{600.0}));
+  live.update(113.0);
+  EXPECT_TRUE(live.history().empty());
+  EXPECT_EQ(live.history_bytes(), 0u);
+  EXPECT_TRUE(live.signals()[0].t_s.empty());
+}
+
+TEST(LiveView, TheDriftSignalsAreTheGhostsDriftAtEveryPoseLiveAndReplayed) {
+  const std::vector<telemetry::RecordedFrame> frames = drifting_robot();
+  // What the ghost tracker says at every pose, applying the frames one by one.
+  telemetry::LiveState state;
+  GhostTracker tracker(field());
+  std::vector<double> times, mm, deg;
+  for (const telemetry::RecordedFrame& f : frames) {
+    state.apply(f.rx_s, telemetry::decode(f.frame.topic, f.frame.payload, f.frame.timestamp, field().field));
+    tracker.observe(state, f.rx_s);
+    if (f.frame.topic != "pose") continue;
+    const std::optional<Ghost> g = tracker.ghost(state, "main", f.rx_s);
+    ASSERT_TRUE(g);  // the first plan comes before the first pose
+    times.push_back(f.rx_s);
+    mm.push_back(g->drift_mm);
+    deg.push_back(g->drift_deg);
+  }
+  ASSERT_EQ(times.size(), 120u);
+  EXPECT_GT(*std::max_element(mm.begin(), mm.end()), 100.0);
+  EXPECT_GT(*std::max_element(deg.begin(), deg.end()), 10.0);
+  const std::string names = "ghost[main].drift_mm,pose[main].x_mm,ghost[main].drift_deg";
+  // Live: chosen before the frames, and chosen after them (from the history), both the tracker's values.
+  std::string error;
+  for (const bool before : {true, false}) {
+    std::deque<telemetry::RecordedFrame> feed;
+    LiveView live(field(), std::make_unique<FakeSource>(&feed));
+    if (before) {
+      ASSERT_TRUE(live.set_signals(names, error)) << error;
+    }
+    for (std::size_t i = 0; i < frames.size(); i += 5) {
+      for (std::size_t j = i; j < std::min(i + 5, frames.size()); ++j) feed.push_back(frames[j]);
+      live.update(frames[std::min(i + 5, frames.size()) - 1].rx_s);
+    }
+    if (!before) {
+      ASSERT_TRUE(live.set_signals(names, error)) << error;
+    }
+    ASSERT_EQ(live.signals().size(), 3u);
+    EXPECT_EQ(live.signals()[0].t_s, times) << before;
+    EXPECT_EQ(live.signals()[0].value, mm) << before;
+    EXPECT_EQ(live.signals()[2].t_s, times) << before;
+    EXPECT_EQ(live.signals()[2].value, deg) << before;
+    EXPECT_EQ(live.signals()[1].value.size(), 120u);
+    const std::vector<std::string> offered = live.available_signals();
+    for (const char* n : {"ghost[main].drift_mm", "ghost[main].drift_deg", "plan[main].rate_hz"}) {
+      EXPECT_NE(std::find(offered.begin(), offered.end(), n), offered.end()) << n;
+    }
+  }
+  // Replay: the same values from the recorded frames.
+  telemetry::RecordingContents rec;
+  rec.ok = true;
+  rec.frames = frames;
+  ReplaySession replay(field(), rec);
+  const std::vector<std::string>& offered = replay.available_signals();
+  EXPECT_NE(std::find(offered.begin(), offered.end(), "ghost[main].drift_deg"), offered.end());
+  ASSERT_TRUE(replay.set_signals(names, error)) << error;
+  EXPECT_EQ(replay.signals()[0].value, mm);
+  EXPECT_EQ(replay.signals()[2].value, deg);
+  EXPECT_FALSE(replay.set_signals("ghost[opponent].drift_mm", error));
+  EXPECT_NE(error.find("the file has no value of ghost[opponent].drift_mm"), std::string::npos) << error;
+}
+
+TEST(LiveView, ReplayCsvGivesTheGhostDriftHeadless) {
+  const std::string rec = temp_file("drifting_robot.jsonl");
+  {
+    telemetry::RecordingWriter w(rec, "test", "now");
+    for (const telemetry::RecordedFrame& f : drifting_robot()) ASSERT_TRUE(w.append(f.rx_s, f.frame));
+  }
+  const test::CliRun csv = test::run_eurosim("replay " + rec + " --csv 'ghost[main].drift_mm,pose[main].x_mm'");
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  telemetry::RecordingContents contents;
+  contents.ok = true;
+  contents.frames = drifting_robot();
+  ReplaySession replay(field(), contents);
+  std::string error;
+  ASSERT_TRUE(replay.set_signals("ghost[main].drift_mm,pose[main].x_mm", error)) << error;
+  EXPECT_EQ(csv.out, replay.signals_csv());
+  const test::CliRun list = test::run_eurosim("replay " + rec + " --signals");
+  EXPECT_NE(list.out.find("ghost[main].drift_deg\nghost[main].drift_mm\n"), std::string::npos) << list.out;
+  const test::CliRun bad = test::run_eurosim("replay " + rec + " --csv 'ghost[main].heading'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("the ghost's signals are ghost[ROBOT].drift_mm and ghost[ROBOT].drift_deg"), std::string::npos)
+      << bad.err;
+  std::remove(rec.c_str());
 }

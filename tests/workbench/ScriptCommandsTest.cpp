@@ -107,7 +107,7 @@ TEST(ScriptCommands, NamesAreUniqueAndArgumentCountsConsistent) {
       EXPECT_EQ(static_cast<std::size_t>(c.max_args), c.args.size()) << c.name << ": every argument is named";
     }
   }
-  EXPECT_EQ(script_commands().size(), 60u);
+  EXPECT_EQ(script_commands().size(), 63u);
 }
 
 // Each command, given an argument it cannot take (or a model it cannot act on), reaches its handler and fails
@@ -172,6 +172,9 @@ TEST(ScriptCommands, EveryCommandReachesItsHandler) {
       {"connect", {"connect tcp://127.0.0.1:5556", "live mode is not available here"}},
       {"disconnect", {"", ""}},  // never fails: checked below by its effect
       {"record", {"record /tmp/r.jsonl", "record: not connected"}},
+      {"live-wait", {"live-wait 10", "live-wait: not connected"}},
+      {"live-signals", {"live-signals pose.x_mm", "live-signals: not connected"}},
+      {"live-csv", {"live-csv out.csv", "live-csv: not connected"}},
       {"replay", {"replay /nonexistent/r.jsonl", "/nonexistent/r.jsonl"}},
       {"replay-seek", {"replay-seek 1", "replay-seek: no recording open"}},
       {"replay-event", {"replay-event 0", "replay-event: no recording open"}},
