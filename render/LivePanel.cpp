@@ -82,9 +82,10 @@ void live_signals(workbench::LiveView& live, bool& all_history, std::string& csv
   ImGui::SameLine();
   ImGui::RadioButton("all history", &all, 1);
   all_history = all == 1;
+  // Time before now; never wider than the history (a link open for 5 s fills the axis with those 5 s).
   const double now = live.now();
-  double from = -kLiveWindowS;
-  if (all_history && !live.history().empty()) from = std::min(from, live.history().front().rx_s - now);
+  const double kept = live.history().empty() ? 0.0 : now - live.history().front().rx_s;
+  const double from = -std::max(1.0, all_history ? kept : std::min(kLiveWindowS, kept));
   SignalPlots p;
   p.id = "live";
   p.series = &live.signals();

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/gui/ScreenshotUtil.h"
+#include "tests/net/ChildProcess.h"
 #include "core/common/ChartModel.h"
 #include "core/learn/PolicyFile.h"
 #include "core/match/MatchRecord.h"
@@ -408,6 +409,45 @@ TEST(WorkbenchScreenshot, AReplayPlotsThreeSignalsOnOneTimeAxisAndExportsThem) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_EQ(text.rfind("t_s," + names + "\n", 0), 0u) << text.substr(0, 200);
   EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 200);
+}
+
+TEST(WorkbenchScreenshot, TheLiveTabPlotsThreeSignalsDuringAnAutonomousEmulatorRun) {
+  REQUIRE_DISPLAY_OR_SKIP();
+  // `eurosim robot --autonomous` on loopback, watched by `eurosim gui` (the app wires the network in).
+  test::Child robot({"robot", "--bind-telemetry", "tcp://127.0.0.1:*", "--bind-commands", "tcp://127.0.0.1:*", "--rate", "50",
+                     "--autonomous"});
+  const std::string endpoint = test::endpoint_in(robot.line());
+  ASSERT_FALSE(endpoint.empty());
+  TempDir dir;
+  const std::string csv = dir.file("live.csv"), png = dir.file("live-signals.png"), script = dir.file("live.script");
+  const std::string names = "pose[main].x_mm,controller[main].queue_length,pose[main].latency_ms";
+  ASSERT_TRUE(write_file_atomically(script, "panel live\nconnect " + endpoint + "\nlive-wait 400\nlive-signals " + names +
+                                                "\nlive-csv " + csv + "\n")
+                  .ok);
+  test::Child gui({"gui", "--map", EUROSIM_MAPS_DIR "/eurobot2015.json", "--policy", "none", "--script", script, "--screenshot",
+                   png, "--size", "1280x1300"});
+  ASSERT_EQ(gui.wait(), 0);
+  robot.signal(SIGTERM);
+  EXPECT_EQ(robot.wait(), 0);
+  const Image image = Image::load(png);
+  ASSERT_NE(image.pixels, nullptr);
+  // Each plotted signal draws its line in its palette colour, in the side panel.
+  for (int k = 0; k < 3; ++k) {
+    const chart::Colour want = chart::palette(k);
+    int found = 0;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = image.width * 2 / 3; x < image.width; ++x) {
+        const Rgba p = image.at(x, y);
+        found += std::abs(p.r - want.r) <= 3 && std::abs(p.g - want.g) <= 3 && std::abs(p.b - want.b) <= 3;
+      }
+    }
+    EXPECT_GT(found, 20) << "signal " << k;
+  }
+  // The export holds the run's values: the header, and pose and controller rows of the autonomous match.
+  std::ifstream in(csv);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(text.rfind("t_s," + names + "\n", 0), 0u) << text.substr(0, 200);
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 50);
 }
 
 TEST(WorkbenchScreenshot, ABadScriptLineIsAnErrorWithItsLine) {
