@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/telemetry/LiveState.h"
+#include "core/telemetry/Signals.h"
 #include "core/telemetry/Telemetry.h"
 
 namespace {
@@ -61,6 +63,43 @@ void BM_BaselineJsonParseOnly(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * frames.size()));
 }
 BENCHMARK(BM_BaselineJsonParseOnly)->Unit(benchmark::kMillisecond);
+
+/// What a live view does per frame without signals (decode and apply), the baseline of the next one.
+void BM_LiveApply(benchmark::State& state) {
+  const FieldSpec field;
+  const std::vector<Frame>& frames = mix();
+  for (auto _ : state) {
+    LiveState live;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      live.apply(0.01 * static_cast<double>(i), decode(frames[i].topic, frames[i].payload, frames[i].timestamp, field));
+    }
+    benchmark::DoNotOptimize(live.counters().valid);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * frames.size()));
+}
+BENCHMARK(BM_LiveApply)->Unit(benchmark::kMillisecond);
+
+/// The same with the live view's signals: the catalogue of offered names and three chosen signals, frame by frame.
+void BM_LiveApplyWithSignals(benchmark::State& state) {
+  const FieldSpec field;
+  const std::vector<Frame>& frames = mix();
+  std::string error;
+  const std::vector<SignalRef> refs = *parse_signal_list("pose[main].x_mm,sensors[main].front_mm,pose[main].rate_hz", error);
+  for (auto _ : state) {
+    LiveState live;
+    SignalCatalog catalog;
+    SignalExtractor signals(refs);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const RecordedFrame f{0.01 * static_cast<double>(i), frames[i]};
+      live.apply(f.rx_s, decode(f.frame.topic, f.frame.payload, f.frame.timestamp, field));
+      catalog.add(f);
+      signals.add(f);
+    }
+    benchmark::DoNotOptimize(signals.series().front().value.size());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * frames.size()));
+}
+BENCHMARK(BM_LiveApplyWithSignals)->Unit(benchmark::kMillisecond);
 
 void BM_TelemetryEncode(benchmark::State& state) {
   const PoseMsg pose{"main", {{1234.5, 567.25}, -1.5}, true};
