@@ -22,6 +22,8 @@
 #include <filesystem>
 
 #ifdef EUROSIM_HAS_GUI
+#include "net/CommandLinkThread.h"
+#include "net/CurveKeys.h"
 #include "net/LiveSource.h"
 #include "net/TelemetrySubscriber.h"
 #include "render/Gui.h"
@@ -41,6 +43,8 @@ struct GuiArgs {
   std::string inline_script;  ///< commands run before any --script (eurosim replay)
   std::string team;
   bool script_help = false;  ///< print the script commands and exit (no display needed)
+  std::string client_key;          ///< teleop with CURVE: our secret key file
+  std::string server_public_key;   ///< teleop with CURVE: the robot's public key file
 };
 
 [[maybe_unused]] bool parse_size(const std::string& text, int& w, int& h) {
@@ -80,6 +84,26 @@ int run(const GuiArgs& args) {
   options.default_policy_path = default_policy_path();
   options.live_connector = net::connect_live;
   options.live_clock = net::wall_clock_s;
+  // Teleop's link: the CURVE keys are read now, so a bad key file is an error before the window opens.
+  net::CommandClientOptions teleop;
+  teleop.timeout_ms = 500;  // as eurosim teleop's --timeout-ms
+  if (args.client_key.empty() != args.server_public_key.empty()) {
+    std::cerr << "eurosim gui: --client-key and --server-public-key go together (teleop with CURVE needs both)\n";
+    return kExitBadInput;
+  }
+  if (!args.client_key.empty()) {
+    std::string error;
+    teleop.curve = net::load_client_curve(args.client_key, args.server_public_key, error);
+    if (!teleop.curve) {
+      std::cerr << "eurosim gui: " << error << "\n";
+      return kExitBadInput;
+    }
+  }
+  options.teleop_connector = [teleop](const std::string& endpoint, std::string& error) {
+    net::CommandClientOptions o = teleop;
+    o.endpoint = endpoint;
+    return net::connect_command_link(o, error);
+  };
   if (!args.script_path.empty()) {
     std::string error;
     std::string text;
@@ -269,6 +293,9 @@ void add_gui_command(CLI::App& app, Action& action) {
   gui->add_option("--script", args->script_path,
                   "Commands run before the first frame (play 12, step, next-decision, select-candidate 2, layer navmesh on, "
                   "panel plan, edit move ID X Y, undo, save ...; see --script-help)");
+  gui->add_option("--client-key", args->client_key,
+                  "Teleop with CURVE: our secret key file (eurosim keys generate; as eurosim teleop's)");
+  gui->add_option("--server-public-key", args->server_public_key, "Teleop with CURVE: the robot's public key file");
   gui->add_flag("--script-help", args->script_help, "Print every script command with its arguments and help, and exit");
   gui->add_option("--screenshot", args->screenshot, "Render without user input, write this PNG and exit");
   gui->add_option("--frames", args->frames, "Frames to render before the screenshot")

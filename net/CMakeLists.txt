@@ -12,6 +12,7 @@ add_library(eurosim_net
   EmulatedMotors.cpp
   RobotEmulator.cpp
   LiveSource.cpp
+  CommandLinkThread.cpp
   RemoteMotors.cpp
 )
 add_library(eurosim::net ALIAS eurosim_net)

@@ -21,6 +21,7 @@ add_library(eurosim_render
   EditorPanel.cpp
   TrainingPanel.cpp
   LivePanel.cpp
+  TeleopPanel.cpp
   HelpPanel.cpp
 )
 add_library(eurosim::render ALIAS eurosim_render)

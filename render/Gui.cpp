@@ -294,6 +294,7 @@ int main_loop(const GuiOptions& options, const Theme& theme, SDL_Window* window,
   workbench::WorkbenchModel model(options.map, options.map_path, options.policy_path);
   if (options.live_connector) model.set_live_connector(options.live_connector);
   if (options.live_clock) model.set_live_clock(options.live_clock);
+  if (options.teleop_connector) model.set_teleop_connector(options.teleop_connector);
   for (const workbench::UserMessage& m : model.messages()) {
     if (m.error && !interactive) {
       error = m.text;

@@ -33,6 +33,9 @@ struct GuiOptions {
   /// code). Without a connector the Live tab's Connect reports that live mode is unavailable.
   workbench::WorkbenchModel::LiveConnector live_connector;
   std::function<double()> live_clock;
+  /// Teleop's command link: app passes one to net's ZeroMQ worker (with --client-key/--server-public-key's
+  /// CURVE keys); without it the teleop section's Connect reports that teleop is unavailable.
+  workbench::WorkbenchModel::TeleopConnector teleop_connector;
   int width_px = 1280;            ///< window size [Limit: 320..8192]
   int height_px = 800;            ///< [Limit: 240..8192]
 };

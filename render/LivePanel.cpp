@@ -64,6 +64,7 @@ void WorkbenchWindow::live_tab() {
     }
     live_details(live->state(), live->ghosts());
   }
+  teleop_section();
   ImGui::Separator();
   ImGui::TextUnformatted("Replay a recording or a match record (eurosim sim --record)");
   ImGui::SetNextItemWidth(240);

@@ -28,6 +28,9 @@ struct WorkbenchWindow::Ui {
   std::string record_path = "live-recording.jsonl";
   std::string replay_path = "live-recording.jsonl";
   std::string signals_csv_path = "signals.csv";
+  std::string teleop_endpoint = "tcp://127.0.0.1:5557";  ///< render/TeleopPanel.cpp
+  std::string teleop_actuator = "arm";
+  float teleop_angle_rad = 0.0f;
   OverlayTexture board_cache;  ///< the field, elements and NavMesh overlay of the shown tick
   // Match form.
   int seed = 1;

@@ -125,7 +125,9 @@ void WorkbenchWindow::shortcuts() {
   if (io.KeyCtrl && key_pressed(SDL_SCANCODE_Z, true)) model_.command(io.KeyShift ? "redo" : "undo");
   if (io.WantCaptureKeyboard) return;
   if (key_pressed(SDL_SCANCODE_F)) board_.request_fit();
-  if (workbench::MatchSession* s = model_.session()) {
+  // Armed teleop keys (render/TeleopPanel.cpp) take Space and the arrows from the match.
+  workbench::MatchSession* s = model_.teleop() && model_.teleop()->keys_armed ? nullptr : model_.session();
+  if (s != nullptr) {
     if (key_pressed(SDL_SCANCODE_SPACE)) s->toggle_play();
     if (key_pressed(SDL_SCANCODE_RIGHT, true)) s->step();
     if (key_pressed(SDL_SCANCODE_LEFT, true)) s->step_back();

@@ -61,6 +61,7 @@ class WorkbenchWindow {
   void live_tab();
   void live_details(const telemetry::LiveState& state, const std::vector<workbench::Ghost>& ghosts);
   void replay_timeline(workbench::ReplaySession& replay);
+  void teleop_section();  ///< render/TeleopPanel.cpp
   void board_frame(const Viewport& area, bool interactive);
   void editor_mouse();
   void help_overlay();

@@ -41,6 +41,7 @@ add_executable(eurosim_tests
   workbench/ScriptCommandsTest.cpp
   workbench/SettingsTest.cpp
   workbench/LiveViewTest.cpp
+  workbench/TeleopSessionTest.cpp
   core/TelemetryTest.cpp
   core/ExperimentTest.cpp
   cli/CliTest.cpp

@@ -9,6 +9,7 @@ add_library(eurosim_workbench
   ScriptCommands.cpp
   GridEpisode.cpp
   LiveView.cpp
+  TeleopSession.cpp
   Settings.cpp
 )
 add_library(eurosim::workbench ALIAS eurosim_workbench)

@@ -3,9 +3,11 @@
 #include "core/common/AtomicFile.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <thread>
 
 #include "workbench/WorkbenchModel.h"
 
@@ -657,6 +659,101 @@ void cmd_board(WorkbenchModel& w, ScriptArgs& a) {
   else a.fail("board: expected match, live (when connected) or replay (with a recording), got \"" + s + "\"");
 }
 
+// ---- Teleop -------------------------------------------------------------------------------------------------
+// A script waits for the robot (the window never does: it only updates the session once per frame).
+
+TeleopSession* need_teleop(WorkbenchModel& w, ScriptArgs& a) {
+  if (a.ok() && !w.teleop()) a.fail(a.command() + ": not connected (teleop-connect ENDPOINT first)");
+  return a.ok() ? w.teleop() : nullptr;
+}
+
+/// Updates the session every 5 ms for `seconds` with `input` held, then with nothing held (a dead-man let go
+/// stops the robot) until nothing is queued or waits for a reply, at most `settle_s` more.
+void run_teleop(WorkbenchModel& w, const telemetry::TeleopInput& input, double seconds, double settle_s = 1.0) {
+  const auto tick = [&] {
+    w.update_teleop();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  };
+  for (const double until = WorkbenchModel::teleop_clock_s() + seconds; WorkbenchModel::teleop_clock_s() < until;) {
+    w.teleop()->set_input(input);
+    tick();
+  }
+  const double settled = WorkbenchModel::teleop_clock_s() + settle_s;
+  do {
+    tick();
+  } while (!w.teleop()->idle() && WorkbenchModel::teleop_clock_s() < settled);
+}
+
+/// A number in [lo, hi] ("FORWARD: expected a number in -1..1, got 2").
+double number_in(ScriptArgs& a, const std::string& what, double lo, double hi) {
+  const double v = a.number();
+  if (a.ok() && (v < lo || v > hi)) {
+    std::ostringstream e;
+    e << what << ": expected a number in " << lo << ".." << hi << ", got " << v;
+    a.fail(e.str());
+  }
+  return v;
+}
+
+void cmd_teleop_connect(WorkbenchModel& w, ScriptArgs& a) {
+  if (!w.connect_teleop(a.word())) {
+    fail_with_report(w, a);
+    return;
+  }
+  // The script goes on once the robot answered, or fails when it did not within the connect timeout.
+  while (w.teleop()->phase() == TeleopSession::Phase::Connecting) {
+    w.update_teleop();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (w.teleop()->phase() != TeleopSession::Phase::Connected) {
+    a.fail("teleop-connect: " + w.teleop()->status_line());
+    w.disconnect_teleop();
+  }
+}
+
+void cmd_teleop_hold(WorkbenchModel& w, ScriptArgs& a) {
+  telemetry::TeleopInput input;
+  input.forward = number_in(a, "FORWARD", -1.0, 1.0);
+  input.turn = number_in(a, "TURN", -1.0, 1.0);
+  const double seconds = number_in(a, "SECONDS", 0.0, kMaxTeleopHoldSeconds);
+  input.deadman = true;
+  TeleopSession* t = need_teleop(w, a);
+  if (t == nullptr) return;
+  w.update_teleop();
+  if (const std::string why = t->not_driving_reason(); !why.empty()) {
+    a.fail("teleop-hold: not driving: " + why);
+    return;
+  }
+  run_teleop(w, input, seconds);
+  if (!t->robot_message().empty()) a.fail("teleop-hold: " + t->robot_message());
+}
+
+void cmd_teleop_estop(WorkbenchModel& w, ScriptArgs& a) {
+  if (TeleopSession* t = need_teleop(w, a)) {
+    t->estop();
+    run_teleop(w, {}, 0.0);
+  }
+}
+
+void cmd_teleop_reset(WorkbenchModel& w, ScriptArgs& a) {
+  if (TeleopSession* t = need_teleop(w, a)) t->reset_estop();
+}
+
+void cmd_teleop_actuator(WorkbenchModel& w, ScriptArgs& a) {
+  const std::string name = a.word();
+  const double angle = number_in(a, "ANGLE_RAD", -100.0, 100.0);
+  TeleopSession* t = need_teleop(w, a);
+  if (t == nullptr) return;
+  if (const std::string error = t->set_actuator(name, angle); !error.empty()) {
+    a.fail("teleop-actuator: " + error);
+    return;
+  }
+  run_teleop(w, {}, 0.0);
+  if (!t->robot_message().empty()) a.fail("teleop-actuator: " + t->robot_message());
+}
+
+void cmd_teleop_disconnect(WorkbenchModel& w, ScriptArgs&) { w.disconnect_teleop(); }
+
 // ---- The table ----------------------------------------------------------------------------------------------
 
 constexpr int kAny = ScriptCommand::kAnyCount;
@@ -667,6 +764,7 @@ constexpr std::string_view kView = "View";
 constexpr std::string_view kEdit = "Editing";
 constexpr std::string_view kTraining = "Training";
 constexpr std::string_view kLive = "Live and replay";
+constexpr std::string_view kTeleop = "Teleop";
 
 std::vector<ScriptCommand> make_table() {
   return {
@@ -761,6 +859,18 @@ std::vector<ScriptCommand> make_table() {
       {"replay-csv", kLive, "PATH", "write the plotted signals as CSV (atomically)", {"CSV file"}, 1, 1, cmd_replay_csv},
       {"board", kLive, "match|live|replay", "what the board shows: the match, the live robot or the replay",
        {"board mode (match, live, replay)"}, 1, 1, cmd_board},
+
+      {"teleop-connect", kTeleop, "ENDPOINT",
+       "drive the robot at this MotorController endpoint by hand (waits until it answers; fails after the connect timeout)",
+       {"endpoint (tcp://127.0.0.1:5557)"}, 1, 1, cmd_teleop_connect},
+      {"teleop-hold", kTeleop, "FORWARD TURN SECONDS",
+       "hold the dead-man for SECONDS (at most 60) with FORWARD and TURN in -1..1, then let go (the robot stops)",
+       {"FORWARD", "TURN", "SECONDS"}, 3, 3, cmd_teleop_hold},
+      {"teleop-estop", kTeleop, "", "emergency stop: the robot stops, latched until teleop-reset", {}, 0, 0, cmd_teleop_estop},
+      {"teleop-reset", kTeleop, "", "clear a latched emergency stop", {}, 0, 0, cmd_teleop_reset},
+      {"teleop-actuator", kTeleop, "NAME ANGLE_RAD", "set an actuator of the robot", {"actuator name", "ANGLE_RAD"}, 2, 2,
+       cmd_teleop_actuator},
+      {"teleop-disconnect", kTeleop, "", "stop driving by hand (a moving robot gets a stop)", {}, 0, 0, cmd_teleop_disconnect},
   };
 }
 

@@ -3,6 +3,7 @@
 #include "core/world/TeamFrame.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -306,7 +307,7 @@ std::optional<Shape> WorkbenchModel::selection_outline() const {
 
 bool WorkbenchModel::animating() const {
   return (session_ && session_->playing()) || (replay_ && replay_->playing()) || (training_ && !training_->done()) ||
-         live_ != nullptr;
+         live_ != nullptr || teleop_ != nullptr;
 }
 
 bool WorkbenchModel::connect_live(const std::string& endpoint) {
@@ -354,6 +355,47 @@ bool WorkbenchModel::open_replay(const std::string& path) {
 void WorkbenchModel::update_live(double wall_s) {
   if (live_) live_->update(live_clock_ ? live_clock_() : 0.0);
   if (replay_) replay_->update(wall_s);
+  update_teleop();
+}
+
+double WorkbenchModel::teleop_clock_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool WorkbenchModel::connect_teleop(const std::string& endpoint) {
+  if (!teleop_connector_) {
+    report(true, "teleop is not available here (no network layer)");
+    return false;
+  }
+  if (table_map_.kind != MapKind::Field || table_map_.robots.empty()) {
+    report(true, "teleop needs a field map with a robot (its speed limits)");
+    return false;
+  }
+  std::string error;
+  std::unique_ptr<telemetry::CommandLink> link = teleop_connector_(endpoint, error);
+  if (!link) {
+    report(true, "teleop: cannot connect to " + endpoint + ": " + error);
+    return false;
+  }
+  disconnect_teleop();
+  TeleopSessionOptions o;
+  o.limits = teleop_limits_for(table_map_);
+  teleop_ = std::make_unique<TeleopSession>(std::move(link), o, teleop_clock_s());
+  update_teleop();  // the first get_state leaves now
+  return true;
+}
+
+void WorkbenchModel::disconnect_teleop() {
+  if (teleop_) teleop_->close();
+  teleop_.reset();
+}
+
+void WorkbenchModel::update_teleop() {
+  if (!teleop_) return;
+  teleop_->set_refusal(session_ && session_->playing()
+                           ? "a match is playing in the workbench (Match tab): pause it to drive by hand"
+                           : "");
+  teleop_->update(teleop_clock_s());
 }
 
 int WorkbenchModel::shown_decision() const {

@@ -16,6 +16,7 @@
 #include "workbench/MapEditor.h"
 #include "workbench/TrainingJob.h"
 #include "workbench/MatchSession.h"
+#include "workbench/TeleopSession.h"
 
 namespace eurosim::workbench {
 
@@ -126,6 +127,24 @@ class WorkbenchModel {
   /// Per frame: polls the live view with the live clock, advances the replay by `wall_s`.
   void update_live(double wall_s);
 
+  // ---- Teleop (docs/workbench.md, "Teleop") -------------------------------------------------------------------
+  /// Opens a telemetry::CommandLink to a MotorController endpoint (app wires in net's ZeroMQ worker, with the
+  /// CURVE keys of the command line; tests a fake).
+  using TeleopConnector =
+      std::function<std::unique_ptr<telemetry::CommandLink>(const std::string& endpoint, std::string& error)>;
+  void set_teleop_connector(TeleopConnector connector) { teleop_connector_ = std::move(connector); }
+  /// Starts driving the robot at `endpoint` by hand, with the current field map's robot's limits; false with a
+  /// message when there is no network layer, no field map with a robot, or the endpoint is unusable.
+  bool connect_teleop(const std::string& endpoint);
+  /// Stops a robot being driven, then closes the link.
+  void disconnect_teleop();
+  TeleopSession* teleop() { return teleop_.get(); }
+  const TeleopSession* teleop() const { return teleop_.get(); }
+  /// Per frame (update_live calls it): refuses driving while the Match tab's match plays, updates the session.
+  void update_teleop();
+  /// The clock teleop runs on (steady, seconds). [Units: s]
+  static double teleop_clock_s();
+
   // ---- Messages -----------------------------------------------------------------------------------------------
   const std::vector<UserMessage>& messages() const { return messages_; }
   void report(bool error, std::string text);
@@ -170,6 +189,8 @@ class WorkbenchModel {
   Map live_map_;                      ///< the field the live view and the replay draw on
   std::unique_ptr<ReplaySession> replay_;
   std::string replay_path_;
+  TeleopConnector teleop_connector_;
+  std::unique_ptr<TeleopSession> teleop_;
   std::optional<learn::Evaluation> evaluation_;
   std::vector<std::string> evaluation_names_;
 };

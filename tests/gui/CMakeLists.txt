@@ -8,6 +8,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # BoardViewTest drives 
 add_executable(eurosim_gui_tests
   ScreenshotTest.cpp
   WorkbenchScreenshotTest.cpp
+  TeleopScreenshotTest.cpp
   ChartScreenshotTest.cpp
   ViewTransformTest.cpp
   PolygonFillTest.cpp

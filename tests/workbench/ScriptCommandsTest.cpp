@@ -107,7 +107,7 @@ TEST(ScriptCommands, NamesAreUniqueAndArgumentCountsConsistent) {
       EXPECT_EQ(static_cast<std::size_t>(c.max_args), c.args.size()) << c.name << ": every argument is named";
     }
   }
-  EXPECT_EQ(script_commands().size(), 60u);
+  EXPECT_EQ(script_commands().size(), 66u);
 }
 
 // Each command, given an argument it cannot take (or a model it cannot act on), reaches its handler and fails
@@ -179,6 +179,12 @@ TEST(ScriptCommands, EveryCommandReachesItsHandler) {
       {"replay-signals", {"replay-signals pose.x_mm", "replay-signals: no recording open"}},
       {"replay-csv", {"replay-csv out.csv", "replay-csv: no recording open"}},
       {"board", {"board live", "board: expected match, live (when connected)"}},
+      {"teleop-connect", {"teleop-connect tcp://127.0.0.1:5557", "teleop is not available here"}},
+      {"teleop-hold", {"teleop-hold 1 0 1", "teleop-hold: not connected"}},
+      {"teleop-estop", {"teleop-estop", "teleop-estop: not connected"}},
+      {"teleop-reset", {"teleop-reset", "teleop-reset: not connected"}},
+      {"teleop-actuator", {"teleop-actuator arm 1", "teleop-actuator: not connected"}},
+      {"teleop-disconnect", {"", ""}},  // never fails (TeleopScript.* checks its effect)
   };
   std::set<std::string> untested;
   for (const ScriptCommand& c : script_commands()) {
