@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "render/TeleopKeys.h"
 #include "render/Widgets.h"
 #include "render/WorkbenchUi.h"
 
@@ -22,16 +23,33 @@ constexpr Rgba kEstopRed{200, 30, 30};
 /// The ImGui 1.86 SDL backend indexes io.KeysDown by SDL scancode.
 bool down(SDL_Scancode key) { return ImGui::IsKeyDown(static_cast<int>(key)); }
 
-/// Hold Space (the dead-man) and drive with the arrows or WASD: up/W ahead, down/S back, left/A and right/D turn.
-telemetry::TeleopInput keyboard_input() {
-  telemetry::TeleopInput in;
-  in.deadman = down(SDL_SCANCODE_SPACE);
-  in.forward = (down(SDL_SCANCODE_UP) || down(SDL_SCANCODE_W) ? 1.0 : 0.0) - (down(SDL_SCANCODE_DOWN) || down(SDL_SCANCODE_S) ? 1.0 : 0.0);
-  in.turn = (down(SDL_SCANCODE_LEFT) || down(SDL_SCANCODE_A) ? 1.0 : 0.0) - (down(SDL_SCANCODE_RIGHT) || down(SDL_SCANCODE_D) ? 1.0 : 0.0);
-  return in;
+/// This frame's teleop keys (Esc: pressed now, not repeated).
+TeleopKeys keys_now() {
+  TeleopKeys k;
+  k.space = down(SDL_SCANCODE_SPACE);
+  k.up = down(SDL_SCANCODE_UP);
+  k.down = down(SDL_SCANCODE_DOWN);
+  k.left = down(SDL_SCANCODE_LEFT);
+  k.right = down(SDL_SCANCODE_RIGHT);
+  k.w = down(SDL_SCANCODE_W);
+  k.a = down(SDL_SCANCODE_A);
+  k.s = down(SDL_SCANCODE_S);
+  k.d = down(SDL_SCANCODE_D);
+  k.escape_pressed = ImGui::IsKeyPressed(static_cast<int>(SDL_SCANCODE_ESCAPE), false);
+  return k;
 }
 
 }  // namespace
+
+std::optional<telemetry::TeleopInput> teleop_input_from_keys(const TeleopKeys& k, bool armed, bool typing) {
+  if (!armed || typing) return std::nullopt;
+  telemetry::TeleopInput in;
+  in.deadman = k.space;
+  in.forward = (k.up || k.w ? 1.0 : 0.0) - (k.down || k.s ? 1.0 : 0.0);
+  in.turn = (k.left || k.a ? 1.0 : 0.0) - (k.right || k.d ? 1.0 : 0.0);
+  in.estop = k.escape_pressed;
+  return in;
+}
 
 void WorkbenchWindow::teleop_section() {
   Ui& u = *ui_;
@@ -69,14 +87,8 @@ void WorkbenchWindow::teleop_section() {
   if (t->estopped() && ImGui::Button("Reset##estop")) t->reset_estop();
 
   // The keys act only while armed, and never while a text field takes them (typing an endpoint).
-  ImGui::Checkbox("drive with the keys", &t->keys_armed);
-  ImGui::SameLine();
-  ImGui::TextDisabled("hold Space (dead-man) + arrows/WASD; Esc: e-stop");
-  const ImGuiIO& io = ImGui::GetIO();
-  if (t->keys_armed && !io.WantTextInput) {
-    if (ImGui::IsKeyPressed(static_cast<int>(SDL_SCANCODE_ESCAPE), false)) t->estop();
-    t->set_input(keyboard_input());
-  }
+  ImGui::Checkbox("drive with the keys: hold Space (dead-man) + arrows/WASD", &t->keys_armed);
+  if (const auto input = teleop_input_from_keys(keys_now(), t->keys_armed, ImGui::GetIO().WantTextInput)) t->set_input(*input);
   const telemetry::TeleopLimits& limits = t->limits();
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextDisabled("limits (map robot): %s mm/s, %s rad/s; one step of %s s queued at a time", num(limits.max_speed_mm_s, 0).c_str(),

@@ -1,6 +1,6 @@
 // The Live tab's teleop section under a (virtual) display, on a fake robot that answers at once: the big red
 // emergency-stop button, the connected state in the ok colour, and the latched emergency stop in the error
-// colour.
+// colour; and the keys' rule (no display needed): they act only while armed and not typing.
 #include <algorithm>
 #include <cstdlib>
 #include <memory>
@@ -8,6 +8,7 @@
 
 #include "core/telemetry/Commands.h"
 #include "render/Layout.h"
+#include "render/TeleopKeys.h"
 #include "tests/gui/ScreenshotUtil.h"
 
 namespace eurosim::render {
@@ -100,6 +101,33 @@ TEST(TeleopScreenshot, TheSectionShowsTheRedEmergencyStopAndTheLatchedState) {
   // Latched: the same button, and "not driving: emergency stop latched" in the error colour.
   EXPECT_GT(latched.count(kEstopRed), 0.8 * button_px);
   EXPECT_GT(latched.count(kError), 50);
+}
+
+TEST(TeleopKeys, TheKeysDriveOnlyWhileArmedAndNoTextFieldHasTheKeyboard) {
+  TeleopKeys k;
+  k.space = true;
+  k.up = true;
+  k.a = true;
+  EXPECT_FALSE(teleop_input_from_keys(k, false, false).has_value()) << "not armed";
+  EXPECT_FALSE(teleop_input_from_keys(k, true, true).has_value()) << "typing in a text field";
+  const std::optional<telemetry::TeleopInput> in = teleop_input_from_keys(k, true, false);
+  ASSERT_TRUE(in.has_value());
+  EXPECT_TRUE(in->deadman);
+  EXPECT_EQ(in->forward, 1.0);
+  EXPECT_EQ(in->turn, 1.0);
+  EXPECT_FALSE(in->estop);
+  // WASD as the arrows; opposite keys cancel; no Space, no dead-man; Esc the emergency stop.
+  TeleopKeys back;
+  back.s = true;
+  back.d = true;
+  back.left = true;
+  back.escape_pressed = true;
+  const std::optional<telemetry::TeleopInput> b = teleop_input_from_keys(back, true, false);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->forward, -1.0);
+  EXPECT_EQ(b->turn, 0.0);
+  EXPECT_FALSE(b->deadman);
+  EXPECT_TRUE(b->estop);
 }
 
 }  // namespace
