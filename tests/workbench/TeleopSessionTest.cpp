@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/cli/CliRun.h"
 #include "tests/core/TestUtil.h"
 #include "workbench/TeleopSession.h"
 #include "workbench/WorkbenchModel.h"
@@ -285,6 +286,19 @@ TEST(TeleopScript, TheCommandsDriveStopAndRefuseWithClearMessages) {
             "teleop-hold: move_to refused: autonomous: the robot plays a match and takes no motion commands");
   EXPECT_EQ(m.model.command("teleop-disconnect"), "");
   EXPECT_EQ(m.model.teleop(), nullptr);
+}
+
+// ---- eurosim gui's teleop keys ---------------------------------------------------------------------------------
+
+TEST(TeleopCli, GuiKeysGoTogetherAndABadKeyFileIsExitTwoBeforeAnyWindow) {
+  const test::CliRun one = test::run_eurosim("gui --client-key /nonexistent/client.secret --screenshot out.png");
+  if (one.err.find("this build has no GUI") != std::string::npos) GTEST_SKIP() << "-DEUROSIM_GUI=OFF: no window, no teleop section";
+  EXPECT_EQ(one.exit_code, 2);
+  EXPECT_NE(one.err.find("--client-key and --server-public-key go together"), std::string::npos) << one.err;
+  const test::CliRun bad =
+      test::run_eurosim("gui --client-key /nonexistent/client.secret --server-public-key /nonexistent/server.public --screenshot out.png");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("/nonexistent/client.secret: cannot open"), std::string::npos) << bad.err;
 }
 
 }  // namespace
