@@ -152,6 +152,7 @@ void WorkbenchWindow::live_tab() {
     live_details(live->state(), live->ghosts());
     live_signals(*live, u.live_signals_all_history, u.live_signals_csv_path, model_);
   }
+  teleop_section();
   ImGui::Separator();
   ImGui::TextUnformatted("Replay a recording or a match record (eurosim sim --record)");
   ImGui::SetNextItemWidth(240);

@@ -30,6 +30,9 @@ struct WorkbenchWindow::Ui {
   std::string signals_csv_path = "signals.csv";
   std::string live_signals_csv_path = "live-signals.csv";
   bool live_signals_all_history = false;  ///< the live signals' time axis: all the history, not the last 30 s
+  std::string teleop_endpoint = "tcp://127.0.0.1:5557";  ///< render/TeleopPanel.cpp
+  std::string teleop_actuator = "arm";
+  float teleop_angle_rad = 0.0f;
   OverlayTexture board_cache;  ///< the field, elements and NavMesh overlay of the shown tick
   // Match form.
   int seed = 1;
