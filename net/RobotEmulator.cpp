@@ -197,18 +197,7 @@ void RobotEmulator::sample_match(double t_s, double wall_s) {
   // joined late (or lost messages) has the whole board within a second.
   if (t_s - last_board_resend_s_ >= 1.0) {
     last_board_resend_s_ = t_s;
-    std::vector<const match::ElementChange*> latest(map_.elements.size(), nullptr);
-    for (const match::ElementChange& c : match_->element_changes()) {
-      if (c.element < latest.size()) latest[c.element] = &c;
-    }
-    for (const match::ElementChange* c : latest) {
-      if (c != nullptr) queue_frame(match::element_message(*match_, *c, frame), wall_s);
-    }
-    std::array<const match::ScoreChange*, 2> scores{};
-    for (const match::ScoreChange& c : match_->score_changes()) scores[static_cast<std::size_t>(c.team) % 2] = &c;
-    for (const match::ScoreChange* c : scores) {
-      if (c != nullptr) queue_frame(match::score_message(*c, frame), wall_s);
-    }
+    for (const telemetry::Message& m : match::board_messages(*match_, frame)) queue_frame(m, wall_s);
   }
 }
 

@@ -1,5 +1,7 @@
 #include "core/match/MatchRecord.h"
 
+#include <array>
+
 #include <nlohmann/json.hpp>
 
 #include "core/common/Hash.h"
@@ -23,19 +25,6 @@ std::string header_line(const RecordHeader& h) {
   return dump_json(j) + "\n";
 }
 
-/// One tick's messages in record order: both poses, the controller, the sensors, the match.
-std::string tick_lines(const TickRecord& r, const RecordHeader& h) {
-  std::string out = telemetry::match_record_line(r.t, pose_message(r.ours, h.frame));
-  out += telemetry::match_record_line(r.t, pose_message(r.opponent, h.frame));
-  // A simulated robot has no MotorController queue: driving and queue_length stay unset (not written).
-  out += telemetry::match_record_line(r.t, telemetry::ControllerMsg{r.ours.name, to_string(r.ours.state), r.ours.target, false, 0,
-                                                      r.ours.gripper_closed, r.ours.arm_out, r.ours.final_drive});
-  const bool swap = h.frame != nullptr && h.frame->mirrored;  // a mirror swaps left and right
-  out += telemetry::match_record_line(r.t, telemetry::SensorsMsg{r.ours.name, r.sensors[0], r.sensors[swap ? 2 : 1], r.sensors[swap ? 1 : 2]});
-  out += telemetry::match_record_line(r.t, telemetry::MatchMsg{r.t, r.score_ours, r.score_opponent, h.team});
-  return out;
-}
-
 }  // namespace
 
 telemetry::ElementMsg element_message(const Match& m, const ElementChange& c, const OwnFrame* frame) {
@@ -51,27 +40,68 @@ telemetry::ScoreMsg score_message(const ScoreChange& c, const OwnFrame* frame) {
   return {to_string(team), b.stands, b.spotlights, b.clapperboards, b.popcorn, b.carpets, b.climbing, b.bonus, b.penalties, b.total};
 }
 
-std::string record_to_jsonl(const Match& m, const RecordHeader& h) {
-  std::string out = header_line(h);
-  std::size_t e = 0, el = 0, sc = 0;
+std::vector<telemetry::Message> tick_messages(const TickRecord& r, const RecordHeader& h) {
+  const bool swap = h.frame != nullptr && h.frame->mirrored;  // a mirror swaps left and right
+  // A simulated robot has no MotorController queue: driving and queue_length stay unset (not written).
+  return {pose_message(r.ours, h.frame), pose_message(r.opponent, h.frame),
+          telemetry::ControllerMsg{r.ours.name, to_string(r.ours.state), r.ours.target, false, 0, r.ours.gripper_closed,
+                                   r.ours.arm_out, r.ours.final_drive},
+          telemetry::SensorsMsg{r.ours.name, r.sensors[0], r.sensors[swap ? 2 : 1], r.sensors[swap ? 1 : 2]},
+          telemetry::MatchMsg{r.t, r.score_ours, r.score_opponent, h.team}};
+}
+
+std::vector<telemetry::Message> board_messages(const Match& m, const OwnFrame* frame) {
+  std::vector<const ElementChange*> latest(m.map().elements.size(), nullptr);
+  for (const ElementChange& c : m.element_changes()) {
+    if (c.element < latest.size()) latest[c.element] = &c;
+  }
+  std::vector<telemetry::Message> out;
+  for (const ElementChange* c : latest) {
+    if (c != nullptr) out.push_back(element_message(m, *c, frame));
+  }
+  std::array<const ScoreChange*, 2> scores{};
+  for (const ScoreChange& c : m.score_changes()) scores[static_cast<std::size_t>(c.team) % 2] = &c;
+  for (const ScoreChange* c : scores) {
+    if (c != nullptr) out.push_back(score_message(*c, frame));
+  }
+  return out;
+}
+
+void RecordStream::changes_until(const Match& m, double t_s, std::vector<TimedMessage>& out) {
+  // The events in the order they happened, then the element and score changes.
   const auto& events = m.events();
   const auto& elements = m.element_changes();
   const auto& scores = m.score_changes();
-  // Up to time `t`: the events in the order they happened, then the element and score changes.
-  const auto until = [&](double t) {
-    for (; e < events.size() && events[e].t <= t + 1e-9; ++e) out += telemetry::match_record_line(events[e].t, event_message(events[e]));
-    for (; el < elements.size() && elements[el].t <= t + 1e-9; ++el) {
-      out += telemetry::match_record_line(elements[el].t, element_message(m, elements[el], h.frame));
-    }
-    for (; sc < scores.size() && scores[sc].t <= t + 1e-9; ++sc) {
-      out += telemetry::match_record_line(scores[sc].t, score_message(scores[sc], h.frame));
-    }
-  };
-  for (const TickRecord& r : m.record()) {
-    until(r.t);
-    out += tick_lines(r, h);
+  const double t = t_s + 1e-9;
+  for (; events_ < events.size() && events[events_].t <= t; ++events_) out.push_back({events[events_].t, event_message(events[events_])});
+  for (; elements_ < elements.size() && elements[elements_].t <= t; ++elements_) {
+    out.push_back({elements[elements_].t, element_message(m, elements[elements_], header_.frame)});
   }
-  until(1e300);
+  for (; scores_ < scores.size() && scores[scores_].t <= t; ++scores_) {
+    out.push_back({scores[scores_].t, score_message(scores[scores_], header_.frame)});
+  }
+}
+
+std::size_t RecordStream::next(const Match& m, std::vector<TimedMessage>& out, std::size_t max_ticks) {
+  std::size_t n = 0;
+  for (const auto& ticks = m.record(); ticks_ < ticks.size() && n < max_ticks; ++ticks_, ++n) {
+    changes_until(m, ticks[ticks_].t, out);
+    for (telemetry::Message& msg : tick_messages(ticks[ticks_], header_)) out.push_back({ticks[ticks_].t, std::move(msg)});
+  }
+  return n;
+}
+
+std::string record_to_jsonl(const Match& m, const RecordHeader& h) {
+  std::string out = header_line(h);
+  RecordStream stream(h);
+  std::vector<TimedMessage> messages;  // one tick's at a time: a whole match's would be megabytes
+  const auto write = [&] {
+    for (const TimedMessage& msg : messages) out += telemetry::match_record_line(msg.t, msg.message);
+    messages.clear();
+  };
+  while (stream.next(m, messages, 1) > 0) write();
+  stream.rest(m, messages);
+  write();
   return out;
 }
 

@@ -3,8 +3,10 @@
 /// kMatchRecordVersion), then one message per line in the topic schema the live telemetry uses
 /// (`{"t": seconds, "topic": ..., "payload": {..., "v": 1}}`, written by telemetry::match_record_line), so
 /// one writer and one replay path serve a simulated match and a recorded robot.
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/match/Match.h"
 #include "core/telemetry/Telemetry.h"
@@ -32,6 +34,40 @@ std::string record_to_jsonl(const Match& m, const RecordHeader& header);
 /// green robot's match; null: as played). The emulator sends them and records store them.
 telemetry::ElementMsg element_message(const Match& m, const ElementChange& c, const OwnFrame* frame);
 telemetry::ScoreMsg score_message(const ScoreChange& c, const OwnFrame* frame);
+
+/// One tick's messages in record order: both poses, the controller, the sensors, the match (in table
+/// coordinates with `header.frame`).
+std::vector<telemetry::Message> tick_messages(const TickRecord& r, const RecordHeader& header);
+
+/// The latest state of every element that changed so far, then both teams' scores (those that changed): the
+/// whole board for a viewer that joined late or lost messages. Table coordinates with `frame` (null: as played).
+std::vector<telemetry::Message> board_messages(const Match& m, const OwnFrame* frame);
+
+/// One message of a match record and its match time. [Units: s]
+struct TimedMessage {
+  double t = 0.0;
+  telemetry::Message message;
+};
+
+/// A match record as a stream of messages, the one source of record_to_jsonl's lines and of a match's live
+/// telemetry (`eurosim sim --robot --telemetry`): after every Match::step(), next() gives what the match
+/// logged since the last call in record order: up to each tick's time its new events, element changes and
+/// score changes, then the tick's messages (tick_messages).
+class RecordStream {
+ public:
+  explicit RecordStream(RecordHeader header) : header_(std::move(header)) {}
+  /// Appends the messages of the ticks recorded since the last call (at most `max_ticks` of them) to `out`;
+  /// the number of ticks given.
+  std::size_t next(const Match& m, std::vector<TimedMessage>& out, std::size_t max_ticks = SIZE_MAX);
+  /// Appends every change and event not given yet (those after the last tick) to `out`.
+  void rest(const Match& m, std::vector<TimedMessage>& out) { changes_until(m, 1e300, out); }
+
+ private:
+  void changes_until(const Match& m, double t_s, std::vector<TimedMessage>& out);
+
+  RecordHeader header_;
+  std::size_t ticks_ = 0, events_ = 0, elements_ = 0, scores_ = 0;
+};
 
 /// FNV-1a 64 of the record text, as 16 hex digits: the golden hash of determinism tests.
 std::string record_hash(const std::string& jsonl);

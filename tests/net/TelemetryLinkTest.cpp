@@ -4,6 +4,7 @@
 #include <map>
 
 #include "tests/net/NetTestUtil.h"
+#include "net/TelemetryPublisher.h"
 #include "net/TelemetrySubscriber.h"
 #include "core/telemetry/LiveState.h"
 
@@ -108,6 +109,25 @@ TEST(TelemetryLink, PublisherRestartShowsAGapThenResumesByItself) {
   const auto t0 = std::chrono::steady_clock::now();
   sub->stop();
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));  // a hang bound, not a speed check
+}
+
+TEST(TelemetryLink, APublisherWaitsForItsFirstSubscriberAndWhatItSendsThenArrives) {
+  net::PublisherOptions o;
+  o.endpoint = kAnyLoopbackPort;
+  std::string error;
+  auto pub = net::TelemetryPublisher::bind(o, error);
+  ASSERT_NE(pub, nullptr) << error;
+  EXPECT_FALSE(pub->wait_for_subscriber(std::chrono::milliseconds(50))) << "nobody has subscribed";
+  auto sub = subscribe(pub->endpoint());
+  ASSERT_TRUE(pub->wait_for_subscriber(std::chrono::seconds(20)));
+  EXPECT_TRUE(pub->wait_for_subscriber(std::chrono::milliseconds(0))) << "once subscribed, always true";
+  // The very first frame after the wait arrives: nothing is lost to the slow joiner.
+  pub->send(telemetry::encode(telemetry::EventMsg{"main", "state", "first"}, 1.0));
+  std::vector<net::ReceivedFrame> frames;
+  ASSERT_TRUE(wait_until([&] { return sub->drain(frames) > 0 || !frames.empty(); }));
+  EXPECT_EQ(frames.front().frame.topic, "event");
+  EXPECT_NE(frames.front().frame.payload.find("\"first\""), std::string::npos);
+  sub->stop();
 }
 
 }  // namespace
