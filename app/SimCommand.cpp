@@ -22,7 +22,10 @@
 #include "core/match/Match.h"
 #include "core/match/MatchRecord.h"
 #include "core/match/NavMeshNavigator.h"
+#include "net/Endpoint.h"
 #include "net/RemoteMotors.h"
+#include "net/TelemetryPublisher.h"
+#include "net/TelemetrySubscriber.h"
 
 #include <thread>
 
@@ -79,6 +82,9 @@ struct SimArgs {
   std::string robot;              ///< MotorController endpoint: drive a real robot (or the emulator) in real time
   std::string client_key;         ///< CURVE: our secret key file
   std::string server_public_key;  ///< CURVE: the robot's public key file
+  std::string telemetry;          ///< with --robot: PUB endpoint the match's telemetry is published on
+  double telemetry_wait_s = 2.0;  ///< how long to wait for a first subscriber before the match starts [Units: s]
+  bool allow_remote = false;      ///< --telemetry may bind other than loopback
   double duration_s = 90.0;
 };
 
@@ -119,6 +125,67 @@ int robot_exit_code(const net::RemoteMotors& remote, const std::string& endpoint
     return kExitConnectionLost;
   }
   return kExitOk;
+}
+
+/// --telemetry: the match record's messages sent as the match plays (what a robot's own AI would publish),
+/// and the latest board and both scores again once a second of match time for viewers that joined late.
+class MatchPublisher {
+ public:
+  MatchPublisher(std::unique_ptr<net::TelemetryPublisher> pub, const match::RecordHeader& header)
+      : pub_(std::move(pub)), header_(header), stream_(header) {}
+  net::TelemetryPublisher& socket() { return *pub_; }
+
+  /// Sends what the last step(s) logged, stamped with the wall clock.
+  void after_step(const match::Match& m) {
+    const double wall_s = net::wall_clock_s();
+    batch_.clear();
+    stream_.next(m, batch_);
+    for (const match::TimedMessage& msg : batch_) pub_->send(telemetry::encode(msg.message, wall_s));
+    if (m.time() - last_board_s_ < 1.0) return;
+    last_board_s_ = m.time();
+    for (const telemetry::Message& msg : match::board_messages(m, header_.frame)) pub_->send(telemetry::encode(msg, wall_s));
+  }
+
+ private:
+  std::unique_ptr<net::TelemetryPublisher> pub_;
+  match::RecordHeader header_;
+  match::RecordStream stream_;
+  std::vector<match::TimedMessage> batch_;
+  double last_board_s_ = 0.0;
+};
+
+/// How long the publisher may still deliver the last messages when sim exits.
+constexpr int kTelemetryLingerMs = 1000;
+
+/// Binds --telemetry; null (after printing why, naming the endpoint) when it cannot: `code` is 2 for an
+/// endpoint the bind guard refuses, 1 for one that cannot be bound (a port in use), as `eurosim robot` does.
+std::unique_ptr<net::TelemetryPublisher> bind_telemetry(const SimArgs& a, int& code) {
+  if (const std::string why = net::check_bind_endpoint(a.telemetry, a.allow_remote); !why.empty()) {
+    std::cerr << "eurosim sim: --telemetry: " << why << "\n";
+    code = kExitBadInput;
+    return nullptr;
+  }
+  net::PublisherOptions o;
+  o.endpoint = a.telemetry;
+  o.allow_remote = a.allow_remote;
+  o.linger_ms = kTelemetryLingerMs;
+  o.send_hwm = 100000;  // a viewer that stalls a moment loses nothing: a whole match is ~50,000 messages
+  std::string error;
+  std::unique_ptr<net::TelemetryPublisher> pub = net::TelemetryPublisher::bind(o, error);
+  if (!pub) {
+    std::cerr << "eurosim sim: --telemetry: " << error << "\n";
+    code = kExitFailure;
+  }
+  return pub;
+}
+
+/// Prints the bound endpoint (parents read it, useful with port `*`) and waits for a first subscriber.
+void wait_for_viewer(net::TelemetryPublisher& pub, double wait_s) {
+  std::cout << "telemetry " << pub.endpoint() << std::endl;
+  if (pub.wait_for_subscriber(std::chrono::milliseconds(static_cast<long>(wait_s * 1000.0)))) return;
+  std::cerr << "eurosim sim: no telemetry subscriber on " << pub.endpoint() << " within " << wait_s
+            << " s: starting anyway (a viewer that joins later has the board and scores within a second, not the "
+               "events before it joined)\n";
 }
 
 int run_sim(const SimArgs& a) {
@@ -175,6 +242,12 @@ int run_sim(const SimArgs& a) {
   int collisions = 0;
   config.duration_s = a.duration_s;
   std::shared_ptr<net::RemoteMotors> remote;  // --robot: its drives, and whether they ever answered
+  std::optional<MatchPublisher> publisher;     // --telemetry
+  const match::RecordHeader header{map->name, a.seed, a.opponent, version_string(), to_string(table_ours), &frame};
+  if (!a.telemetry.empty() && a.robot.empty()) {
+    std::cerr << "eurosim sim: --telemetry: only a match on a robot (--robot) plays in real time and publishes\n";
+    return kExitBadInput;
+  }
   if (!a.robot.empty()) {
     if (a.runs != 1) {
       std::cerr << "eurosim sim: --runs: a match on a real robot is one match (got " << a.runs << ")\n";
@@ -194,7 +267,14 @@ int run_sim(const SimArgs& a) {
     remote = std::make_shared<net::RemoteMotors>(o, table->field);
     config.motors = remote;
     if (frame.mirrored) config.motors = std::make_shared<match::MirroredMotors>(remote, frame.mirror);
+    if (!a.telemetry.empty()) {
+      int code = kExitOk;
+      std::unique_ptr<net::TelemetryPublisher> pub = bind_telemetry(a, code);
+      if (!pub) return code;
+      publisher.emplace(std::move(pub), header);
+    }
     std::cout << "driving the robot at " << a.robot << " in real time for " << a.duration_s << " s\n";
+    if (publisher) wait_for_viewer(publisher->socket(), a.telemetry_wait_s);
   }
   match::NavMeshNavigatorFactory navigators;  // each mesh is built once for all the matches
   const auto t0 = std::chrono::steady_clock::now();
@@ -207,6 +287,7 @@ int run_sim(const SimArgs& a) {
       for (int k = 1; !m.finished(); ++k) {
         std::this_thread::sleep_until(start + std::chrono::duration<double>(k * config.tick_s));
         m.step();
+        if (publisher) publisher->after_step(m);
         // A robot that never answered within the connect timeout is not coming: stop (exit 3) instead of
         // waiting out the match one unanswered request per tick.
         if (remote->answered() == 0 && std::chrono::steady_clock::now() - start > kConnectTimeout) {
@@ -229,7 +310,7 @@ int run_sim(const SimArgs& a) {
     if (a.runs == 1) {
       if (!a.record.empty()) {
         const WriteResult w = write_file_atomically(
-            a.record, match::record_to_jsonl(m, {map->name, config.seed, a.opponent, version_string(), to_string(table_ours), &frame}));
+            a.record, match::record_to_jsonl(m, header));
         if (!w.ok) {
           std::cerr << w.error << "\n";
           return kExitFailure;
@@ -252,6 +333,7 @@ int run_sim(const SimArgs& a) {
         print_breakdown(m, ours, table_ours);
         std::cout << "\n  emergency stops " << m.emergency_stops() << ", collisions " << m.collisions() << "\n";
         if (!a.record.empty()) std::cout << "  record written to " << a.record << "\n";
+        if (publisher) std::cout << "  telemetry: " << publisher->socket().sent() << " messages published on " << publisher->socket().endpoint() << "\n";
       }
     }
   }
@@ -337,6 +419,17 @@ void add_sim_command(CLI::App& app, Action& action) {
                   "e.g. tcp://127.0.0.1:5557");
   cmd->add_option("--client-key", a->client_key, "With --robot and CURVE: our secret key file (eurosim keys generate)");
   cmd->add_option("--server-public-key", a->server_public_key, "With --robot and CURVE: the robot's public key file");
+  cmd->add_option("--telemetry", a->telemetry,
+                  "With --robot: publish the match's telemetry as it plays (the topics and payloads of its match record: "
+                  "pose, controller, sensors, match, event, element, score), and the board and both scores again every "
+                  "second, on a PUB socket bound here, e.g. tcp://127.0.0.1:5556 (port * lets the OS choose; the bound "
+                  "endpoint is printed as `telemetry ENDPOINT`); no CURVE");
+  cmd->add_option("--telemetry-wait", a->telemetry_wait_s,
+                  "With --telemetry: wait up to this many seconds for a first subscriber before the match starts (a "
+                  "PUB socket drops what it sends before a subscriber has joined); without one it starts anyway")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
+  cmd->add_flag("--allow-remote", a->allow_remote, "With --telemetry: allow binding addresses other than loopback");
   cmd->add_option("--duration", a->duration_s, "Match length in seconds")->check(CLI::Range(0.1, 90.0))->capture_default_str();
   cmd->add_option("--runs", a->runs, "Matches (seeds seed, seed+1, ...); more than one prints statistics")
       ->check(CLI::Range(1, 1000000))
@@ -344,8 +437,10 @@ void add_sim_command(CLI::App& app, Action& action) {
   cmd->add_option("--record", a->record, "Write the match record (JSON Lines) of a single match");
   cmd->add_flag("--no-emergency-stop", a->no_emergency_stop, "Disable the emergency stop");
   cmd->add_flag("--json", a->json, "Print JSON");
-  cmd->footer("Exit codes: 0 ok, 1 cannot write the record, 2 bad input; with --robot also 3 the robot never "
-              "answered, 4 the robot stopped answering and had not answered again at the end.");
+  cmd->footer("Exit codes: 0 ok, 1 cannot write the record or bind --telemetry (a port in use), 2 bad input (a "
+              "--telemetry endpoint that is not loopback without --allow-remote, or not tcp/ipc/inproc); with --robot "
+              "also 3 the robot never answered (within 2 s of the match's start), 4 the robot stopped answering and had "
+              "not answered again at the end.");
   cmd->callback([&action, a] { action = [a] { return run_sim(*a); }; });
 }
 

@@ -10,8 +10,9 @@ add_executable(eurosim_net_tests
   RobotProcessTest.cpp
   RemoteMotorsTest.cpp
   TeleopProcessTest.cpp
+  SimTelemetryProcessTest.cpp
 )
-target_link_libraries(eurosim_net_tests PRIVATE eurosim::net GTest::gtest_main)
+target_link_libraries(eurosim_net_tests PRIVATE eurosim::net eurosim::workbench GTest::gtest_main)
 target_compile_definitions(eurosim_net_tests PRIVATE
   EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}"
   EUROSIM_BINARY="$<TARGET_FILE:eurosim>"

@@ -16,10 +16,11 @@ extern char** environ;
 
 namespace eurosim::test {
 
-/// A child process with its stdout on a pipe; killed (SIGKILL) if the test forgets to wait for it.
+/// A child process with its stdout (and with `with_stderr` its stderr too) on a pipe; killed (SIGKILL) if
+/// the test forgets to wait for it.
 class Child {
  public:
-  explicit Child(std::vector<std::string> args) {
+  explicit Child(std::vector<std::string> args, bool with_stderr = false) {
     args.insert(args.begin(), EUROSIM_BINARY);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -29,6 +30,7 @@ class Child {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+    if (with_stderr) posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
     posix_spawn_file_actions_addclose(&actions, fds[0]);
     EXPECT_EQ(posix_spawn(&pid_, EUROSIM_BINARY, &actions, nullptr, argv.data(), environ), 0);
     posix_spawn_file_actions_destroy(&actions);

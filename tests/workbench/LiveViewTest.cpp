@@ -5,6 +5,7 @@
 #include <deque>
 
 #include "tests/core/TestUtil.h"
+#include "tests/workbench/ReplayCompare.h"
 #include "core/match/MatchRecord.h"
 #include "core/match/NavMeshNavigator.h"
 #include "core/motion/MotionModel.h"
@@ -169,8 +170,7 @@ TEST(ReplaySession, TheReplayedBoardAndScorePerRuleAreTheMatchsAtEveryEvent) {
     struct Moment {
       double t;
       BoardState board;
-      int ours, theirs;
-      ScoreBreakdown ours_by_rule;
+      ScoreBreakdown ours, theirs;
     };
     std::vector<Moment> moments;
     std::size_t seen = 0;
@@ -178,8 +178,7 @@ TEST(ReplaySession, TheReplayedBoardAndScorePerRuleAreTheMatchsAtEveryEvent) {
       m.step();
       if (m.events().size() == seen) continue;
       seen = m.events().size();
-      moments.push_back({m.time(), m.board(), m.score(m.our_team()).total, m.score(opposite(m.our_team())).total,
-                         m.score(m.our_team())});
+      moments.push_back({m.time(), m.board(), m.score(m.our_team()), m.score(opposite(m.our_team()))});
     }
     const std::string team = green ? "green" : "yellow";
     const telemetry::RecordingContents rec =
@@ -190,43 +189,16 @@ TEST(ReplaySession, TheReplayedBoardAndScorePerRuleAreTheMatchsAtEveryEvent) {
     int held_seen = 0;
     for (const Moment& at : moments) {
       r.seek(at.t);
-      const BoardState shown = board_from_telemetry(table, r.state());
-      ASSERT_EQ(shown.elements.size(), at.board.elements.size());
-      for (std::size_t k = 0; k < at.board.elements.size(); ++k) {
-        // The engine plays green on the mirror image, under the table's names: match elements by name.
-        const std::string& name = frame.map.elements[k].name;
-        const auto i = static_cast<std::size_t>(
-            std::find_if(table.elements.begin(), table.elements.end(), [&](const Element& e) { return e.name == name; }) -
-            table.elements.begin());
-        ASSERT_LT(i, table.elements.size()) << name;
-        const ElementState& want = at.board.elements[k];
-        const ElementState& got = shown.elements[i];
-        const std::string where = team + " t=" + std::to_string(at.t) + " " + name;
-        EXPECT_EQ(got.held_by, want.held_by) << where;
-        EXPECT_EQ(got.closed, want.closed) << where;
-        EXPECT_EQ(got.popcorn, want.popcorn) << where;
-        EXPECT_EQ(got.stack, want.stack) << where;
-        EXPECT_EQ(got.level, want.level) << where;
-        EXPECT_EQ(got.steps_covered, want.steps_covered) << where;
-        if (want.on_table()) {
-          const Vec2 p = frame.point(want.position_mm);
-          EXPECT_NEAR(got.position_mm.x, p.x, 1e-6) << where;
-          EXPECT_NEAR(got.position_mm.y, p.y, 1e-6) << where;
-        } else {
-          ++held_seen;
-        }
-      }
-      // The score per rule of our team, as the score topic last said it.
-      const auto& by_rule = r.state().scores()[green ? 1 : 0];
-      ASSERT_TRUE(by_rule) << team;
-      EXPECT_EQ(by_rule->total, at.ours) << team << " t=" << at.t;
-      EXPECT_EQ(by_rule->stands, at.ours_by_rule.stands);
-      EXPECT_EQ(by_rule->carpets, at.ours_by_rule.carpets);
-      EXPECT_EQ(by_rule->clapperboards, at.ours_by_rule.clapperboards);
-      EXPECT_EQ(by_rule->popcorn, at.ours_by_rule.popcorn);
-      const auto& theirs = r.state().scores()[green ? 0 : 1];
-      ASSERT_TRUE(theirs);
-      EXPECT_EQ(theirs->total, at.theirs);
+      const std::string where = team + " t=" + std::to_string(at.t);
+      // The engine plays green on the mirror image, under the table's names: compared on the table.
+      held_seen += test::expect_same_elements(table, board_from_telemetry(table, r.state()),
+                                              test::table_board(table, frame, at.board), where);
+      // Both teams' score per rule, as the score topic last said it.
+      const auto score = [&](Team engine_team, const ScoreBreakdown& b) {
+        return match::score_message({at.t, engine_team, b}, &frame);
+      };
+      test::expect_same_score(r.state().scores()[green ? 1 : 0], score(m.our_team(), at.ours), where);
+      test::expect_same_score(r.state().scores()[green ? 0 : 1], score(opposite(m.our_team()), at.theirs), where);
     }
     EXPECT_GT(held_seen, 0) << team;  // the match did pick things up
   }
