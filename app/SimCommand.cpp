@@ -439,7 +439,8 @@ void add_sim_command(CLI::App& app, Action& action) {
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->footer("Exit codes: 0 ok, 1 cannot write the record or bind --telemetry (a port in use), 2 bad input (a "
               "--telemetry endpoint that is not loopback without --allow-remote, or not tcp/ipc/inproc); with --robot "
-              "also 3 the robot never answered (within 2 s of the match's start), 4 the robot stopped answering and had "
+              "also 3 the robot never answered (within 2 s of the match's start, which with --telemetry comes after "
+              "the --telemetry-wait), 4 the robot stopped answering and had "
               "not answered again at the end.");
   cmd->callback([&action, a] { action = [a] { return run_sim(*a); }; });
 }
