@@ -11,6 +11,7 @@ add_executable(eurosim_net_tests
   RemoteMotorsTest.cpp
   TeleopProcessTest.cpp
   TeleopLinkTest.cpp
+  SimTelemetryProcessTest.cpp
 )
 target_link_libraries(eurosim_net_tests PRIVATE eurosim::net eurosim::workbench GTest::gtest_main)
 target_compile_definitions(eurosim_net_tests PRIVATE
