@@ -171,6 +171,8 @@ void RobotEmulator::sample_match(double t_s, double wall_s) {
   const Pose theirs = frame_.pose(r.opponent.pose);
   const bool swap = frame_.mirrored;
   if (options_.keep_log) log_.push_back({wall_s, ours});
+  // A new plan (route or action) goes before the pose it starts from, as in a match record.
+  if (auto plan = plans_.next(r.ours, frame_.mirrored ? &frame_ : nullptr)) queue_frame(std::move(*plan), wall_s);
   queue_frame(telemetry::PoseMsg{r.ours.name, ours, r.ours.moving}, wall_s);
   queue_frame(telemetry::PoseMsg{r.opponent.name, theirs, r.opponent.moving}, wall_s);
   queue_frame(telemetry::SensorsMsg{r.ours.name, r.sensors[0], r.sensors[swap ? 2 : 1], r.sensors[swap ? 1 : 2]}, wall_s);

@@ -16,6 +16,7 @@
 #include "net/EmulatedMotors.h"
 #include "net/TelemetryPublisher.h"
 #include "core/match/Match.h"
+#include "core/match/MatchRecord.h"
 #include "core/world/TeamFrame.h"
 #include "core/match/NavMeshNavigator.h"
 #include "core/world/Map.h"
@@ -93,6 +94,7 @@ class RobotEmulator {
   std::size_t events_sent_ = 0;
   std::size_t elements_sent_ = 0;
   std::size_t scores_sent_ = 0;
+  match::PlanMessages plans_;  ///< our robot's plan messages (autonomous)
   double last_board_resend_s_ = -1e9;
   std::vector<TruePose> log_;
   std::vector<Delayed> delayed_;  // in due order

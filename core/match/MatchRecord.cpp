@@ -1,5 +1,6 @@
 #include "core/match/MatchRecord.h"
 
+#include <algorithm>
 #include <array>
 
 #include <nlohmann/json.hpp>
@@ -82,10 +83,29 @@ void RecordStream::changes_until(const Match& m, double t_s, std::vector<TimedMe
   }
 }
 
+std::optional<telemetry::PlanMsg> PlanMessages::next(const RobotSnapshot& r, const OwnFrame* frame) {
+  // The same plan while the action and its target stay and the path is what is left of the last one.
+  const bool same_action = started_ && r.decision == decision_ && r.plan_step == step_ && r.target == target_;
+  const bool path_left = r.path.size() <= path_.size() && std::equal(r.path.begin(), r.path.end(), path_.end() - static_cast<std::ptrdiff_t>(r.path.size()),
+                                                                      [](const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; });
+  const bool changed = !same_action || !path_left;
+  started_ = true;
+  decision_ = r.decision;
+  step_ = r.plan_step;
+  target_ = r.target;
+  path_ = r.path;
+  if (!changed || r.target.empty()) return std::nullopt;
+  telemetry::PlanMsg msg{r.name, r.target, {r.target}, {}};
+  msg.path_mm.reserve(r.path.size());
+  for (const Vec2& p : r.path) msg.path_mm.push_back(frame != nullptr ? frame->point(p) : p);
+  return msg;
+}
+
 std::size_t RecordStream::next(const Match& m, std::vector<TimedMessage>& out, std::size_t max_ticks) {
   std::size_t n = 0;
   for (const auto& ticks = m.record(); ticks_ < ticks.size() && n < max_ticks; ++ticks_, ++n) {
     changes_until(m, ticks[ticks_].t, out);
+    if (auto plan = plans_.next(ticks[ticks_].ours, header_.frame)) out.push_back({ticks[ticks_].t, std::move(*plan)});
     for (telemetry::Message& msg : tick_messages(ticks[ticks_], header_)) out.push_back({ticks[ticks_].t, std::move(msg)});
   }
   return n;

@@ -5,6 +5,7 @@
 /// one writer and one replay path serve a simulated match and a recorded robot.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,8 @@ struct RecordHeader {
 };
 
 /// Every tick as "pose" (both robots), "controller", "sensors" and "match" messages, plus every event as an
-/// "event" message, every element change as an "element" message and every score change as a "score"
-/// message at its time, in time order.
+/// "event" message, every element change as an "element" message, every score change as a "score"
+/// message at its time, and our robot's "plan" whenever it changes (PlanMessages), in time order.
 std::string record_to_jsonl(const Match& m, const RecordHeader& header);
 
 /// The telemetry of an element change and of a score change, in table coordinates (`frame` mirrors back a
@@ -42,6 +43,23 @@ std::vector<telemetry::Message> tick_messages(const TickRecord& r, const RecordH
 /// The latest state of every element that changed so far, then both teams' scores (those that changed): the
 /// whole board for a viewer that joined late or lost messages. Table coordinates with `frame` (null: as played).
 std::vector<telemetry::Message> board_messages(const Match& m, const OwnFrame* frame);
+
+/// The "plan" messages of one robot (docs/telemetry.md): one whenever the robot starts a new route or a new
+/// action, with the action's target as its one step and the waypoints still to drive, so that a viewer's
+/// ghost (workbench::GhostTracker) can follow the plan beside the robot's pose. A path that only lost the
+/// waypoints the robot reached is the same plan and gives no message.
+class PlanMessages {
+ public:
+  /// The plan message for `r` at this moment when its plan changed since the last call, or nothing.
+  std::optional<telemetry::PlanMsg> next(const RobotSnapshot& r, const OwnFrame* frame);
+
+ private:
+  bool started_ = false;
+  int decision_ = -1;
+  int step_ = -1;
+  std::string target_;
+  std::vector<Vec2> path_;
+};
 
 /// One message of a match record and its match time. [Units: s]
 struct TimedMessage {
@@ -67,6 +85,7 @@ class RecordStream {
 
   RecordHeader header_;
   std::size_t ticks_ = 0, events_ = 0, elements_ = 0, scores_ = 0;
+  PlanMessages plans_;
 };
 
 /// FNV-1a 64 of the record text, as 16 hex digits: the golden hash of determinism tests.

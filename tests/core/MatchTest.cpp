@@ -236,10 +236,11 @@ TEST(Match, GoldenHashOfAReferenceMatch) {
   const std::string record = record_to_jsonl(m, {"eurobot2015", 7, "rival", "golden"});
   const std::string hash = record_hash(record);
   // pinned: any change of the engine, planner or NavMesh shows here (re-pinned when records gained the team,
-  // and again when they gained the element and score topics)
-  EXPECT_EQ(hash, "31a0b8a52d773486") << hash;
-  // Without those two topics the record is the one pinned before them: the match itself did not change.
-  EXPECT_EQ(record_hash(test::without_topics(record, {"element", "score"})), "e9d7a9835b13f0d4");
+  // again when they gained the element and score topics, and when they gained our robot's plan)
+  EXPECT_EQ(hash, "6874b33f0f3db33e") << hash;
+  // Without the topics added since, the record is the one pinned before them: the match itself did not change.
+  EXPECT_EQ(record_hash(test::without_topics(record, {"plan"})), "31a0b8a52d773486");
+  EXPECT_EQ(record_hash(test::without_topics(record, {"element", "score", "plan"})), "e9d7a9835b13f0d4");
 }
 
 TEST(Match, MatchesSharingAFactoryAreTheMatchesOfFreshOnes) {
@@ -293,4 +294,44 @@ TEST(Match, ScoresOnTheBoardMatchTheEvents) {
   const ScoreBreakdown score = m.score(Team::Yellow);
   EXPECT_EQ(score.stands, 2 * delivered_stands);  // every delivery went to a building area of ours
   EXPECT_EQ(m.record().back().score_ours, score.total);
+}
+
+TEST(MatchRecord, APlanMessageComesWithEachNewRouteOrActionNotWithEachWaypointReached) {
+  PlanMessages plans;
+  RobotSnapshot r;
+  r.name = "main";
+  r.target = "stand.yellow.1";
+  r.decision = 0;
+  r.plan_step = 0;
+  r.path = {{500, 500}, {800, 600}, {900, 900}};
+  const auto first = plans.next(r, nullptr);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->robot, "main");
+  EXPECT_EQ(first->target, "stand.yellow.1");
+  EXPECT_EQ(first->steps, std::vector<std::string>{"stand.yellow.1"});
+  ASSERT_EQ(first->path_mm.size(), 3u);
+  EXPECT_FALSE(plans.next(r, nullptr)) << "nothing changed";
+  r.path.erase(r.path.begin());
+  EXPECT_FALSE(plans.next(r, nullptr)) << "a waypoint reached is the same plan";
+  r.path = {{700, 700}, {900, 900}};
+  EXPECT_TRUE(plans.next(r, nullptr)) << "a new route to the same target (replanned round the opponent)";
+  r.plan_step = 1;
+  r.target = "clapper.yellow.1";
+  r.path = {{300, 1800}};
+  const auto second = plans.next(r, nullptr);
+  ASSERT_TRUE(second);
+  EXPECT_EQ(second->target, "clapper.yellow.1");
+  // A green robot's match is played on the mirror image: the path is sent in table coordinates.
+  std::string error;
+  const std::optional<Map> green_table = play_as(test::eurobot2015(), Team::Green, error);
+  ASSERT_TRUE(green_table) << error;
+  const OwnFrame frame = own_frame(*green_table);
+  PlanMessages green;
+  const auto mirrored = green.next(r, &frame);
+  ASSERT_TRUE(mirrored);
+  EXPECT_NEAR(mirrored->path_mm[0].x, frame.point({300, 1800}).x, 1e-9);
+  EXPECT_NE(mirrored->path_mm[0].x, 300.0);
+  r.target.clear();
+  r.plan_step = 2;
+  EXPECT_FALSE(green.next(r, &frame)) << "no target: nothing to follow";
 }

@@ -237,11 +237,14 @@ TEST(TeamFrame, GoldenHashesOfBothColours) {
   const Played y = play(field(), match::OpponentKind::Rival, 7);
   const Played g = play(green_field(), match::OpponentKind::Rival, 7);
   // pinned: any change of the engine, the planner, the policy or the mirror shows here
-  // (re-pinned when records gained the element and score topics; without them, the hashes pinned before)
-  EXPECT_EQ(match::record_hash(y.record), "0ac9a83a6e77c573") << match::record_hash(y.record);
-  EXPECT_EQ(match::record_hash(g.record), "5d673ef9e255b8c7") << match::record_hash(g.record);
-  EXPECT_EQ(match::record_hash(test::without_topics(y.record, {"element", "score"})), "c14c10c06c48e04c");
-  EXPECT_EQ(match::record_hash(test::without_topics(g.record, {"element", "score"})), "7a9dd449c8168506");
+  // (re-pinned when records gained the element and score topics, and our robot's plan; without them, the
+  // hashes pinned before)
+  EXPECT_EQ(match::record_hash(y.record), "db907c2e02d9690b") << match::record_hash(y.record);
+  EXPECT_EQ(match::record_hash(g.record), "8c29703c4a1c0c59") << match::record_hash(g.record);
+  EXPECT_EQ(match::record_hash(test::without_topics(y.record, {"plan"})), "0ac9a83a6e77c573");
+  EXPECT_EQ(match::record_hash(test::without_topics(g.record, {"plan"})), "5d673ef9e255b8c7");
+  EXPECT_EQ(match::record_hash(test::without_topics(y.record, {"element", "score", "plan"})), "c14c10c06c48e04c");
+  EXPECT_EQ(match::record_hash(test::without_topics(g.record, {"element", "score", "plan"})), "7a9dd449c8168506");
   EXPECT_EQ(y.ours, g.ours);
 }
 

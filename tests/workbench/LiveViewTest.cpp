@@ -392,7 +392,8 @@ TEST(LiveView, ALiveLinksSignalsGrowFrameByFrameAsTheWholeStreamsWouldGive) {
   expect_same_series(live.signals(), whole);
   EXPECT_EQ(live.signals_csv(), telemetry::signals_csv(whole));
   const std::vector<std::string> offered = live.available_signals();
-  EXPECT_EQ(offered, telemetry::available_signals(frames));  // no plan messages: no ghost
+  EXPECT_EQ(offered, with_ghost_signals(telemetry::available_signals(frames)));  // the record's plans give a ghost
+  EXPECT_NE(std::find(offered.begin(), offered.end(), "ghost[main].drift_mm"), offered.end());
   // A bad name says why; a name the link has not sent yet is taken (it may come), "none" clears.
   EXPECT_FALSE(live.set_signals("pose.x..y", error));
   EXPECT_NE(error.find("every field part"), std::string::npos) << error;
@@ -526,4 +527,25 @@ TEST(LiveView, ReplayCsvGivesTheGhostDriftHeadless) {
   EXPECT_NE(bad.err.find("the ghost's signals are ghost[ROBOT].drift_mm and ghost[ROBOT].drift_deg"), std::string::npos)
       << bad.err;
   std::remove(rec.c_str());
+}
+
+TEST(ReplaySession, AMatchRecordsPlansGiveAGhostThatTheSimulatedRobotFollows) {
+  // The engine's robot drives its own plans with the motion model the ghost predicts by: replayed, every
+  // plan of the record gives a ghost, and the drift stays small except where the plan was interrupted.
+  const telemetry::RecordingContents contents = telemetry::parse_recording(match_record().second, "record");
+  ASSERT_TRUE(contents.ok) << contents.error;
+  const auto plans = std::count_if(contents.frames.begin(), contents.frames.end(),
+                                   [](const telemetry::RecordedFrame& f) { return f.frame.topic == "plan"; });
+  EXPECT_GT(plans, 10);
+  ReplaySession replay(field(), contents);
+  const std::vector<std::string>& names = replay.available_signals();
+  EXPECT_NE(std::find(names.begin(), names.end(), "ghost[main].drift_mm"), names.end());
+  std::string error;
+  ASSERT_TRUE(replay.set_signals("ghost[main].drift_mm,ghost[main].drift_deg", error)) << error;
+  const std::vector<double>& mm = replay.signals()[0].value;
+  ASSERT_GT(mm.size(), 100u);
+  std::vector<double> sorted = mm;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_LT(sorted[sorted.size() / 2], 20.0) << "median drift";
+  EXPECT_LT(sorted[sorted.size() * 9 / 10], kGhostDriftWarnMm) << "90th percentile";
 }
