@@ -136,4 +136,123 @@ std::vector<double> DivergingScale::ticks() const {
 
 int DivergingScale::tick_decimals() const { return nice_ticks(-limit, limit, 7).decimals; }
 
+// ---- Zoom, pan and decimation ----------------------------------------------------------------------------
+
+std::pair<double, double> XView::visible(double lo, double hi) const {
+  if (!zoomed()) return {lo, hi};
+  const double a = std::max(x0, lo), b = std::min(x1, hi);
+  return b > a ? std::make_pair(a, b) : std::make_pair(lo, hi);
+}
+
+void XView::set(double a, double b, double lo, double hi) {
+  if (a > b) std::swap(a, b);
+  a = std::max(a, lo);
+  b = std::min(b, hi);
+  if (!(b > a) || (a <= lo && b >= hi)) return reset();
+  x0 = a;
+  x1 = b;
+}
+
+void XView::zoom(double at, double factor, double lo, double hi) {
+  const auto [v0, v1] = visible(lo, hi);
+  if (!(hi > lo) || !(factor > 0) || !std::isfinite(at)) return;
+  const double width = std::max((v1 - v0) * factor, (hi - lo) * kMinFraction);
+  if (width >= hi - lo) return reset();
+  // `at` keeps its place: the same fraction of the new width lies left of it.
+  const double left = std::clamp((at - v0) / (v1 - v0), 0.0, 1.0) * width;
+  double a = at - left;
+  a = std::clamp(a, lo, hi - width);
+  x0 = a;
+  x1 = a + width;
+}
+
+void XView::pan(double dx, double lo, double hi) {
+  if (!zoomed() || !std::isfinite(dx)) return;
+  const auto [v0, v1] = visible(lo, hi);
+  const double shift = std::clamp(dx, lo - v0, hi - v1);
+  x0 = v0 + shift;
+  x1 = v1 + shift;
+}
+
+namespace {
+
+/// Finite and non-decreasing: the binary searches below hold.
+bool sorted_finite(const std::vector<double>& x, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(x[i]) || (i > 0 && x[i] < x[i - 1])) return false;
+  }
+  return true;
+}
+
+void push_break(std::vector<std::size_t>& out) {
+  if (!out.empty() && out.back() != kBreak) out.push_back(kBreak);
+}
+
+}  // namespace
+
+std::vector<std::size_t> decimate(const std::vector<double>& x, const std::vector<double>& y, double x_lo, double x_hi,
+                                  int columns) {
+  const std::size_t n = std::min(x.size(), y.size());
+  std::vector<std::size_t> out;
+  const auto finite = [&](std::size_t i) { return std::isfinite(x[i]) && std::isfinite(y[i]); };
+  if (!sorted_finite(x, n) || !(x_hi > x_lo) || !std::isfinite(x_hi - x_lo) || columns < 1) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (finite(i)) out.push_back(i);
+      else push_break(out);
+    }
+    return out;
+  }
+  // 1. The visible points [first, last) by binary search, and one neighbour outside on each side.
+  const auto begin = x.begin(), end = x.begin() + static_cast<std::ptrdiff_t>(n);
+  const auto first = static_cast<std::size_t>(std::lower_bound(begin, end, x_lo) - begin);
+  const auto last = static_cast<std::size_t>(std::upper_bound(begin, end, x_hi) - begin);
+  out.reserve(2 * static_cast<std::size_t>(columns) + 4);
+  if (first > 0 && finite(first - 1)) out.push_back(first - 1);
+  // 2. Per column, its lowest and highest point in index order; a non-finite y breaks the line.
+  const double per_column = static_cast<double>(columns) / (x_hi - x_lo);
+  long column = -1;
+  std::size_t lo_i = 0, hi_i = 0;
+  const auto flush = [&] {
+    if (column < 0) return;
+    out.push_back(std::min(lo_i, hi_i));
+    if (lo_i != hi_i) out.push_back(std::max(lo_i, hi_i));
+    column = -1;
+  };
+  for (std::size_t i = first; i < last; ++i) {
+    if (!std::isfinite(y[i])) {
+      flush();
+      push_break(out);
+      continue;
+    }
+    const long c = std::min(static_cast<long>(columns) - 1, static_cast<long>((x[i] - x_lo) * per_column));
+    if (c != column) {
+      flush();
+      column = c;
+      lo_i = hi_i = i;
+    } else if (y[i] < y[lo_i]) {
+      lo_i = i;
+    } else if (y[i] > y[hi_i]) {
+      hi_i = i;
+    }
+  }
+  flush();
+  if (last < n && finite(last)) out.push_back(last);
+  return out;
+}
+
+std::size_t nearest_point(const std::vector<double>& x, double at) {
+  std::size_t best = x.size();
+  if (!std::isfinite(at)) return best;
+  if (sorted_finite(x, x.size())) {
+    const auto i = static_cast<std::size_t>(std::lower_bound(x.begin(), x.end(), at) - x.begin());
+    if (i < x.size()) best = i;
+    if (i > 0 && (best == x.size() || at - x[i - 1] <= x[i] - at)) best = i - 1;
+    return best;
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (std::isfinite(x[i]) && (best == x.size() || std::abs(x[i] - at) < std::abs(x[best] - at))) best = i;
+  }
+  return best;
+}
+
 }  // namespace eurosim::chart

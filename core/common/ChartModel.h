@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/common/Statistics.h"
@@ -90,6 +91,42 @@ struct LineTicks {
   Ticks x, y;
 };
 LineTicks line_ticks(const std::vector<Series>& series, std::optional<double> reference = std::nullopt);
+
+// --- Zoom, pan and decimation of line charts ------------------------------------------------------------
+
+/// The visible x range of charts that share one x axis (the replay's stacked signal charts): a window
+/// [x0, x1] inside the full span, kept inside it by every operation. Empty (the default) shows the full span.
+struct XView {
+  double x0 = 0, x1 = 0;  ///< the visible range when zoomed() [Units: the axis's]
+  bool zoomed() const { return x1 > x0; }
+  /// The visible range inside [lo, hi]: [lo, hi] itself when not zoomed.
+  std::pair<double, double> visible(double lo, double hi) const;
+  /// Shows [a, b] (in either order) clipped to [lo, hi]; the full span when that leaves nothing or all of it.
+  void set(double a, double b, double lo, double hi);
+  /// Zooms by `factor` around `at` (which stays where it is on screen): factor < 1 zooms in. The visible
+  /// width stays at least (hi - lo) · kMinFraction. [Limit: factor > 0]
+  void zoom(double at, double factor, double lo, double hi);
+  /// Moves the visible range by `dx` (positive: later), stopping at the ends of [lo, hi].
+  void pan(double dx, double lo, double hi);
+  void reset() { x0 = x1 = 0; }
+  static constexpr double kMinFraction = 1e-4;
+};
+
+/// Marks a break in a decimated polyline (a non-finite point, or where columns were skipped).
+inline constexpr std::size_t kBreak = static_cast<std::size_t>(-1);
+
+/// The points of a line worth drawing when [x_lo, x_hi] is `columns` pixel columns wide: the indices, in
+/// order, of each column's lowest and highest point (one when they coincide; so at most 2 per column),
+/// plus the last point before x_lo and the first after x_hi so the line reaches the edges. A non-finite
+/// point becomes kBreak (a gap in the line). `x` must be sorted non-decreasing (receive times, episodes);
+/// found by binary search, so a zoomed view costs only its visible points. For unsorted `x`, every finite
+/// point in order (nothing is lost, only not thinned). [Limit: columns >= 1]
+std::vector<std::size_t> decimate(const std::vector<double>& x, const std::vector<double>& y, double x_lo, double x_hi,
+                                  int columns);
+
+/// The index of the point whose x is nearest `at` (x sorted: binary search; else a scan), or x.size() when
+/// there is no finite one.
+std::size_t nearest_point(const std::vector<double>& x, double at);
 
 // --- Box plots ----------------------------------------------------------------------------------------------
 

@@ -2,8 +2,12 @@
 // ranges, the diverging colour scale's end points and zero, the axes of line charts and box plots, legends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "core/common/ChartModel.h"
 
@@ -112,6 +116,111 @@ TEST(ChartModel, TheLegendListsLabelledSeriesAndIsDrawnForTwoOrMore) {
   EXPECT_TRUE(wants_legend(two));
   EXPECT_EQ(palette(8), palette(0));
   EXPECT_NE(palette(1), palette(0));
+}
+
+// A long, noisy line with sharp one-point peaks: what a recorded sensor looks like.
+void noisy_line(std::size_t n, std::vector<double>& x, std::vector<double>& y) {
+  std::uint32_t state = 12345;
+  for (std::size_t i = 0; i < n; ++i) {
+    state = state * 1664525u + 1013904223u;
+    const double noise = static_cast<double>(state >> 8) / static_cast<double>(1u << 24) - 0.5;
+    x.push_back(static_cast<double>(i) * 0.01);
+    y.push_back(std::sin(static_cast<double>(i) * 0.001) * 100.0 + noise * 10.0 + (i % 997 == 0 ? 500.0 : 0.0));
+  }
+}
+
+TEST(ChartModel, DecimationKeepsEveryColumnsLowestAndHighestPointAndAtMostTwoPerColumn) {
+  std::vector<double> x, y;
+  noisy_line(100000, x, y);
+  const double lo = 100.0, hi = 700.0;  // points 10,000 .. 70,000
+  const int columns = 400;
+  const std::vector<std::size_t> kept = decimate(x, y, lo, hi, columns);
+  ASSERT_GE(kept.size(), 2u);
+  EXPECT_LE(kept.size(), 2u * columns + 2u);
+  std::size_t first = 0, last = 0;  // the visible points by a scan: [first, last)
+  while (x[first] < lo) ++first;
+  for (last = first; x[last] <= hi;) ++last;
+  EXPECT_EQ(kept.front(), first - 1) << "the last point before the view, so the line reaches its left edge";
+  EXPECT_EQ(kept.back(), last) << "the first point after it";
+  for (std::size_t k = 1; k < kept.size(); ++k) ASSERT_LT(kept[k - 1], kept[k]) << "in order, no break";
+  // Brute force: every column's lowest and highest value is among the kept points of that column.
+  std::vector<double> col_min(columns, 1e300), col_max(columns, -1e300), kept_min(columns, 1e300), kept_max(columns, -1e300);
+  const auto column = [&](std::size_t i) { return std::min(columns - 1, static_cast<int>((x[i] - lo) / (hi - lo) * columns)); };
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] < lo || x[i] > hi) continue;
+    col_min[column(i)] = std::min(col_min[column(i)], y[i]);
+    col_max[column(i)] = std::max(col_max[column(i)], y[i]);
+  }
+  for (std::size_t k = 1; k + 1 < kept.size(); ++k) {
+    kept_min[column(kept[k])] = std::min(kept_min[column(kept[k])], y[kept[k]]);
+    kept_max[column(kept[k])] = std::max(kept_max[column(kept[k])], y[kept[k]]);
+  }
+  int peaks = 0;
+  for (int c = 0; c < columns; ++c) {
+    EXPECT_EQ(kept_min[c], col_min[c]) << "column " << c;
+    EXPECT_EQ(kept_max[c], col_max[c]) << "column " << c;
+    peaks += col_max[c] > 300.0;
+  }
+  EXPECT_EQ(peaks, 60) << "every one-point peak in the view survives (i % 997 == 0 for i in 10,000..70,000)";
+}
+
+TEST(ChartModel, DecimationBreaksTheLineAtNonFinitePointsAndKeepsUnsortedLinesWhole) {
+  std::vector<double> x, y;
+  for (int i = 0; i < 1000; ++i) {
+    x.push_back(i);
+    y.push_back(i == 500 ? kNaN : i % 7);
+  }
+  const std::vector<std::size_t> kept = decimate(x, y, 0, 999, 10);
+  const auto gap = std::find(kept.begin(), kept.end(), kBreak);
+  ASSERT_NE(gap, kept.end());
+  EXPECT_LT(*(gap - 1), 500u);
+  EXPECT_GT(*(gap + 1), 500u);
+  EXPECT_EQ(std::count(kept.begin(), kept.end(), kBreak), 1);
+  EXPECT_LE(kept.size(), 2u * 10 + 2 + 1 + 2) << "a column cut by the gap keeps two points on each side";
+  // A recorder whose clock stepped back: nothing is thinned, nothing lost.
+  std::swap(x[10], x[20]);
+  const std::vector<std::size_t> all = decimate(x, y, 0, 999, 10);
+  EXPECT_EQ(all.size(), 1000u) << "999 finite points and one break";
+  // A view past the data keeps only the last point before it.
+  y[500] = 1;
+  std::swap(x[10], x[20]);
+  EXPECT_EQ(decimate(x, y, 2000, 3000, 10), std::vector<std::size_t>{999});
+}
+
+TEST(ChartModel, TheXViewZoomsAroundThePointerPansAndStaysInsideTheSpan) {
+  XView v;
+  EXPECT_EQ(v.visible(0, 100), std::make_pair(0.0, 100.0));
+  v.zoom(25, 0.5, 0, 100);  // 25 stays at a quarter of the width
+  EXPECT_DOUBLE_EQ(v.x0, 12.5);
+  EXPECT_DOUBLE_EQ(v.x1, 62.5);
+  v.pan(-50, 0, 100);  // stops at the start
+  EXPECT_DOUBLE_EQ(v.x0, 0);
+  EXPECT_DOUBLE_EQ(v.x1, 50);
+  v.pan(80, 0, 100);
+  EXPECT_DOUBLE_EQ(v.x0, 50);
+  EXPECT_DOUBLE_EQ(v.x1, 100);
+  for (int i = 0; i < 100; ++i) v.zoom(99, 0.5, 0, 100);
+  EXPECT_NEAR(v.x1 - v.x0, 100 * XView::kMinFraction, 1e-9) << "no narrower than the minimum";
+  EXPECT_TRUE(v.x0 >= 0 && v.x1 <= 100);
+  v.zoom(50, 1e9, 0, 100);
+  EXPECT_FALSE(v.zoomed()) << "zoomed out past the span: the full span";
+  v.set(80, 30, 0, 100);
+  EXPECT_EQ(v.visible(0, 100), std::make_pair(30.0, 80.0));
+  EXPECT_EQ(v.visible(0, 50), std::make_pair(30.0, 50.0)) << "a shorter span clips the view";
+  v.set(-10, 200, 0, 100);
+  EXPECT_FALSE(v.zoomed());
+  v.pan(10, 0, 100);
+  EXPECT_FALSE(v.zoomed()) << "the full span does not pan";
+}
+
+TEST(ChartModel, TheNearestPointIsFoundInSortedAndUnsortedLines) {
+  EXPECT_EQ(nearest_point({0, 1, 2, 3}, 2.4), 2u);
+  EXPECT_EQ(nearest_point({0, 1, 2, 3}, 2.6), 3u);
+  EXPECT_EQ(nearest_point({0, 1, 2, 3}, -5), 0u);
+  EXPECT_EQ(nearest_point({0, 1, 2, 3}, 9), 3u);
+  EXPECT_EQ(nearest_point({3, 0, 2, 1}, 0.9), 3u);
+  EXPECT_EQ(nearest_point({}, 1), 0u);
+  EXPECT_EQ(nearest_point({kNaN}, 1), 1u);
 }
 
 }  // namespace
