@@ -1,6 +1,7 @@
 #include "render/Plots.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // SetItemUsingMouseWheel: the wheel zooms a chart with a view
 
 #include <algorithm>
 #include <cmath>
@@ -112,12 +113,51 @@ void dashed_line(ImDrawList& dl, ImVec2 a, float x_end, Rgba colour) {
   }
 }
 
+/// The x axis a line chart draws: the full axis, or the view's part of it with the ticks inside it.
+chart::Ticks visible_x_ticks(const chart::Ticks& full, const chart::XView* view) {
+  if (view == nullptr || !view->zoomed()) return full;
+  const auto [v0, v1] = view->visible(full.lo, full.hi);
+  chart::Ticks t = chart::nice_ticks(v0, v1);
+  t.values.erase(std::remove_if(t.values.begin(), t.values.end(), [&](double v) { return v < v0 || v > v1; }), t.values.end());
+  t.lo = v0;
+  t.hi = v1;
+  return t;
+}
+
+/// The y range of the decimated points inside [x.lo, x.hi] (each column's extremes: the visible range exactly).
+chart::Range visible_y(const std::vector<chart::Series>& series, const std::vector<std::vector<std::size_t>>& kept,
+                       const chart::Ticks& x) {
+  chart::Range r;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    for (const std::size_t i : kept[k]) {
+      if (i != chart::kBreak && series[k].x[i] >= x.lo && series[k].x[i] <= x.hi) r.add(series[k].y[i]);
+    }
+  }
+  return r;
+}
+
+/// The mouse over a chart with a view: wheel zooms around the pointer, drag pans, double-click resets.
+void steer_view(chart::XView& view, const chart::Ticks& full, const Plot& p, bool hovered) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const double per_px = (p.x.hi - p.x.lo) / static_cast<double>(p.x1 - p.x0);
+  if (hovered && io.MouseWheel != 0.0f) {
+    const double at = p.x.lo + (io.MousePos.x - p.x0) * per_px;
+    view.zoom(at, std::pow(0.8, static_cast<double>(io.MouseWheel)), full.lo, full.hi);
+  }
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+    view.pan(-static_cast<double>(io.MouseDelta.x) * per_px, full.lo, full.hi);
+  }
+  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) view.reset();
+}
+
 }  // namespace
 
 void line_chart(const char* id, const std::vector<chart::Series>& series, float height_px, const chart::AxisTitle& x,
-                const chart::AxisTitle& y, std::optional<std::pair<double, double>> x_span, std::optional<double> cursor_x) {
+                const chart::AxisTitle& y, std::optional<std::pair<double, double>> x_span, std::optional<double> cursor_x,
+                chart::XView* view) {
   bool hovered = false;
   const ImVec2 at = reserve(id, height_px, hovered);
+  if (view != nullptr) ImGui::SetItemUsingMouseWheel();  // the wheel zooms the chart, not scrolls the panel
   const float w = ImGui::GetItemRectSize().x;
   ImDrawList& dl = *ImGui::GetWindowDrawList();
   const float fh = ImGui::GetTextLineHeight();
@@ -126,23 +166,35 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
     dl.AddText(ImVec2(at.x + 6, at.y + 6), col(kAxis), "no data yet");
     return;
   }
-  // 1. The model's axes and legend; margins from the measured tick labels.
+  // 1. The model's axes and legend; margins from the measured tick labels. The x axis is the view's part
+  //    of the full one; zoomed, y fits the visible points (found with the decimation below).
   const chart::LineTicks ticks = chart::line_ticks(series);
   const std::vector<chart::LegendEntry> entries = chart::legend_entries(series);
   std::vector<ImVec2> legend_at;
   const float legend_h = chart::wants_legend(entries) ? legend_layout(entries, w - 8, legend_at) : 0.0f;
   const std::string y_title = y.text();
   dl.AddText(at, col(kAxis), y_title.c_str());
+  const chart::Ticks full_x =
+      x_span && x_span->second > x_span->first ? chart::nice_ticks(x_span->first, x_span->second) : ticks.x;
   Plot p;
-  p.x = x_span && x_span->second > x_span->first ? chart::nice_ticks(x_span->first, x_span->second) : ticks.x;
+  p.x = visible_x_ticks(full_x, view);
   p.y = ticks.y;
   p.x0 = std::round(at.x + widest_tick(p.y) + kGap + kTickLength + 2);
   p.x1 = std::round(at.x + w - std::max(8.0f, widest_tick(p.x) / 2 + 2));
+  std::vector<std::vector<std::size_t>> kept;
+  for (const chart::Series& s : series) kept.push_back(chart::decimate(s.x, s.y, p.x.lo, p.x.hi, std::max(1, static_cast<int>(p.x1 - p.x0))));
+  if (view != nullptr && view->zoomed()) {
+    const chart::Range r = visible_y(series, kept, p.x);
+    if (!r.empty) {
+      p.y = chart::nice_ticks(r);
+      p.x0 = std::round(at.x + widest_tick(p.y) + kGap + kTickLength + 2);
+    }
+  }
   p.y0 = std::round(at.y + fh + 2 + legend_h + kGap);
   p.y1 = std::round(at.y + height_px - 2 * fh - kTickLength - 6);
   if (p.x1 - p.x0 < 20 || p.y1 - p.y0 < 20) return;
   if (legend_h > 0) draw_legend(dl, ImVec2(at.x + 8, at.y + fh + 2), entries, legend_at);
-  // 2. Frame and ticks, the lines clipped to the plot, the x title under the tick labels.
+  // 2. Frame and ticks, the decimated lines clipped to the plot, the x title under the tick labels.
   draw_frame(dl, p, true);
   draw_y_ticks(dl, p);
   draw_x_ticks(dl, p);
@@ -150,15 +202,16 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
   dl.AddText(ImVec2(p.x0 + (p.x1 - p.x0 - ImGui::CalcTextSize(x_title.c_str()).x) / 2, p.y1 + kTickLength + fh + 4),
              col(kAxis), x_title.c_str());
   dl.PushClipRect(ImVec2(p.x0, p.y0), ImVec2(p.x1, p.y1), true);
-  for (const chart::Series& s : series) {
-    std::vector<ImVec2> pts;
+  std::vector<ImVec2> pts;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const chart::Series& s = series[k];
     const auto flush = [&] {
       if (pts.size() >= 2) dl.AddPolyline(pts.data(), static_cast<int>(pts.size()), col(s.colour), 0, static_cast<float>(s.width));
       pts.clear();
     };
-    for (std::size_t i = 0; i < s.points(); ++i) {
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) pts.push_back(ImVec2(p.px(s.x[i]), p.py(s.y[i])));
-      else flush();
+    for (const std::size_t i : kept[k]) {
+      if (i == chart::kBreak) flush();
+      else pts.push_back(ImVec2(p.px(s.x[i]), p.py(s.y[i])));
     }
     flush();
   }
@@ -167,18 +220,17 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
     dl.AddLine(ImVec2(cx, p.y0), ImVec2(cx, p.y1), col(kAxis), 1.5f);
   }
   dl.PopClipRect();
+  if (view != nullptr) steer_view(*view, full_x, p, hovered);
   if (!hovered) return;
   // 3. The tooltip: every series' point nearest the cursor's x.
   const double mx = p.x.lo + (ImGui::GetIO().MousePos.x - p.x0) / (p.x1 - p.x0) * (p.x.hi - p.x.lo);
   ImGui::BeginTooltip();
-  ImGui::Text("%s %.0f", x.label.c_str(), mx);
+  ImGui::Text("%s %.*f", x.label.c_str(), std::max(0, p.x.decimals), mx);
   for (const chart::Series& s : series) {
-    std::size_t best = s.points();
-    for (std::size_t i = 0; i < s.points(); ++i) {
-      if (best == s.points() || std::abs(s.x[i] - mx) < std::abs(s.x[best] - mx)) best = i;
-    }
+    const std::size_t best = chart::nearest_point(s.x, mx);
     if (best < s.points() && !s.label.empty()) ImGui::Text("%s: %.2f", s.label.c_str(), s.y[best]);
   }
+  if (view != nullptr) ImGui::TextDisabled("wheel: zoom, drag: pan, double-click: whole span");
   ImGui::EndTooltip();
 }
 

@@ -31,9 +31,14 @@ constexpr Rgba to_rgba(chart::Colour c) { return {c.r, c.g, c.b, c.a}; }
 /// for two or more labelled series, a legend row above the plot. `height_px` is the whole item.
 /// With `x_span` the x axis covers [first, second] whatever the data (stacked charts that share one time
 /// axis); with `cursor_x` a vertical line marks that x (the replay's cursor).
+/// With `view` the chart shows view's part of that axis, with y fitted to the points in it, and the mouse
+/// changes it: the wheel zooms around the pointer, a drag pans, a double-click shows the full span again
+/// (charts given the same view move together). Without it the chart does not react to the mouse but for
+/// its tooltip. Each line is drawn decimated (chart::decimate: each pixel column's lowest and highest
+/// point, only the visible ones), so 100,000-point lines cost about as much as the plot is wide.
 void line_chart(const char* id, const std::vector<chart::Series>& series, float height_px, const chart::AxisTitle& x,
                 const chart::AxisTitle& y, std::optional<std::pair<double, double>> x_span = std::nullopt,
-                std::optional<double> cursor_x = std::nullopt);
+                std::optional<double> cursor_x = std::nullopt, chart::XView* view = nullptr);
 
 /// The training job's learning curves as model series: per run its raw curve (thin, translucent, no legend
 /// entry) and its moving average (bold, labelled "run N"), both in chart::palette(run); x is the episodes

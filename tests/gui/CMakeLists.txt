@@ -9,6 +9,8 @@ add_executable(eurosim_gui_tests
   ScreenshotTest.cpp
   WorkbenchScreenshotTest.cpp
   ChartScreenshotTest.cpp
+  ReplayChartsScreenshotTest.cpp
+  LineChartInputTest.cpp
   ViewTransformTest.cpp
   PolygonFillTest.cpp
   PickTest.cpp
