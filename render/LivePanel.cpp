@@ -4,8 +4,11 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/common/AtomicFile.h"
 #include "render/Plots.h"
@@ -13,6 +16,49 @@
 #include "render/WorkbenchUi.h"
 
 namespace eurosim::render {
+namespace {
+
+/// The replay's events as ticks in a strip under the time slider (call it right after the slider): each
+/// where the slider's grab stands at the event's time, coloured by kind (chart::palette in the order the
+/// kinds first appear). Hovering names the events under the pointer; a click seeks to the nearest.
+void replay_markers(workbench::ReplaySession& r) {
+  constexpr float kStripHeight = 8.0f;  // [Units: px]
+  constexpr float kReach = 4.0f;        // how near the pointer an event is "under" it [Units: px]
+  // The grab's centre travels from 2 px plus half a grab inside the slider's frame to as far from its end
+  // (ImGui's SliderBehavior for a float slider).
+  const float grab = ImGui::GetStyle().GrabMinSize;
+  const float x0 = std::round(ImGui::GetItemRectMin().x + 2 + grab / 2);
+  const float x1 = std::round(ImGui::GetItemRectMax().x - 2 - grab / 2);
+  const double span = r.end_s() - r.start_s();
+  if (r.events().empty() || x1 - x0 < 10 || !(span > 0)) return;
+  ImGui::SetCursorScreenPos(ImVec2(x0, ImGui::GetCursorScreenPos().y));
+  ImGui::InvisibleButton("##replaymarkers", ImVec2(x1 - x0, kStripHeight));
+  const float y0 = ImGui::GetItemRectMin().y;
+  ImDrawList& dl = *ImGui::GetWindowDrawList();
+  dl.AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y0 + kStripHeight), packed_abgr(chart_theme::kPlotBackground));
+  std::vector<std::string> kinds;
+  const float mouse_x = ImGui::GetIO().MousePos.x;
+  std::string under;
+  std::optional<std::size_t> nearest;
+  for (std::size_t i = 0; i < r.events().size(); ++i) {
+    const workbench::ReplayEvent& e = r.events()[i];
+    const auto kind = static_cast<std::size_t>(std::find(kinds.begin(), kinds.end(), e.kind) - kinds.begin());
+    if (kind == kinds.size()) kinds.push_back(e.kind);
+    const float x = std::floor(x0 + static_cast<float>(std::clamp((e.t_s - r.start_s()) / span, 0.0, 1.0)) * (x1 - x0));
+    dl.AddRectFilled(ImVec2(x, y0), ImVec2(x + 2, y0 + kStripHeight), packed_abgr(to_rgba(chart::palette(kind))));
+    if (std::abs(x + 1 - mouse_x) > kReach) continue;
+    under += num(e.t_s - r.start_s(), 2) + " s  " + e.robot + "  " + e.kind + "  " + e.detail + "\n";
+    const auto distance = [&](std::size_t j) {
+      return std::abs(x0 + static_cast<float>((r.events()[j].t_s - r.start_s()) / span) * (x1 - x0) - mouse_x);
+    };
+    if (!nearest || distance(i) < distance(*nearest)) nearest = i;
+  }
+  if (!ImGui::IsItemHovered() || !nearest) return;
+  ImGui::SetTooltip("%s(click to go there)", under.c_str());
+  if (ImGui::IsItemClicked()) r.seek_event(*nearest);
+}
+
+}  // namespace
 
 void WorkbenchWindow::live_tab() {
   Ui& u = *ui_;
@@ -83,6 +129,7 @@ void WorkbenchWindow::live_tab() {
     if (ImGui::SliderFloat("##replaytime", &t, 0.0f, static_cast<float>(r->end_s() - r->start_s()), "%.2f s")) {
       r->seek(r->start_s() + t);
     }
+    replay_markers(*r);
     ImGui::TextDisabled("%zu of %zu frames applied", r->frames_applied(), r->frames().size());
     live_details(r->state(), r->ghosts());
     replay_timeline(*r);
@@ -169,7 +216,7 @@ void WorkbenchWindow::replay_timeline(workbench::ReplaySession& r) {
       theirs.y.push_back(sc.opponent_score);
     }
     line_chart("replay score", {ours, theirs}, 130.0f, {"time", "s"}, {"score", "points"},
-               std::make_pair(0.0, r.end_s() - r.start_s()), r.cursor_s() - r.start_s());
+               std::make_pair(0.0, r.end_s() - r.start_s()), r.cursor_s() - r.start_s(), &r.chart_view());
   }
   // Signals over time: stacked, one time axis, the cursor across them.
   Ui& u = *ui_;
@@ -194,7 +241,7 @@ void WorkbenchWindow::replay_timeline(workbench::ReplaySession& r) {
       for (double t : s.t_s) line.x.push_back(t - r.start_s());
       const std::string id = "signal " + std::to_string(k++);
       line_chart(id.c_str(), {line}, 110.0f, {"time", "s"}, {s.ref.name(), ""}, std::make_pair(0.0, r.end_s() - r.start_s()),
-                 r.cursor_s() - r.start_s());
+                 r.cursor_s() - r.start_s(), &r.chart_view());
     }
     ImGui::SetNextItemWidth(240);
     ImGui::InputText("##signalscsv", &u.signals_csv_path);

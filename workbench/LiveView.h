@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/ChartModel.h"
 #include "core/telemetry/LiveState.h"
 #include "core/telemetry/FrameSource.h"
 #include "core/telemetry/Recording.h"
@@ -176,6 +177,10 @@ class ReplaySession : public Playback {
   const std::vector<telemetry::SignalSeries>& signals() const { return signals_; }
   /// The chosen signals as CSV (telemetry::signals_csv).
   std::string signals_csv() const { return telemetry::signals_csv(signals_); }
+  /// The part of the time axis (seconds from start_s()) the replay's charts show, shared by all of them:
+  /// zoomed and panned with the mouse or `replay-view`; the full span for a newly opened file.
+  chart::XView& chart_view() { return chart_view_; }
+  const chart::XView& chart_view() const { return chart_view_; }
 
  private:
   void apply_until(double t_s);
@@ -186,6 +191,7 @@ class ReplaySession : public Playback {
   std::vector<ReplayScore> scores_;
   mutable std::optional<std::vector<std::string>> available_;
   std::vector<telemetry::SignalSeries> signals_;
+  chart::XView chart_view_;
   telemetry::LiveConfig config_;
   std::unique_ptr<telemetry::LiveState> state_;
   GhostTracker ghosts_;

@@ -648,6 +648,36 @@ void cmd_replay_speed(WorkbenchModel& w, ScriptArgs& a) {
   if (ReplaySession* r = need_replay(w, a)) r->set_speed(v);
 }
 
+void cmd_replay_playing(WorkbenchModel& w, ScriptArgs& a) {
+  const bool on = a.on_off();
+  ReplaySession* r = need_replay(w, a);
+  if (r != nullptr && on) r->play();
+  else if (r != nullptr) r->pause();
+}
+
+void cmd_replay_view(WorkbenchModel& w, ScriptArgs& a) {
+  const std::string first = a.word();
+  ReplaySession* r = need_replay(w, a);
+  if (r == nullptr) return;
+  const double span = r->end_s() - r->start_s();
+  if (first == "full" && a.empty()) {
+    r->chart_view().reset();
+    return;
+  }
+  char* end = nullptr;
+  const double t0 = std::strtod(first.c_str(), &end);
+  if (end == first.c_str() || *end != '\0' || !std::isfinite(t0)) {
+    a.fail("replay-view: expected a start time in seconds or full, got \"" + first + "\"");
+    return;
+  }
+  const double t1 = a.number();
+  if (a.ok() && !(t1 > t0 && t0 < span && t1 > 0)) {
+    a.fail("replay-view: expected 0 <= start < end, overlapping the replay's 0.." + std::to_string(span) + " s, got " + first + " " +
+           std::to_string(t1));
+  }
+  if (a.ok()) r->chart_view().set(t0, t1, 0.0, span);
+}
+
 void cmd_board(WorkbenchModel& w, ScriptArgs& a) {
   using Mode = WorkbenchModel::BoardMode;
   const std::string s = a.word();
@@ -755,6 +785,9 @@ std::vector<ScriptCommand> make_table() {
       {"replay-event", kLive, "I", "the replay at its event I (0: the first; the event list's order)", {"event index"}, 1, 1,
        cmd_replay_event},
       {"replay-speed", kLive, "X", "the replay's speed", {"speed"}, 1, 1, cmd_replay_speed},
+      {"replay-playing", kLive, "on|off", "play or pause the replay", {"state"}, 1, 1, cmd_replay_playing},
+      {"replay-view", kLive, "T0 T1|full", "the replay's charts show T0..T1 seconds from its start (as zoomed with the wheel), or all of it",
+       {"start in seconds (or full)", "end in seconds"}, 1, 2, cmd_replay_view},
       {"replay-signals", kLive, "NAME,...|none",
        "plot these signals of the replay over time (TOPIC.FIELD or TOPIC[ROBOT].FIELD; eurosim replay FILE --signals lists them)",
        {"signal names"}, 1, 1, cmd_replay_signals},
