@@ -9,6 +9,7 @@ add_executable(eurosim_bench
   NavBench.cpp
   TelemetryBench.cpp
   HostileBench.cpp
+  ChartBench.cpp
 )
 target_link_libraries(eurosim_bench PRIVATE eurosim::core benchmark::benchmark_main)
 target_compile_definitions(eurosim_bench PRIVATE EUROSIM_MAPS_DIR="${EUROSIM_MAPS_DIR}" EUROSIM_ASSETS_DIR="${EUROSIM_ASSETS_DIR}")

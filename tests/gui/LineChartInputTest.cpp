@@ -59,7 +59,16 @@ TEST_F(LineChartInput, TheWheelZoomsAroundThePointerADragPansADoubleClickShowsAl
   EXPECT_NEAR(view.x1 - view.x0, 80.0, 1e-9);
   EXPECT_GT(view.x0 - x0, 80.0 * 100 / 600);
   EXPECT_LT(view.x0 - x0, 80.0 * 100 / 400);
-  // Double-click: the whole span.
+  // A click leaves the view; a double-click shows the whole span. (Half a second between them: ImGui counts
+  // two presses within 0.3 s as a double-click.)
+  const auto idle = [&] {
+    for (int k = 0; k < 30; ++k) frame(middle, &view);
+  };
+  idle();
+  frame(middle, &view, 0.0f, true);
+  frame(middle, &view);
+  EXPECT_TRUE(view.zoomed());
+  idle();
   frame(middle, &view, 0.0f, true);
   frame(middle, &view);
   frame(middle, &view, 0.0f, true);
