@@ -44,7 +44,7 @@ void replay_markers(workbench::ReplaySession& r) {
     const workbench::ReplayEvent& e = r.events()[i];
     const auto kind = static_cast<std::size_t>(std::find(kinds.begin(), kinds.end(), e.kind) - kinds.begin());
     if (kind == kinds.size()) kinds.push_back(e.kind);
-    const float x = std::floor(x0 + static_cast<float>(std::clamp((e.t_s - r.start_s()) / span, 0.0, 1.0)) * (x1 - x0));
+    const float x = std::min(x1 - 2, std::floor(x0 + static_cast<float>(std::clamp((e.t_s - r.start_s()) / span, 0.0, 1.0)) * (x1 - x0)));
     dl.AddRectFilled(ImVec2(x, y0), ImVec2(x + 2, y0 + kStripHeight), packed_abgr(to_rgba(chart::palette(kind))));
     if (std::abs(x + 1 - mouse_x) > kReach) continue;
     under += num(e.t_s - r.start_s(), 2) + " s  " + e.robot + "  " + e.kind + "  " + e.detail + "\n";

@@ -81,7 +81,7 @@ std::vector<Band> plot_bands(const Image& img, const std::vector<Rgba>& also) {
       const bool plot = same(p, chart_theme::kPlotBackground, 0) || same(p, chart_theme::kGrid, 0) ||
                         std::any_of(also.begin(), also.end(), [&](Rgba c) { return same(p, c, 2); });
       if (!plot) continue;
-      count += same(p, chart_theme::kPlotBackground, 0);
+      count += same(p, chart_theme::kPlotBackground, 0) || same(p, chart_theme::kGrid, 0);
       lo = std::min(lo, x);
       hi = std::max(hi, x);
     }
@@ -89,7 +89,9 @@ std::vector<Band> plot_bands(const Image& img, const std::vector<Rgba>& also) {
       in = false;
       continue;
     }
-    if (!in) out.push_back({y, y, lo, hi + 1});
+    // A flat line may cover nearly a whole row: a band resumes after a few rows at the same left edge.
+    const bool resumes = !out.empty() && y - out.back().y1 <= 4 && std::abs(out.back().x0 - lo) <= 1;
+    if (!in && !resumes) out.push_back({y, y, lo, hi + 1});
     Band& b = out.back();
     b.y1 = y;
     b.x0 = std::min(b.x0, lo);
@@ -126,7 +128,7 @@ TEST(ReplayChartsScreenshot, TheEventsAreTicksUnderTheTimeSliderInTheirKindsColo
   std::map<int, Rgba> want;
   for (const workbench::ReplayEvent& e : replay.events()) {
     const float frac = static_cast<float>(std::clamp((e.t_s - replay.start_s()) / span, 0.0, 1.0));
-    const auto x = static_cast<int>(std::floor(static_cast<float>(strip.x0) + frac * static_cast<float>(strip.x1 - strip.x0)));
+    const auto x = std::min(strip.x1 - 2, static_cast<int>(std::floor(static_cast<float>(strip.x0) + frac * static_cast<float>(strip.x1 - strip.x0))));
     const Rgba c = colours[static_cast<std::size_t>(std::find(kinds.begin(), kinds.end(), e.kind) - kinds.begin())];
     want[x] = want[x + 1] = c;
   }
