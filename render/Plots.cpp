@@ -167,29 +167,26 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
     return;
   }
   // 1. The model's axes and legend; margins from the measured tick labels. The x axis is the view's part
-  //    of the full one; zoomed, y fits the visible points (found with the decimation below).
-  const chart::LineTicks ticks = chart::line_ticks(series);
+  //    of the full one; y spans the decimated points in view (each column's extremes: exactly the visible
+  //    range), widened by bands. line_ticks reads every point, so only when the data decide the x axis or
+  //    bands widen y.
+  const bool span = x_span && x_span->second > x_span->first;
+  const bool bands = std::any_of(series.begin(), series.end(), [](const chart::Series& s) { return s.has_band(); });
+  const chart::LineTicks ticks = span && !bands ? chart::LineTicks{} : chart::line_ticks(series);
   const std::vector<chart::LegendEntry> entries = chart::legend_entries(series);
   std::vector<ImVec2> legend_at;
   const float legend_h = chart::wants_legend(entries) ? legend_layout(entries, w - 8, legend_at) : 0.0f;
   const std::string y_title = y.text();
   dl.AddText(at, col(kAxis), y_title.c_str());
-  const chart::Ticks full_x =
-      x_span && x_span->second > x_span->first ? chart::nice_ticks(x_span->first, x_span->second) : ticks.x;
+  const chart::Ticks full_x = span ? chart::nice_ticks(x_span->first, x_span->second) : ticks.x;
   Plot p;
   p.x = visible_x_ticks(full_x, view);
-  p.y = ticks.y;
+  std::vector<std::vector<std::size_t>> kept;  // at most 2 points per pixel of the item's width
+  for (const chart::Series& s : series) kept.push_back(chart::decimate(s.x, s.y, p.x.lo, p.x.hi, std::max(1, static_cast<int>(w))));
+  const chart::Range in_view = visible_y(series, kept, p.x);
+  p.y = (bands && !(view != nullptr && view->zoomed())) || in_view.empty ? ticks.y : chart::nice_ticks(in_view);
   p.x0 = std::round(at.x + widest_tick(p.y) + kGap + kTickLength + 2);
   p.x1 = std::round(at.x + w - std::max(8.0f, widest_tick(p.x) / 2 + 2));
-  std::vector<std::vector<std::size_t>> kept;
-  for (const chart::Series& s : series) kept.push_back(chart::decimate(s.x, s.y, p.x.lo, p.x.hi, std::max(1, static_cast<int>(p.x1 - p.x0))));
-  if (view != nullptr && view->zoomed()) {
-    const chart::Range r = visible_y(series, kept, p.x);
-    if (!r.empty) {
-      p.y = chart::nice_ticks(r);
-      p.x0 = std::round(at.x + widest_tick(p.y) + kGap + kTickLength + 2);
-    }
-  }
   p.y0 = std::round(at.y + fh + 2 + legend_h + kGap);
   p.y1 = std::round(at.y + height_px - 2 * fh - kTickLength - 6);
   if (p.x1 - p.x0 < 20 || p.y1 - p.y0 < 20) return;
