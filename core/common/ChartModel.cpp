@@ -209,7 +209,6 @@ std::vector<std::size_t> decimate(const std::vector<double>& x, const std::vecto
   out.reserve(2 * static_cast<std::size_t>(columns) + 4);
   if (first > 0 && finite(first - 1)) out.push_back(first - 1);
   // 2. Per column, its lowest and highest point in index order; a non-finite y breaks the line.
-  const double per_column = static_cast<double>(columns) / (x_hi - x_lo);
   long column = -1;
   std::size_t lo_i = 0, hi_i = 0;
   const auto flush = [&] {
@@ -224,7 +223,7 @@ std::vector<std::size_t> decimate(const std::vector<double>& x, const std::vecto
       push_break(out);
       continue;
     }
-    const long c = std::min(static_cast<long>(columns) - 1, static_cast<long>((x[i] - x_lo) * per_column));
+    const long c = decimation_column(x[i], x_lo, x_hi, columns);
     if (c != column) {
       flush();
       column = c;

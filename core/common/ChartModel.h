@@ -121,6 +121,11 @@ inline constexpr std::size_t kBreak = static_cast<std::size_t>(-1);
 /// point becomes kBreak (a gap in the line). `x` must be sorted non-decreasing (receive times, episodes);
 /// found by binary search, so a zoomed view costs only its visible points. For unsorted `x`, every finite
 /// point in order (nothing is lost, only not thinned). [Limit: columns >= 1]
+/// The pixel column decimate() puts x in: floor((x - x_lo) · columns / (x_hi - x_lo)), the last one for x_hi.
+inline long decimation_column(double x, double x_lo, double x_hi, int columns) {
+  const auto c = static_cast<long>((x - x_lo) * columns / (x_hi - x_lo));
+  return c < columns ? c : columns - 1L;
+}
 std::vector<std::size_t> decimate(const std::vector<double>& x, const std::vector<double>& y, double x_lo, double x_hi,
                                   int columns);
 

@@ -145,7 +145,7 @@ TEST(ChartModel, DecimationKeepsEveryColumnsLowestAndHighestPointAndAtMostTwoPer
   for (std::size_t k = 1; k < kept.size(); ++k) ASSERT_LT(kept[k - 1], kept[k]) << "in order, no break";
   // Brute force: every column's lowest and highest value is among the kept points of that column.
   std::vector<double> col_min(columns, 1e300), col_max(columns, -1e300), kept_min(columns, 1e300), kept_max(columns, -1e300);
-  const auto column = [&](std::size_t i) { return std::min(columns - 1, static_cast<int>((x[i] - lo) / (hi - lo) * columns)); };
+  const auto column = [&](std::size_t i) { return static_cast<std::size_t>(decimation_column(x[i], lo, hi, columns)); };
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (x[i] < lo || x[i] > hi) continue;
     col_min[column(i)] = std::min(col_min[column(i)], y[i]);
