@@ -44,21 +44,23 @@ TEST_F(LineChartInput, TheWheelZoomsAroundThePointerADragPansADoubleClickShowsAl
   const Vec2 middle{300, 100};
   frame(middle, &view);
   frame(middle, &view);
-  frame(middle, &view, 1.0f);
+  frame(middle, &view, 3.0f);
   ASSERT_TRUE(view.zoomed());
-  EXPECT_NEAR(view.x1 - view.x0, 80.0, 1e-9) << "one wheel step: 0.8 of the width";
-  const double at = view.x0 / 0.2;  // the point that kept its place: x0 = at - (at / 100) * 80
+  const double width = 100.0 * 0.8 * 0.8 * 0.8;  // each wheel step: 0.8 of the width
+  EXPECT_NEAR(view.x1 - view.x0, width, 1e-9);
+  const double at = view.x0 / (1 - width / 100);  // the point that kept its place: x0 = at - (at / 100) * width
   EXPECT_GT(at, 35.0);
   EXPECT_LT(at, 65.0);
   EXPECT_EQ(scroll_y_, 0.0f) << "the wheel zoomed the chart, it did not scroll the window";
-  // A drag to the left by 100 px shows later times, by about 100 px worth of the visible width.
+  // A drag to the left by 100 px shows later times, by 100 px worth of the visible width (the plot is
+  // 400 to 600 px wide).
   const double x0 = view.x0;
   frame(middle, &view, 0.0f, true);
   for (int k = 1; k <= 10; ++k) frame({middle.x - 10.0 * k, middle.y}, &view, 0.0f, true);
   frame({middle.x - 100, middle.y}, &view);
-  EXPECT_NEAR(view.x1 - view.x0, 80.0, 1e-9);
-  EXPECT_GT(view.x0 - x0, 80.0 * 100 / 600);
-  EXPECT_LT(view.x0 - x0, 80.0 * 100 / 400);
+  EXPECT_NEAR(view.x1 - view.x0, width, 1e-9);
+  EXPECT_GT(view.x0 - x0, width * 100 / 600);
+  EXPECT_LT(view.x0 - x0, width * 100 / 400);
   // A click leaves the view; a double-click shows the whole span. (Half a second between them: ImGui counts
   // two presses within 0.3 s as a double-click.)
   const auto idle = [&] {

@@ -107,7 +107,7 @@ TEST(ScriptCommands, NamesAreUniqueAndArgumentCountsConsistent) {
       EXPECT_EQ(static_cast<std::size_t>(c.max_args), c.args.size()) << c.name << ": every argument is named";
     }
   }
-  EXPECT_EQ(script_commands().size(), 60u);
+  EXPECT_EQ(script_commands().size(), 62u);
 }
 
 // Each command, given an argument it cannot take (or a model it cannot act on), reaches its handler and fails
@@ -176,6 +176,8 @@ TEST(ScriptCommands, EveryCommandReachesItsHandler) {
       {"replay-seek", {"replay-seek 1", "replay-seek: no recording open"}},
       {"replay-event", {"replay-event 0", "replay-event: no recording open"}},
       {"replay-speed", {"replay-speed 2", "replay-speed: no recording open"}},
+      {"replay-playing", {"replay-playing on", "replay-playing: no recording open"}},
+      {"replay-view", {"replay-view 2 8", "replay-view: no recording open"}},
       {"replay-signals", {"replay-signals pose.x_mm", "replay-signals: no recording open"}},
       {"replay-csv", {"replay-csv out.csv", "replay-csv: no recording open"}},
       {"board", {"board live", "board: expected match, live (when connected)"}},
