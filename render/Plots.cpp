@@ -200,8 +200,12 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
              col(kAxis), x_title.c_str());
   dl.PushClipRect(ImVec2(p.x0, p.y0), ImVec2(p.x1, p.y1), true);
   std::vector<ImVec2> pts;
+  const ImDrawListFlags flags = dl.Flags;
   for (std::size_t k = 0; k < series.size(); ++k) {
     const chart::Series& s = series[k];
+    // A line denser than one point per pixel column is drawn without anti-aliasing: its fringes would only
+    // blur the column extremes and cost the software rasteriser twice the pixels.
+    if (static_cast<float>(kept[k].size()) > p.x1 - p.x0) dl.Flags &= ~ImDrawListFlags_AntiAliasedLines;
     const auto flush = [&] {
       if (pts.size() >= 2) dl.AddPolyline(pts.data(), static_cast<int>(pts.size()), col(s.colour), 0, static_cast<float>(s.width));
       pts.clear();
@@ -211,6 +215,7 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
       else pts.push_back(ImVec2(p.px(s.x[i]), p.py(s.y[i])));
     }
     flush();
+    dl.Flags = flags;
   }
   if (cursor_x && std::isfinite(*cursor_x)) {
     const float cx = std::round(p.px(*cursor_x));
