@@ -32,6 +32,7 @@ struct SignalPlots {
   std::optional<double> cursor_x;
   chart::AxisTitle x_title{"time", "s"};
   std::string* csv_path = nullptr;
+  chart::XView* view = nullptr;                     ///< zoom/pan shared by the charts (null: none)
 };
 
 /// The "add a signal" list, Clear, one chart per signal stacked on one time axis, the CSV export.
@@ -57,7 +58,7 @@ void signal_plots(const SignalPlots& p, workbench::WorkbenchModel& model) {
       chart::Series line{s.ref.name(), {}, s.value, {}, {}, chart::palette(k), 1.5};
       for (double t : s.t_s) line.x.push_back(t - p.t0_s);
       const std::string id = "signal " + std::to_string(k++);
-      line_chart(id.c_str(), {line}, 110.0f, p.x_title, {s.ref.name(), ""}, p.x_span, p.cursor_x);
+      line_chart(id.c_str(), {line}, 110.0f, p.x_title, {s.ref.name(), ""}, p.x_span, p.cursor_x, p.view);
     }
     ImGui::SetNextItemWidth(240);
     ImGui::InputText("##signalscsv", p.csv_path);
@@ -97,6 +98,46 @@ void live_signals(workbench::LiveView& live, bool& all_history, std::string& csv
   p.x_title = {"time before now", "s"};
   p.csv_path = &csv_path;
   signal_plots(p, model);
+}
+
+/// The replay's events as ticks in a strip under the time slider (call it right after the slider): each
+/// where the slider's grab stands at the event's time, coloured by kind (chart::palette in the order the
+/// kinds first appear). Hovering names the events under the pointer; a click seeks to the nearest.
+void replay_markers(workbench::ReplaySession& r) {
+  constexpr float kStripHeight = 8.0f;  // [Units: px]
+  constexpr float kReach = 4.0f;        // how near the pointer an event is "under" it [Units: px]
+  // The grab's centre travels from 2 px plus half a grab inside the slider's frame to as far from its end
+  // (ImGui's SliderBehavior for a float slider).
+  const float grab = ImGui::GetStyle().GrabMinSize;
+  const float x0 = std::round(ImGui::GetItemRectMin().x + 2 + grab / 2);
+  const float x1 = std::round(ImGui::GetItemRectMax().x - 2 - grab / 2);
+  const double span = r.end_s() - r.start_s();
+  if (r.events().empty() || x1 - x0 < 10 || !(span > 0)) return;
+  ImGui::SetCursorScreenPos(ImVec2(x0, ImGui::GetCursorScreenPos().y));
+  ImGui::InvisibleButton("##replaymarkers", ImVec2(x1 - x0, kStripHeight));
+  const float y0 = ImGui::GetItemRectMin().y;
+  ImDrawList& dl = *ImGui::GetWindowDrawList();
+  dl.AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y0 + kStripHeight), packed_abgr(chart_theme::kPlotBackground));
+  std::vector<std::string> kinds;
+  const float mouse_x = ImGui::GetIO().MousePos.x;
+  std::string under;
+  std::optional<std::size_t> nearest;
+  for (std::size_t i = 0; i < r.events().size(); ++i) {
+    const workbench::ReplayEvent& e = r.events()[i];
+    const auto kind = static_cast<std::size_t>(std::find(kinds.begin(), kinds.end(), e.kind) - kinds.begin());
+    if (kind == kinds.size()) kinds.push_back(e.kind);
+    const float x = std::min(x1 - 2, std::floor(x0 + static_cast<float>(std::clamp((e.t_s - r.start_s()) / span, 0.0, 1.0)) * (x1 - x0)));
+    dl.AddRectFilled(ImVec2(x, y0), ImVec2(x + 2, y0 + kStripHeight), packed_abgr(to_rgba(chart::palette(kind))));
+    if (std::abs(x + 1 - mouse_x) > kReach) continue;
+    under += num(e.t_s - r.start_s(), 2) + " s  " + e.robot + "  " + e.kind + "  " + e.detail + "\n";
+    const auto distance = [&](std::size_t j) {
+      return std::abs(x0 + static_cast<float>((r.events()[j].t_s - r.start_s()) / span) * (x1 - x0) - mouse_x);
+    };
+    if (!nearest || distance(i) < distance(*nearest)) nearest = i;
+  }
+  if (!ImGui::IsItemHovered() || !nearest) return;
+  ImGui::SetTooltip("%s(click to go there)", under.c_str());
+  if (ImGui::IsItemClicked()) r.seek_event(*nearest);
 }
 
 }  // namespace
@@ -172,6 +213,7 @@ void WorkbenchWindow::live_tab() {
     if (ImGui::SliderFloat("##replaytime", &t, 0.0f, static_cast<float>(r->end_s() - r->start_s()), "%.2f s")) {
       r->seek(r->start_s() + t);
     }
+    replay_markers(*r);
     ImGui::TextDisabled("%zu of %zu frames applied", r->frames_applied(), r->frames().size());
     live_details(r->state(), r->ghosts());
     replay_timeline(*r);
@@ -258,7 +300,7 @@ void WorkbenchWindow::replay_timeline(workbench::ReplaySession& r) {
       theirs.y.push_back(sc.opponent_score);
     }
     line_chart("replay score", {ours, theirs}, 130.0f, {"time", "s"}, {"score", "points"},
-               std::make_pair(0.0, r.end_s() - r.start_s()), r.cursor_s() - r.start_s());
+               std::make_pair(0.0, r.end_s() - r.start_s()), r.cursor_s() - r.start_s(), &r.chart_view());
   }
   // Signals over time: stacked, one time axis, the cursor across them.
   SignalPlots p;
@@ -271,6 +313,7 @@ void WorkbenchWindow::replay_timeline(workbench::ReplaySession& r) {
   p.x_span = {0.0, r.end_s() - r.start_s()};
   p.cursor_x = r.cursor_s() - r.start_s();
   p.csv_path = &ui_->signals_csv_path;
+  p.view = &r.chart_view();
   signal_plots(p, model_);
   if (r.events().empty()) return;
   ImGui::TextUnformatted("events (click to jump)");

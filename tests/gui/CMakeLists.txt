@@ -10,6 +10,8 @@ add_executable(eurosim_gui_tests
   WorkbenchScreenshotTest.cpp
   TeleopScreenshotTest.cpp
   ChartScreenshotTest.cpp
+  ReplayChartsScreenshotTest.cpp
+  LineChartInputTest.cpp
   ViewTransformTest.cpp
   PolygonFillTest.cpp
   PickTest.cpp
