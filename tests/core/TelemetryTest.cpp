@@ -480,7 +480,7 @@ TEST(Recording, EveryPayloadOfAMatchRecordIsWhatEncodeWrites) {
                 "{\"t\":" + nlohmann::json(f.rx_s).dump() + ",\"topic\":\"" + f.frame.topic + "\",\"payload\":" + f.frame.payload + "}\n");
       topics.insert(f.frame.topic);
     }
-    EXPECT_EQ(topics, (std::set<std::string>{"controller", "element", "event", "match", "pose", "score", "sensors"}));
+    EXPECT_EQ(topics, (std::set<std::string>{"controller", "element", "event", "match", "plan", "pose", "score", "sensors"}));
   }
 }
 
