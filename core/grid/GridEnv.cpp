@@ -23,27 +23,44 @@ GridEnv::GridEnv(const GridSpec& grid, GridRewardConfig rewards) : grid_(grid), 
 
 GridState GridEnv::initial_state() const {
   GridState s;
+  reset(s);
+  return s;
+}
+
+void GridEnv::reset(GridState& s) const {
+  // Every member back to its default, the two vectors keeping their storage.
+  std::vector<std::uint8_t> boxes = std::move(s.box_available);
+  std::vector<std::uint8_t> stands = std::move(s.stand_open);
+  s = GridState{};
   s.robot = grid_.start;
+  s.box_available = std::move(boxes);
+  s.stand_open = std::move(stands);
   s.box_available.assign(grid_.boxes.size(), 1);
   s.stand_open.assign(grid_.stands.size(), 1);
   s.carried = grid_.carried_boxes;
-  return s;
 }
 
 void GridEnv::legal_actions(const GridState& s, std::vector<GridAction>& out) const {
   out.clear();
   if (s.crashed || s.timed_out) return;
   if (grid_.time_limit_updates && s.updates >= *grid_.time_limit_updates) return;
+  // Written without a branch per box (whether a box is still there is hard to predict): every candidate
+  // is stored, and the count moves on past the legal ones only.
+  out.resize(s.box_available.size() + s.stand_open.size());
+  std::size_t n = 0;
   if (s.carried < grid_.capacity) {
     for (std::size_t b = 0; b < s.box_available.size(); ++b) {
-      if (s.box_available[b]) out.push_back({GridAction::Kind::PickBox, static_cast<int>(b)});
+      out[n] = {GridAction::Kind::PickBox, static_cast<int>(b)};
+      n += s.box_available[b] != 0;
     }
   }
   if (s.carried > 0) {
     for (std::size_t t = 0; t < s.stand_open.size(); ++t) {
-      if (s.stand_open[t]) out.push_back({GridAction::Kind::Deliver, static_cast<int>(t)});
+      out[n] = {GridAction::Kind::Deliver, static_cast<int>(t)};
+      n += s.stand_open[t] != 0;
     }
   }
+  out.resize(n);
 }
 
 bool GridEnv::is_terminal(const GridState& s) const {
@@ -54,11 +71,6 @@ bool GridEnv::is_terminal(const GridState& s) const {
   const bool can_deliver =
       s.carried > 0 && std::any_of(s.stand_open.begin(), s.stand_open.end(), [](std::uint8_t v) { return v; });
   return !can_pick && !can_deliver;
-}
-
-int GridEnv::duration(const GridState& s, GridAction a) const {
-  const int path = a.kind == GridAction::Kind::PickBox ? box_distance(a.target, s.robot) : stand_distance(a.target, s.robot);
-  return path + 1;
 }
 
 bool GridEnv::is_threatened(int box) const { return threatened_[static_cast<std::size_t>(box)] != 0; }

@@ -47,6 +47,8 @@ class GridEnv {
   explicit GridEnv(const GridSpec& grid, GridRewardConfig rewards = {});
 
   GridState initial_state() const;
+  /// Makes `s` the initial state, reusing its storage (a training episode's start without allocating).
+  void reset(GridState& s) const;
 
   /// Actions whose preconditions hold: PickBox for available boxes while below capacity, Deliver to open
   /// stands while carrying. Appends to `out` after clearing it.
@@ -56,7 +58,9 @@ class GridEnv {
   bool is_terminal(const GridState& s) const;
 
   /// Updates the action takes from `s`: shortest-path length to its target plus one for the pick or drop.
-  int duration(const GridState& s, GridAction a) const;
+  int duration(const GridState& s, GridAction a) const {
+    return (a.kind == GridAction::Kind::PickBox ? box_distance(a.target, s.robot) : stand_distance(a.target, s.robot)) + 1;
+  }
 
   /// True when PickBox(b) is within the opponent's threat distance (Manhattan) and so ends in a crash.
   bool is_threatened(int box) const;

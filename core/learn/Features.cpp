@@ -82,6 +82,9 @@ std::vector<Feature> base_features(const std::string& base) {
 
 int manhattan(Cell a, Cell b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); }
 
+/// num / den clamped to [0, 1]; 0 when den <= 0.
+double ratio(double num, double den) { return den > 0 ? std::clamp(num / den, 0.0, 1.0) : 0.0; }
+
 }  // namespace
 
 const char* to_string(Feature f) { return table()[static_cast<std::size_t>(f)].name; }
@@ -177,11 +180,18 @@ FeatureExtractor::FeatureExtractor(const grid::GridEnv& env, FeatureSet set) : e
   };
   for (const Cell& b : g.boxes) nearest_.push_back(sorted_from(b));
   for (const Cell& s : g.stands) nearest_.push_back(sorted_from(s));
-  for (Feature f : set_.features) {
-    nearest_ranks_ = std::max(nearest_ranks_, f == Feature::DistanceToBox1   ? 1
-                                              : f == Feature::DistanceToBox2 ? 2
-                                              : f == Feature::DistanceToBox3 ? 3
-                                                                             : 0);
+  const auto position = [&](Cell t) {
+    return std::array<double, 4>{ratio(t.y, g.height_cells - 1), ratio(t.x, g.width_cells - 1),
+                                 ratio(g.width_cells - 1 - t.x, g.width_cells - 1),
+                                 ratio(g.height_cells - 1 - t.y, g.height_cells - 1)};
+  };
+  for (const Cell& b : g.boxes) position_.push_back(position(b));
+  for (const Cell& s : g.stands) position_.push_back(position(s));
+  for (int i = 0; i < set_.size(); ++i) {
+    const Feature f = set_.features[static_cast<std::size_t>(i)];
+    const int rank = f == Feature::DistanceToBox1 ? 1 : f == Feature::DistanceToBox2 ? 2 : f == Feature::DistanceToBox3 ? 3 : 0;
+    if (rank > 0) nearest_columns_.push_back({i, rank - 1});
+    nearest_ranks_ = std::max(nearest_ranks_, rank);
     if (f == Feature::GreedyRollout && !completion_) completion_ = std::make_unique<grid::GreedyCompletion>(env);
     if (f == Feature::NearestGap) needs_quickest_ = true;
   }
@@ -213,12 +223,28 @@ FeatureExtractor::Summary FeatureExtractor::summarise(const grid::GridState& s) 
 }
 
 void FeatureExtractor::extract(const grid::GridState& s, grid::GridAction a, double* out) const {
-  extract(summarise(s), s, a, out);
+  extract_all(s, &a, 1, out);
 }
 
 void FeatureExtractor::extract_all(const grid::GridState& s, const std::vector<grid::GridAction>& legal, double* out) const {
+  extract_all(s, legal.data(), legal.size(), out);
+}
+
+void FeatureExtractor::extract_all(const grid::GridState& s, const grid::GridAction* actions, std::size_t count,
+                                   double* out) const {
+  // Column by column: each feature's case is chosen once per decision, not once per candidate, and what it
+  // shares between candidates (the state, the action's kind) is computed once. Every value is the same
+  // expression as before, so the rows are the same bit for bit.
   const Summary sum = summarise(s);
-  for (std::size_t i = 0; i < legal.size(); ++i) extract(sum, s, legal[i], out + i * static_cast<std::size_t>(size()));
+  const std::size_t nf = static_cast<std::size_t>(size());
+  if (!nearest_columns_.empty()) {
+    for (std::size_t c = 0; c < count; ++c) {
+      double nearest[3] = {1.0, 1.0, 1.0};
+      nearest_boxes(s, actions[c], nearest);
+      for (const auto& [column, rank] : nearest_columns_) out[c * nf + static_cast<std::size_t>(column)] = nearest[rank];
+    }
+  }
+  for (int i = 0; i < size(); ++i) column(i, set_.features[static_cast<std::size_t>(i)], sum, s, actions, count, out);
 }
 
 void FeatureExtractor::nearest_boxes(const grid::GridState& s, grid::GridAction a, double* out) const {
@@ -240,76 +266,110 @@ double FeatureExtractor::rollout(const Summary& sum, grid::GridAction a) const {
   return std::clamp(gain / pf_bound_, 0.0, 1.0);
 }
 
-void FeatureExtractor::extract(const Summary& sum, const grid::GridState& s, grid::GridAction a, double* out) const {
+void FeatureExtractor::column(int i, Feature f, const Summary& sum, const grid::GridState& s,
+                              const grid::GridAction* actions, std::size_t count, double* out) const {
   const GridSpec& g = env_.spec();
-  const auto ratio = [](double num, double den) { return den > 0 ? std::clamp(num / den, 0.0, 1.0) : 0.0; };
+  const std::size_t nf = static_cast<std::size_t>(size());
+  out += i;
+  // Writes value(a) into this column of every row.
+  const auto fill = [&](auto value) {
+    for (std::size_t c = 0; c < count; ++c) out[c * nf] = value(actions[c]);
+  };
+  const auto is_pick = [](grid::GridAction a) { return a.kind == grid::GridAction::Kind::PickBox; };
+  const auto target_of = [&](grid::GridAction a) {
+    return is_pick(a) ? g.boxes[static_cast<std::size_t>(a.target)] : g.stands[static_cast<std::size_t>(a.target)];
+  };
   // Board and time features describe the situation right after the action (its afterstate), which is
   // what makes them differ between the candidates of one decision.
-  const bool pick = a.kind == grid::GridAction::Kind::PickBox;
-  const Cell target = pick ? g.boxes[static_cast<std::size_t>(a.target)] : g.stands[static_cast<std::size_t>(a.target)];
-  const int duration = env_.duration(s, a);
-  const int carried_after = pick ? s.carried + 1 : 0;
-  const double available_after = sum.available - (pick ? 1.0 : 0.0);
-  const double closed_after = static_cast<double>(g.stands.size()) - sum.open + (pick ? 0.0 : 1.0);
-  const int updates_after = s.updates + duration;
-  double nearest[3] = {1.0, 1.0, 1.0};
-  if (nearest_ranks_ > 0) nearest_boxes(s, a, nearest);
-  for (int i = 0; i < set_.size(); ++i) {
-    double v = 0.0;
-    switch (set_.features[static_cast<std::size_t>(i)]) {
-      case Feature::PosNorth: v = ratio(target.y, g.height_cells - 1); break;
-      case Feature::PosWest: v = ratio(target.x, g.width_cells - 1); break;
-      case Feature::PosEast: v = ratio(g.width_cells - 1 - target.x, g.width_cells - 1); break;
-      case Feature::PosSouth: v = ratio(g.height_cells - 1 - target.y, g.height_cells - 1); break;
-      case Feature::BoxesCarrying: v = ratio(carried_after, g.capacity); break;
-      case Feature::AvailableBoxes: v = ratio(available_after, static_cast<double>(g.boxes.size())); break;
-      case Feature::TowersBuilt: v = ratio(closed_after, static_cast<double>(g.stands.size())); break;
-      case Feature::TimeActionComplete: v = std::min(1.0, duration * scale_); break;
-      case Feature::DistanceToBox1: v = nearest[0]; break;
-      case Feature::DistanceToBox2: v = nearest[1]; break;
-      case Feature::DistanceToBox3: v = nearest[2]; break;
-      case Feature::TimeLeft:
-        v = g.time_limit_updates ? ratio(*g.time_limit_updates - updates_after, *g.time_limit_updates) : 1.0;
+  const auto by_kind = [&](double if_pick, double if_deliver) {
+    fill([&](grid::GridAction a) { return is_pick(a) ? if_pick : if_deliver; });
+  };
+  const auto updates_after = [&](grid::GridAction a) { return s.updates + env_.duration(s, a); };
+  switch (f) {
+    case Feature::PosNorth: fill([&](grid::GridAction a) { return position_[target_index(a)][0]; }); break;
+    case Feature::PosWest: fill([&](grid::GridAction a) { return position_[target_index(a)][1]; }); break;
+    case Feature::PosEast: fill([&](grid::GridAction a) { return position_[target_index(a)][2]; }); break;
+    case Feature::PosSouth: fill([&](grid::GridAction a) { return position_[target_index(a)][3]; }); break;
+    case Feature::BoxesCarrying: by_kind(ratio(s.carried + 1, g.capacity), ratio(0, g.capacity)); break;
+    case Feature::AvailableBoxes: {
+      const double boxes = static_cast<double>(g.boxes.size());
+      by_kind(ratio(sum.available - 1.0, boxes), ratio(sum.available - 0.0, boxes));
+      break;
+    }
+    case Feature::TowersBuilt: {
+      const double stands = static_cast<double>(g.stands.size());
+      by_kind(ratio(stands - sum.open + 0.0, stands), ratio(stands - sum.open + 1.0, stands));
+      break;
+    }
+    case Feature::TimeActionComplete:
+      fill([&](grid::GridAction a) { return std::min(1.0, env_.duration(s, a) * scale_); });
+      break;
+    case Feature::DistanceToBox1:
+    case Feature::DistanceToBox2:
+    case Feature::DistanceToBox3: break;  // extract_all wrote them, one scan for the three
+    case Feature::TimeLeft:
+      if (!g.time_limit_updates) {
+        fill([](grid::GridAction) { return 1.0; });
         break;
-      case Feature::TimeFromBeginning: v = g.time_limit_updates ? ratio(updates_after, *g.time_limit_updates) : 0.0; break;
-      case Feature::DistanceToOpponent:
-        v = g.opponent ? std::min(1.0, manhattan(s.robot, g.opponent->cell) * scale_) : 1.0;
+      }
+      fill([&](grid::GridAction a) { return ratio(*g.time_limit_updates - updates_after(a), *g.time_limit_updates); });
+      break;
+    case Feature::TimeFromBeginning:
+      if (!g.time_limit_updates) {
+        fill([](grid::GridAction) { return 0.0; });
         break;
-      case Feature::OpponentToTarget:
-        v = g.opponent ? std::min(1.0, manhattan(target, g.opponent->cell) * scale_) : 1.0;
-        break;
-      case Feature::StaticThreat: v = pick && env_.is_threatened(a.target) ? 1.0 : 0.0; break;
-      case Feature::DynamicThreat:
-        v = g.opponent ? std::min(manhattan(target, g.opponent->cell), static_cast<int>(kDynamicThreatRangeCells)) /
-                             kDynamicThreatRangeCells
-                       : 1.0;
-        break;
-      case Feature::DistanceToStand: {
-        v = 1.0;
+      }
+      fill([&](grid::GridAction a) { return ratio(updates_after(a), *g.time_limit_updates); });
+      break;
+    case Feature::DistanceToOpponent: {
+      const double v = g.opponent ? std::min(1.0, manhattan(s.robot, g.opponent->cell) * scale_) : 1.0;
+      fill([v](grid::GridAction) { return v; });
+      break;
+    }
+    case Feature::OpponentToTarget:
+      fill([&](grid::GridAction a) {
+        return g.opponent ? std::min(1.0, manhattan(target_of(a), g.opponent->cell) * scale_) : 1.0;
+      });
+      break;
+    case Feature::StaticThreat:
+      fill([&](grid::GridAction a) { return is_pick(a) && env_.is_threatened(a.target) ? 1.0 : 0.0; });
+      break;
+    case Feature::DynamicThreat:
+      fill([&](grid::GridAction a) {
+        return g.opponent ? std::min(manhattan(target_of(a), g.opponent->cell), static_cast<int>(kDynamicThreatRangeCells)) /
+                                kDynamicThreatRangeCells
+                          : 1.0;
+      });
+      break;
+    case Feature::DistanceToStand:
+      fill([&](grid::GridAction a) {
+        const Cell target = target_of(a);
+        double v = 1.0;
         for (std::size_t k = 0; k < g.stands.size(); ++k) {
-          if (!s.stand_open[k] || (!pick && static_cast<int>(k) == a.target)) continue;
+          if (!s.stand_open[k] || (!is_pick(a) && static_cast<int>(k) == a.target)) continue;
           v = std::min(v, env_.stand_distance(static_cast<int>(k), target) * scale_);
         }
-        break;
-      }
-      case Feature::GreedyRollout: v = rollout(sum, a); break;
-      case Feature::NearestGap:
-        v = std::clamp((duration - (pick ? sum.quickest_pick : sum.quickest_delivery)) * scale_, 0.0, 1.0);
-        break;
-      case Feature::BoxesNearTarget: {
-        const auto& list = nearest_[static_cast<std::size_t>(pick ? a.target : n_ + a.target)];
+        return v;
+      });
+      break;
+    case Feature::GreedyRollout: fill([&](grid::GridAction a) { return rollout(sum, a); }); break;
+    case Feature::NearestGap:
+      fill([&](grid::GridAction a) {
+        return std::clamp((env_.duration(s, a) - (is_pick(a) ? sum.quickest_pick : sum.quickest_delivery)) * scale_, 0.0, 1.0);
+      });
+      break;
+    case Feature::BoxesNearTarget:
+      fill([&](grid::GridAction a) {
         int near = 0;
-        for (const auto& [d, b] : list) {
+        for (const auto& [d, b] : nearest_[target_index(a)]) {
           if (d > near_cells_) break;
-          if ((pick && b == a.target) || !s.box_available[static_cast<std::size_t>(b)]) continue;
+          if ((is_pick(a) && b == a.target) || !s.box_available[static_cast<std::size_t>(b)]) continue;
           ++near;
         }
-        v = std::min(1.0, static_cast<double>(near) / g.capacity);
-        break;
-      }
-      default: break;  // the field's features: goap/FieldFeatures.h
-    }
-    out[i] = v;
+        return std::min(1.0, static_cast<double>(near) / g.capacity);
+      });
+      break;
+    default: fill([](grid::GridAction) { return 0.0; }); break;  // the field's features: goap/FieldFeatures.h
   }
 }
 

@@ -113,6 +113,8 @@ class FeatureExtractor {
   /// F(s, a) of every action of `legal`, one row of size() values after the other: what depends on the
   /// state alone is computed once for all of them. The same values as `extract`, bit for bit.
   void extract_all(const grid::GridState& s, const std::vector<grid::GridAction>& legal, double* out) const;
+  /// The same for `count` actions from `actions`.
+  void extract_all(const grid::GridState& s, const grid::GridAction* actions, std::size_t count, double* out) const;
 
   const FeatureSet& set() const { return set_; }
   int size() const { return set_.size(); }
@@ -127,10 +129,16 @@ class FeatureExtractor {
     int quickest_delivery = 0; // shortest Deliver duration, 0: no open stand
   };
   Summary summarise(const grid::GridState& s) const;
-  void extract(const Summary& sum, const grid::GridState& s, grid::GridAction a, double* out) const;
+  /// Column `i` (feature `f`) of the rows of `count` actions.
+  void column(int i, Feature f, const Summary& sum, const grid::GridState& s, const grid::GridAction* actions,
+              std::size_t count, double* out) const;
   /// DistanceToBox1..nearest_ranks_ of the action's target.
   void nearest_boxes(const grid::GridState& s, grid::GridAction a, double* out) const;
   double rollout(const Summary& sum, grid::GridAction a) const;
+  /// Index of the action's target into nearest_ and position_: boxes 0..n-1, stands n..n+m-1.
+  std::size_t target_index(grid::GridAction a) const {
+    return static_cast<std::size_t>(a.kind == grid::GridAction::Kind::PickBox ? a.target : n_ + a.target);
+  }
 
   const grid::GridEnv& env_;
   FeatureSet set_;
@@ -140,8 +148,11 @@ class FeatureExtractor {
   int nearest_ranks_ = 0;  // highest DistanceToBoxK in the set
   int near_cells_ = 2;     // BoxesNearTarget's radius: (W + H) / 10, at least 2
   bool needs_quickest_ = false;  // the set has NearestGap
+  std::vector<std::pair<int, int>> nearest_columns_;  // (column, rank 0..2) of every DistanceToBoxK in the set
   /// Per target (boxes 0..n-1, stands n..n+m-1): the boxes sorted by distance from it, with distances.
   std::vector<std::vector<std::pair<int, int>>> nearest_;
+  /// Per target: PosNorth, PosWest, PosEast, PosSouth (they depend on the target only).
+  std::vector<std::array<double, 4>> position_;
   std::unique_ptr<grid::GreedyCompletion> completion_;  // with GreedyRollout only
 };
 

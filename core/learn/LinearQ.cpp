@@ -6,11 +6,6 @@ LinearQ::LinearQ(int features, WeightsMode mode, int types) : mode_(mode), featu
   w_.assign(mode == WeightsMode::Single ? 1 : static_cast<std::size_t>(types), Eigen::VectorXd::Zero(features + 1));
 }
 
-double LinearQ::value(int type, const double* f) const {
-  const Eigen::VectorXd& w = w_[mode_ == WeightsMode::Single ? 0 : static_cast<std::size_t>(type)];
-  return w[0] + w.tail(features_).dot(Eigen::Map<const Eigen::VectorXd>(f, features_));
-}
-
 void LinearQ::update(int type, const double* f, double alpha_delta) {
   Eigen::VectorXd& w = w_[mode_ == WeightsMode::Single ? 0 : static_cast<std::size_t>(type)];
   w[0] += alpha_delta;

@@ -29,7 +29,10 @@ class LinearQ {
   /// Q for a feature vector `f` (without the bias entry) of action `a`.
   double value(grid::GridAction a, const double* f) const { return value(type_index(a), f); }
   /// Q for a feature vector of an action of type `type` (0..types-1).
-  double value(int type, const double* f) const;
+  double value(int type, const double* f) const {
+    const Eigen::VectorXd& w = w_[mode_ == WeightsMode::Single ? 0 : static_cast<std::size_t>(type)];
+    return w[0] + w.tail(features_).dot(Eigen::Map<const Eigen::VectorXd>(f, features_));
+  }
 
   /// The SARSA step w ← w + α·δ·[1, F(s, a)] on the weights of `a`'s type.
   void update(grid::GridAction a, const double* f, double alpha_delta) { update(type_index(a), f, alpha_delta); }

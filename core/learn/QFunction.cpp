@@ -22,8 +22,7 @@ QFunction QFunction::neural(int features, WeightsMode mode, const std::vector<in
   return q;
 }
 
-double QFunction::value(int a, const double* f) const {
-  if (!neural_) return linear_.value(a, f);
+double QFunction::neural_value(int a, const double* f) const {
   return scale_ * mlp_.value(theta_[static_cast<std::size_t>(head(a))].data(), f);
 }
 

@@ -40,7 +40,7 @@ class QFunction {
 
   double value(grid::GridAction a, const double* f) const { return value(LinearQ::type_index(a), f); }
   /// Q of an action of type `type` (0..types()-1) with features `f`.
-  double value(int type, const double* f) const;
+  double value(int type, const double* f) const { return neural_ ? neural_value(type, f) : linear_.value(type, f); }
 
   /// The head's output y (Q / output_scale) and its gradient ∂y/∂θ of the acting head (parameter_count()
   /// values): [1, F] for the linear function.
@@ -64,6 +64,8 @@ class QFunction {
   bool finite() const;
 
  private:
+  double neural_value(int type, const double* f) const;
+
   LinearQ linear_;  // mode and features always; the weights only when linear
   bool neural_ = false;
   Mlp mlp_;

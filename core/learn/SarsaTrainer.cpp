@@ -30,10 +30,10 @@ std::size_t greedy_index(const QFunction& q, const FeatureExtractor& fx, const g
   fx.extract_all(s, legal, rows.data());
   std::size_t best = 0;
   double best_q = -INFINITY;
-  if (q_values) q_values->clear();
+  if (q_values) q_values->resize(legal.size());
   for (std::size_t i = 0; i < legal.size(); ++i) {
     const double v = q.value(legal[i], rows.data() + i * nf);
-    if (q_values) q_values->push_back(v);
+    if (q_values) (*q_values)[i] = v;
     if (v > best_q) {
       best_q = v;
       best = i;
@@ -42,17 +42,19 @@ std::size_t greedy_index(const QFunction& q, const FeatureExtractor& fx, const g
   return best;
 }
 
-/// ε-greedy choice; writes the chosen action's features into `f`.
+/// ε-greedy choice; writes the chosen action's features into `f` and its Q into `q_chosen`.
 grid::GridAction choose(const QFunction& q, const FeatureExtractor& fx, const grid::GridState& s,
                         const std::vector<grid::GridAction>& legal, double rho, Rng& rng, std::vector<double>& f,
-                        std::vector<double>& rows) {
+                        std::vector<double>& rows, std::vector<double>& q_values, double& q_chosen) {
   if (rng.uniform() < rho) {
     const grid::GridAction a = legal[rng.below(legal.size())];
     fx.extract(s, a, f.data());
+    q_chosen = q.value(a, f.data());
     return a;
   }
-  const std::size_t i = greedy_index(q, fx, s, legal, rows);
+  const std::size_t i = greedy_index(q, fx, s, legal, rows, &q_values);
   std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>(i * f.size()), f.size(), f.begin());
+  q_chosen = q_values[i];  // the greedy scan's Q of the same action, features and weights
   return legal[i];
 }
 
@@ -146,8 +148,10 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
   std::vector<double> f(static_cast<std::size_t>(nf));
   std::vector<double> f_next(f.size());
   Eigen::VectorXd grad(result.q.parameter_count());
-  std::vector<double> rows;  // features of every candidate of a decision
+  std::vector<double> rows;      // features of every candidate of a decision
+  std::vector<double> q_values;  // and their Q
   std::vector<grid::GridAction> legal;
+  grid::GridState s;             // the episode's state, its storage reused from episode to episode
   std::vector<Eigen::VectorXd> episode_start = result.q.parameters();
   EligibilityTraces traces(result.q, config.params);
   const SarsaParams& p = config.params;
@@ -162,12 +166,13 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
     const MapContext& ctx = *contexts[maps.size() == 1 ? 0 : rng.below(maps.size())];
     const double alpha = p.alpha / (1.0 + p.alpha_decay * e);
     const double rho = p.rho_decay > 0.0 ? p.rho / (1.0 + p.rho_decay * e) : p.rho;
-    grid::GridState s = ctx.env.initial_state();
+    ctx.env.reset(s);
     if (ctx.env.is_terminal(s)) continue;
     episode_start = result.q.parameters();  // same sizes: copied without allocating
     traces.clear();
     ctx.env.legal_actions(s, legal);
-    grid::GridAction a = choose(result.q, ctx.fx, s, legal, rho, rng, f, rows);
+    double q_next = 0.0;  // Q(s', a') of the action chosen next, from the weights it was chosen with
+    grid::GridAction a = choose(result.q, ctx.fx, s, legal, rho, rng, f, rows, q_values, q_next);
     for (;;) {
       // Step 2. Act, observe the reward and the next state.
       const double q_sa = result.q.gradient(a, f.data(), grad.data()) * unit;
@@ -180,8 +185,8 @@ TrainResult train_sarsa(const std::vector<TrainMap>& maps, const TrainConfig& co
       grid::GridAction next{};
       if (!r.done) {
         ctx.env.legal_actions(s, legal);
-        next = choose(result.q, ctx.fx, s, legal, rho, rng, f_next, rows);
-        delta += p.gamma * result.q.value(next, f_next.data());
+        next = choose(result.q, ctx.fx, s, legal, rho, rng, f_next, rows, q_values, q_next);
+        delta += p.gamma * q_next;
       }
       if (unit != 1.0) delta /= unit;
       if (p.delta_clip > 0.0) delta = std::clamp(delta, -p.delta_clip, p.delta_clip);
