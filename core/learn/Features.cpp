@@ -172,14 +172,14 @@ FeatureExtractor::FeatureExtractor(const grid::GridEnv& env, FeatureSet set) : e
   pf_bound_ = std::max(1.0, max_score_grid(g).performance);
   n_ = static_cast<int>(g.boxes.size());
   near_cells_ = std::max(2, (g.width_cells + g.height_cells) / 10);
-  const auto sorted_from = [&](Cell from) {
+  const auto add_sorted_from = [&](Cell from) {
     std::vector<std::pair<int, int>> list;
     for (int b = 0; b < n_; ++b) list.emplace_back(env.box_distance(b, from), b);
     std::sort(list.begin(), list.end());
-    return list;
+    for (const auto& [d, b] : list) nearest_.push_back({b, d, std::min(1.0, d * scale_)});
   };
-  for (const Cell& b : g.boxes) nearest_.push_back(sorted_from(b));
-  for (const Cell& s : g.stands) nearest_.push_back(sorted_from(s));
+  for (const Cell& b : g.boxes) add_sorted_from(b);
+  for (const Cell& s : g.stands) add_sorted_from(s);
   const auto position = [&](Cell t) {
     return std::array<double, 4>{ratio(t.y, g.height_cells - 1), ratio(t.x, g.width_cells - 1),
                                  ratio(g.width_cells - 1 - t.x, g.width_cells - 1),
@@ -248,12 +248,12 @@ void FeatureExtractor::extract_all(const grid::GridState& s, const grid::GridAct
 }
 
 void FeatureExtractor::nearest_boxes(const grid::GridState& s, grid::GridAction a, double* out) const {
-  const bool pick = a.kind == grid::GridAction::Kind::PickBox;
-  const auto& list = nearest_[static_cast<std::size_t>(pick ? a.target : n_ + a.target)];
+  const NearBox* list = nearest_from(a);
+  const int self = a.kind == grid::GridAction::Kind::PickBox ? a.target : -1;
   int seen = 0;
-  for (const auto& [d, b] : list) {
-    if ((pick && b == a.target) || !s.box_available[static_cast<std::size_t>(b)]) continue;
-    out[seen] = std::min(1.0, d * scale_);
+  for (int k = 0; k < n_; ++k) {
+    if (list[k].box == self || !s.box_available[static_cast<std::size_t>(list[k].box)]) continue;
+    out[seen] = list[k].feature;
     if (++seen == nearest_ranks_) return;
   }
   for (; seen < nearest_ranks_; ++seen) out[seen] = 1.0;
@@ -361,8 +361,9 @@ void FeatureExtractor::column(int i, Feature f, const Summary& sum, const grid::
     case Feature::BoxesNearTarget:
       fill([&](grid::GridAction a) {
         int near = 0;
-        for (const auto& [d, b] : nearest_[target_index(a)]) {
-          if (d > near_cells_) break;
+        const NearBox* list = nearest_from(a);
+        for (int k = 0; k < n_ && list[k].distance <= near_cells_; ++k) {
+          const int b = list[k].box;
           if ((is_pick(a) && b == a.target) || !s.box_available[static_cast<std::size_t>(b)]) continue;
           ++near;
         }

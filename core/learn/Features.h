@@ -149,8 +149,15 @@ class FeatureExtractor {
   int near_cells_ = 2;     // BoxesNearTarget's radius: (W + H) / 10, at least 2
   bool needs_quickest_ = false;  // the set has NearestGap
   std::vector<std::pair<int, int>> nearest_columns_;  // (column, rank 0..2) of every DistanceToBoxK in the set
-  /// Per target (boxes 0..n-1, stands n..n+m-1): the boxes sorted by distance from it, with distances.
-  std::vector<std::vector<std::pair<int, int>>> nearest_;
+  /// A box seen from a target: its index, its distance and min(1, distance / D), the DistanceToBoxK value.
+  struct NearBox {
+    int box = 0;
+    int distance = 0;
+    double feature = 1.0;
+  };
+  /// Per target (boxes 0..n-1, stands n..n+m-1), n entries each: the boxes sorted by distance from it.
+  std::vector<NearBox> nearest_;
+  const NearBox* nearest_from(grid::GridAction a) const { return nearest_.data() + target_index(a) * static_cast<std::size_t>(n_); }
   /// Per target: PosNorth, PosWest, PosEast, PosSouth (they depend on the target only).
   std::vector<std::array<double, 4>> position_;
   std::unique_ptr<grid::GreedyCompletion> completion_;  // with GreedyRollout only
