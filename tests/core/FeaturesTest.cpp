@@ -1,6 +1,9 @@
 // Feature extractors: names, ranges over many random states, and hand-computed values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+
 #include "core/common/Random.h"
 #include "core/grid/MapGenerator.h"
 #include "core/learn/Features.h"
@@ -65,6 +68,66 @@ TEST(Features, EveryFeatureStaysInZeroOneOverThousandsOfRandomStates) {
     }
   }
   EXPECT_GT(checked, 50000);
+}
+
+// extract_all fills the rows column by column; every row must be what extract gives for its action, bit for
+// bit, and a feature's value must not depend on where (or how often) it stands in the set.
+TEST(Features, ExtractAllGivesEveryActionsRowBitForBitInAnyFeatureOrder) {
+  std::string error;
+  const FeatureSet all =
+      *parse_feature_set("ActionStates+Time+StaticThreat+DynamicThreat+Opponent+Stand+Rollout+Gap+Density", error);
+  const FeatureSet shuffled{"shuffled",
+                            {Feature::DistanceToBox3, Feature::PosEast, Feature::DistanceToBox1, Feature::GreedyRollout,
+                             Feature::TimeLeft, Feature::DistanceToBox1, Feature::BoxesCarrying}};
+  Rng rng(5);
+  long rows = 0;
+  for (int m = 0; m < 12; ++m) {
+    grid::GenerateOptions o{*grid::find_preset(m % 2 ? "medium" : "small"), rng.next(), std::nullopt, m % 3 == 0, m % 4};
+    if (m % 4 == 1) o.time_limit_updates = 30 + static_cast<int>(rng.below(100));
+    const Map map = grid::generate_grid_map(o);
+    const grid::GridEnv env(map.grid);
+    const FeatureExtractor fx(env, all), fx_shuffled(env, shuffled);
+    grid::GridState s = env.initial_state();
+    std::vector<GridAction> legal;
+    std::vector<double> table, table_shuffled;
+    double f[kMaxFeatures];
+    while (!env.is_terminal(s)) {
+      env.legal_actions(s, legal);
+      table.resize(legal.size() * static_cast<std::size_t>(all.size()));
+      table_shuffled.resize(legal.size() * static_cast<std::size_t>(shuffled.size()));
+      fx.extract_all(s, legal, table.data());
+      fx_shuffled.extract_all(s, legal, table_shuffled.data());
+      for (std::size_t k = 0; k < legal.size(); ++k) {
+        const double* row = table.data() + k * static_cast<std::size_t>(all.size());
+        fx.extract(s, legal[k], f);
+        ASSERT_EQ(std::memcmp(row, f, sizeof(double) * static_cast<std::size_t>(all.size())), 0) << "row " << k;
+        // DistanceToBox1..3 (columns 8..10) against the distances to the other available boxes, sorted here.
+        const bool pick = legal[k].kind == GridAction::Kind::PickBox;
+        const Cell target = pick ? map.grid.boxes[static_cast<std::size_t>(legal[k].target)]
+                                 : map.grid.stands[static_cast<std::size_t>(legal[k].target)];
+        std::vector<int> d;
+        for (std::size_t b = 0; b < map.grid.boxes.size(); ++b) {
+          if (s.box_available[b] && !(pick && static_cast<int>(b) == legal[k].target)) {
+            d.push_back(env.box_distance(static_cast<int>(b), target));
+          }
+        }
+        std::sort(d.begin(), d.end());
+        const double scale = 1.0 / (map.grid.width_cells + map.grid.height_cells);
+        for (std::size_t r = 0; r < 3; ++r) {
+          ASSERT_EQ(row[8 + r], r < d.size() ? std::min(1.0, d[r] * scale) : 1.0) << "DistanceToBox" << r + 1;
+        }
+        for (int i = 0; i < shuffled.size(); ++i) {
+          const Feature feature = shuffled.features[static_cast<std::size_t>(i)];
+          const double v = row[std::find(all.features.begin(), all.features.end(), feature) - all.features.begin()];
+          ASSERT_EQ(table_shuffled[k * static_cast<std::size_t>(shuffled.size()) + static_cast<std::size_t>(i)], v)
+              << to_string(feature) << " at " << i;
+        }
+        ++rows;
+      }
+      env.step(s, legal[rng.below(legal.size())]);
+    }
+  }
+  EXPECT_GT(rows, 500);
 }
 
 TEST(Features, HandComputedValuesOnAFixedState) {
