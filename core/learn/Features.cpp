@@ -247,6 +247,10 @@ void FeatureExtractor::extract_all(const grid::GridState& s, const grid::GridAct
   for (int i = 0; i < size(); ++i) column(i, set_.features[static_cast<std::size_t>(i)], sum, s, actions, count, out);
 }
 
+const FeatureExtractor::NearBox* FeatureExtractor::nearest_from(grid::GridAction a) const {
+  return nearest_.data() + target_index(a) * static_cast<std::size_t>(n_);
+}
+
 void FeatureExtractor::nearest_boxes(const grid::GridState& s, grid::GridAction a, double* out) const {
   const NearBox* list = nearest_from(a);
   const int self = a.kind == grid::GridAction::Kind::PickBox ? a.target : -1;

@@ -139,6 +139,9 @@ class FeatureExtractor {
   std::size_t target_index(grid::GridAction a) const {
     return static_cast<std::size_t>(a.kind == grid::GridAction::Kind::PickBox ? a.target : n_ + a.target);
   }
+  struct NearBox;
+  /// The n boxes sorted by distance from the action's target.
+  const NearBox* nearest_from(grid::GridAction a) const;
 
   const grid::GridEnv& env_;
   FeatureSet set_;
@@ -157,7 +160,6 @@ class FeatureExtractor {
   };
   /// Per target (boxes 0..n-1, stands n..n+m-1), n entries each: the boxes sorted by distance from it.
   std::vector<NearBox> nearest_;
-  const NearBox* nearest_from(grid::GridAction a) const { return nearest_.data() + target_index(a) * static_cast<std::size_t>(n_); }
   /// Per target: PosNorth, PosWest, PosEast, PosSouth (they depend on the target only).
   std::vector<std::array<double, 4>> position_;
   std::unique_ptr<grid::GreedyCompletion> completion_;  // with GreedyRollout only
