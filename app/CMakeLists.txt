@@ -21,6 +21,9 @@ add_executable(eurosim
   DoctorCommand.cpp
   ClusterScripts.cpp
 )
+# Sixteen of these files parse and compile CLI11 (about 11 s of CPU each at -O2): built as a few unity
+# batches, each pays that once. The files keep their helpers in anonymous namespaces with distinct names.
+set_target_properties(eurosim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 find_package(Threads REQUIRED)
 target_link_libraries(eurosim PRIVATE eurosim::core eurosim::workbench eurosim::plot eurosim::net CLI11::CLI11 Threads::Threads)
 # No path of the source or build tree goes into the program: only where its data lies relative to itself

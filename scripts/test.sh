@@ -3,7 +3,8 @@
 #   1. the Release build's tests, GUI screenshot tests included, under a virtual X server (xvfb-run);
 #   2. the engine and CLI tests again in a build without any GUI package (-DEUROSIM_GUI=OFF) under the
 #      address and undefined-behaviour sanitizers;
-#   3. every libFuzzer target for 15 s from its seed corpus (clang, the same sanitizers; scripts/fuzz.sh).
+#   3. every libFuzzer target for 15 s from its seed corpus, one per core at a time (clang, the same
+#      sanitizers; scripts/fuzz.sh).
 # The Release tests include the install, package and cluster tests (tests/install, tests/cluster): the build
 # installed into a temporary prefix and as a .deb and run with the source tree hidden, and the edge-cases
 # experiment through GNU parallel and a single-node Slurm that tests/cluster/slurm_test.sh starts and stops.

@@ -58,10 +58,11 @@ target_compile_definitions(eurosim_tests PRIVATE
   EUROSIM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
   EUROSIM_BINARY="$<TARGET_FILE:eurosim>")
 add_dependencies(eurosim_tests eurosim)
-# Sanitizer builds run everything 10-20x slower: fewer seeded matches there, the full 1,000 in Release.
-# The experiment CLI tests train fewer, shorter runs there (every experiment still runs; two run twice).
+# Sanitizer builds run everything 10-20x slower: fewer seeded matches (20) and random planner states (50)
+# there, the full 1,000 and 150 in Release.
+# The experiment CLI tests train fewer, shorter runs there (six of the ten experiments; two run twice).
 if(EUROSIM_SANITIZE)
-  target_compile_definitions(eurosim_tests PRIVATE EUROSIM_MATCH_RUNS=50 EUROSIM_MIRROR_SEEDS=2 EUROSIM_MIRROR_RECORD_SEEDS=1 EUROSIM_NAVMESH_RANDOM_MAPS=50 EUROSIM_SANITIZED_BUILD=1
+  target_compile_definitions(eurosim_tests PRIVATE EUROSIM_MATCH_RUNS=20 EUROSIM_FIELD_PLANNER_STATES=50 EUROSIM_MIRROR_SEEDS=2 EUROSIM_MIRROR_RECORD_SEEDS=1 EUROSIM_NAVMESH_RANDOM_MAPS=50 EUROSIM_SANITIZED_BUILD=1
                              EUROSIM_EXPERIMENT_FAST_ARGS="--fast --runs 2 --episodes 60")
 endif()
 eurosim_warnings(eurosim_tests)

@@ -34,10 +34,14 @@ TEST(FieldPlanner, TravelTimeIsRotateThenDriveWithTrapezoidalProfiles) {
   EXPECT_DOUBLE_EQ(d.travel_time({5, 5}, 1.0, {5, 5}), 0.0);
 }
 
+#ifndef EUROSIM_FIELD_PLANNER_STATES
+#define EUROSIM_FIELD_PLANNER_STATES 150  // random start states (fewer under the sanitizers: tests/CMakeLists.txt)
+#endif
+
 TEST(FieldPlanner, PlansAreLegalAndNothingRunsPastTheEndOfTheMatch) {
   const FieldDomain d(field());
   Rng rng(4);
-  for (int i = 0; i < 150; ++i) {
+  for (int i = 0; i < EUROSIM_FIELD_PLANNER_STATES; ++i) {
     const WorldState start = random_state(d, rng, static_cast<int>(rng.below(12)));
     for (Goal::Kind g : {Goal::Kind::EndOfMatch, Goal::Kind::BuildTower, Goal::Kind::DeliverPopcorn,
                          Goal::Kind::FlipClapperboards}) {
