@@ -33,7 +33,31 @@ struct SignalPlots {
   chart::AxisTitle x_title{"time", "s"};
   std::string* csv_path = nullptr;
   chart::XView* view = nullptr;                     ///< zoom/pan shared by the charts (null: none)
+  /// With `revision` (non-zero: the series change only when it does), the charts are kept there between
+  /// frames; without, they are built every frame (a live link's series grow every frame).
+  SignalCharts* cache = nullptr;
+  std::uint64_t revision = 0;
 };
+
+/// One chart per series, x relative to `t0_s`; from `cache` while the revision and t0 are those it was
+/// built from.
+const std::vector<std::vector<chart::Series>>& signal_charts(const SignalPlots& p, SignalCharts& cache) {
+  if (p.revision != 0 && cache.revision == p.revision && cache.t0_s == p.t0_s && cache.charts.size() == p.series->size()) {
+    return cache.charts;
+  }
+  cache.revision = p.revision;
+  cache.t0_s = p.t0_s;
+  cache.charts.clear();
+  int k = 0;
+  for (const telemetry::SignalSeries& s : *p.series) {
+    chart::Series line{s.ref.name(), {}, s.value, {}, {}, chart::palette(k++), 1.5};
+    line.x.reserve(s.t_s.size());
+    for (double t : s.t_s) line.x.push_back(t - p.t0_s);
+    cache.charts.emplace_back();
+    cache.charts.back().push_back(std::move(line));
+  }
+  return cache.charts;
+}
 
 /// The "add a signal" list, Clear, one chart per signal stacked on one time axis, the CSV export.
 void signal_plots(const SignalPlots& p, workbench::WorkbenchModel& model) {
@@ -53,12 +77,12 @@ void signal_plots(const SignalPlots& p, workbench::WorkbenchModel& model) {
     ImGui::SameLine();
     std::string error;
     const bool clear = ImGui::Button("Clear##signals");
-    int k = 0;
-    for (const telemetry::SignalSeries& s : *p.series) {
-      chart::Series line{s.ref.name(), {}, s.value, {}, {}, chart::palette(k), 1.5};
-      for (double t : s.t_s) line.x.push_back(t - p.t0_s);
-      const std::string id = "signal " + std::to_string(k++);
-      line_chart(id.c_str(), {line}, 110.0f, p.x_title, {s.ref.name(), ""}, p.x_span, p.cursor_x, p.view);
+    SignalCharts scratch;
+    const std::vector<std::vector<chart::Series>>& charts = signal_charts(p, p.cache != nullptr ? *p.cache : scratch);
+    for (std::size_t k = 0; k < charts.size(); ++k) {
+      const std::string id = "signal " + std::to_string(k);
+      const std::string name = (*p.series)[k].ref.name();
+      line_chart(id.c_str(), charts[k], 110.0f, p.x_title, {name, ""}, p.x_span, p.cursor_x, p.view);
     }
     ImGui::SetNextItemWidth(240);
     ImGui::InputText("##signalscsv", p.csv_path);
@@ -314,6 +338,8 @@ void WorkbenchWindow::replay_timeline(workbench::ReplaySession& r) {
   p.cursor_x = r.cursor_s() - r.start_s();
   p.csv_path = &ui_->signals_csv_path;
   p.view = &r.chart_view();
+  p.cache = &ui_->replay_signal_charts;
+  p.revision = r.signals_revision();
   signal_plots(p, model_);
   if (r.events().empty()) return;
   ImGui::TextUnformatted("events (click to jump)");

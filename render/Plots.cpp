@@ -200,12 +200,42 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
              col(kAxis), x_title.c_str());
   dl.PushClipRect(ImVec2(p.x0, p.y0), ImVec2(p.x1, p.y1), true);
   std::vector<ImVec2> pts;
-  const ImDrawListFlags flags = dl.Flags;
   for (std::size_t k = 0; k < series.size(); ++k) {
     const chart::Series& s = series[k];
-    // A line denser than one point per pixel column is drawn without anti-aliasing: its fringes would only
-    // blur the column extremes and cost the software rasteriser twice the pixels.
-    if (static_cast<float>(kept[k].size()) > p.x1 - p.x0) dl.Flags &= ~ImDrawListFlags_AntiAliasedLines;
+    // A line denser than one point per pixel column is drawn as one bar per column, from its lowest to its
+    // highest point (and to where the line came from): what the zigzag between the column extremes would
+    // cover, with half the quads and no anti-aliased fringes for the software rasteriser.
+    if (static_cast<float>(kept[k].size()) > p.x1 - p.x0) {
+      const float half = static_cast<float>(s.width) / 2;
+      bool open = false;  // a column is being gathered
+      float column = 0, lo = 0, hi = 0, last = 0;
+      const auto bar = [&] {
+        if (open) dl.AddRectFilled(ImVec2(column, lo - half), ImVec2(column + 2 * half, hi + half), col(s.colour));
+      };
+      for (const std::size_t i : kept[k]) {
+        if (i == chart::kBreak) {
+          bar();
+          open = false;
+          continue;
+        }
+        const float x = std::floor(p.px(s.x[i]));
+        const float y = p.py(s.y[i]);
+        if (open && x == column) {
+          lo = std::min(lo, y);
+          hi = std::max(hi, y);
+        } else {
+          const bool joined = open;
+          bar();
+          column = x;
+          lo = joined ? std::min(last, y) : y;
+          hi = joined ? std::max(last, y) : y;
+          open = true;
+        }
+        last = y;
+      }
+      bar();
+      continue;
+    }
     const auto flush = [&] {
       if (pts.size() >= 2) dl.AddPolyline(pts.data(), static_cast<int>(pts.size()), col(s.colour), 0, static_cast<float>(s.width));
       pts.clear();
@@ -215,7 +245,6 @@ void line_chart(const char* id, const std::vector<chart::Series>& series, float 
       else pts.push_back(ImVec2(p.px(s.x[i]), p.py(s.y[i])));
     }
     flush();
-    dl.Flags = flags;
   }
   if (cursor_x && std::isfinite(*cursor_x)) {
     const float cx = std::round(p.px(*cursor_x));

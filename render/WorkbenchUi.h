@@ -6,10 +6,19 @@
 #include <string>
 #include <vector>
 
+#include "core/common/ChartModel.h"
 #include "render/OverlayTexture.h"
 #include "render/WorkbenchWindow.h"
 
 namespace eurosim::render {
+
+/// Signal charts as drawn (x relative to a start), kept between frames while the series they came from stay
+/// (a 100,000-frame replay's series are not copied again every frame).
+struct SignalCharts {
+  std::uint64_t revision = 0;  ///< workbench::ReplaySession::signals_revision() they were built from
+  double t0_s = 0.0;
+  std::vector<std::vector<chart::Series>> charts;
+};
 
 /// Window-only state: dialogs, the editor's tool and selection, training form values.
 struct WorkbenchWindow::Ui {
@@ -29,6 +38,8 @@ struct WorkbenchWindow::Ui {
   std::string replay_path = "live-recording.jsonl";
   std::string signals_csv_path = "signals.csv";
   std::string live_signals_csv_path = "live-signals.csv";
+  /// The replay's signal charts as drawn, rebuilt only when the chosen signals change.
+  SignalCharts replay_signal_charts;
   bool live_signals_all_history = false;  ///< the live signals' time axis: all the history, not the last 30 s
   std::string teleop_endpoint = "tcp://127.0.0.1:5557";  ///< render/TeleopPanel.cpp
   std::string teleop_actuator = "arm";

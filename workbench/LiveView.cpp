@@ -1,6 +1,7 @@
 #include "workbench/LiveView.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 
@@ -366,9 +367,18 @@ ReplaySession::ReplaySession(const Map& map, telemetry::RecordingContents record
   apply_until(cursor_s_);
 }
 
+namespace {
+/// Every choice of a replay's signals gets a number no other choice (of any replay) had.
+std::uint64_t next_signals_revision() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+}  // namespace
+
 bool ReplaySession::set_signals(const std::string& names, std::string& error) {
   if (names.empty() || names == "none") {
     signals_.clear();
+    signals_revision_ = next_signals_revision();
     return true;
   }
   const std::optional<std::vector<telemetry::SignalRef>> refs = parse_signals(names, error);
@@ -381,6 +391,7 @@ bool ReplaySession::set_signals(const std::string& names, std::string& error) {
     }
   }
   signals_ = std::move(series);
+  signals_revision_ = next_signals_revision();
   return true;
 }
 

@@ -243,6 +243,8 @@ class ReplaySession : public Playback {
   /// false with `error` for a bad name or one without any value in the file.
   bool set_signals(const std::string& names, std::string& error);
   const std::vector<telemetry::SignalSeries>& signals() const { return signals_; }
+  /// Changes with every set_signals (unique across replays): what a drawing cache of signals() is keyed on.
+  std::uint64_t signals_revision() const { return signals_revision_; }
   /// The chosen signals as CSV (telemetry::signals_csv).
   std::string signals_csv() const { return telemetry::signals_csv(signals_); }
   /// The part of the time axis (seconds from start_s()) the replay's charts show, shared by all of them:
@@ -259,6 +261,7 @@ class ReplaySession : public Playback {
   std::vector<ReplayScore> scores_;
   mutable std::optional<std::vector<std::string>> available_;
   std::vector<telemetry::SignalSeries> signals_;
+  std::uint64_t signals_revision_ = 0;
   chart::XView chart_view_;
   telemetry::LiveConfig config_;
   std::unique_ptr<telemetry::LiveState> state_;

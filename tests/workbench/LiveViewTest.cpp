@@ -549,3 +549,26 @@ TEST(ReplaySession, AMatchRecordsPlansGiveAGhostThatTheSimulatedRobotFollows) {
   EXPECT_LT(sorted[sorted.size() / 2], 20.0) << "median drift";
   EXPECT_LT(sorted[sorted.size() * 9 / 10], kGhostDriftWarnMm) << "90th percentile";
 }
+
+TEST(ReplaySession, EveryChoiceOfSignalsHasItsOwnRevisionAcrossReplays) {
+  // The window keeps a replay's signal charts while signals_revision() stays: a new choice (even of series
+  // with as many samples, pose x then pose y) or another replay must never look like the old one.
+  const telemetry::RecordingContents contents = telemetry::parse_recording(match_record().second, "record");
+  ASSERT_TRUE(contents.ok) << contents.error;
+  ReplaySession a(field(), contents);
+  ReplaySession b(field(), contents);
+  std::string error;
+  ASSERT_TRUE(a.set_signals("pose[main].x_mm", error)) << error;
+  const std::uint64_t x = a.signals_revision();
+  ASSERT_TRUE(a.set_signals("pose[main].y_mm", error)) << error;
+  const std::uint64_t y = a.signals_revision();
+  ASSERT_TRUE(b.set_signals("pose[main].y_mm", error)) << error;
+  EXPECT_NE(x, 0u);
+  EXPECT_NE(x, y);
+  EXPECT_NE(b.signals_revision(), y) << "another replay";
+  EXPECT_FALSE(a.set_signals("pose[main].nothing", error));
+  EXPECT_EQ(a.signals_revision(), y) << "a refused choice changes nothing";
+  ASSERT_TRUE(a.set_signals("", error));
+  EXPECT_NE(a.signals_revision(), y);
+  EXPECT_TRUE(a.signals().empty());
+}
