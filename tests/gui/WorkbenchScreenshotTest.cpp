@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <memory>
 #include <set>
@@ -376,6 +374,18 @@ TEST(WorkbenchScreenshot, AReplayShowsTheBoardAsTheRecordLeftItAtTheChosenEvent)
   EXPECT_GT(differing, 100);
 }
 
+/// Pixels of the side panel (the window's right third) within 3 of `want` in each channel.
+int side_panel_pixels_of(const Image& image, const chart::Colour& want) {
+  int found = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = image.width * 2 / 3; x < image.width; ++x) {
+      const Rgba p = image.at(x, y);
+      found += std::abs(p.r - want.r) <= 3 && std::abs(p.g - want.g) <= 3 && std::abs(p.b - want.b) <= 3;
+    }
+  }
+  return found;
+}
+
 TEST(WorkbenchScreenshot, AReplayPlotsThreeSignalsOnOneTimeAxisAndExportsThem) {
   REQUIRE_DISPLAY_OR_SKIP();
   static const Map map = load_reference_map();
@@ -393,20 +403,10 @@ TEST(WorkbenchScreenshot, AReplayPlotsThreeSignalsOnOneTimeAxisAndExportsThem) {
                   "signals.png", 1280, 1300);
   ASSERT_SHOT(shot);
   // Each plotted signal draws its line in its palette colour, in the side panel.
-  for (int k = 0; k < 3; ++k) {
-    const chart::Colour want = chart::palette(k);
-    int found = 0;
-    for (int y = 0; y < shot.image.height; ++y) {
-      for (int x = shot.image.width * 2 / 3; x < shot.image.width; ++x) {
-        const Rgba p = shot.image.at(x, y);
-        found += std::abs(p.r - want.r) <= 3 && std::abs(p.g - want.g) <= 3 && std::abs(p.b - want.b) <= 3;
-      }
-    }
-    EXPECT_GT(found, 20) << "signal " << k;
-  }
+  for (int k = 0; k < 3; ++k) EXPECT_GT(side_panel_pixels_of(shot.image, chart::palette(k)), 20) << "signal " << k;
   // The export is what `eurosim replay --csv` prints for the same names.
-  std::ifstream in(csv);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text, error;
+  ASSERT_TRUE(read_whole_file(csv, text, error)) << error;
   ASSERT_EQ(text.rfind("t_s," + names + "\n", 0), 0u) << text.substr(0, 200);
   EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 200);
 }
@@ -432,20 +432,10 @@ TEST(WorkbenchScreenshot, TheLiveTabPlotsThreeSignalsDuringAnAutonomousEmulatorR
   const Image image = Image::load(png);
   ASSERT_NE(image.pixels, nullptr);
   // Each plotted signal draws its line in its palette colour, in the side panel.
-  for (int k = 0; k < 3; ++k) {
-    const chart::Colour want = chart::palette(k);
-    int found = 0;
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = image.width * 2 / 3; x < image.width; ++x) {
-        const Rgba p = image.at(x, y);
-        found += std::abs(p.r - want.r) <= 3 && std::abs(p.g - want.g) <= 3 && std::abs(p.b - want.b) <= 3;
-      }
-    }
-    EXPECT_GT(found, 20) << "signal " << k;
-  }
+  for (int k = 0; k < 3; ++k) EXPECT_GT(side_panel_pixels_of(image, chart::palette(k)), 20) << "signal " << k;
   // The export holds the run's values: the header, and pose and controller rows of the autonomous match.
-  std::ifstream in(csv);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text, error;
+  ASSERT_TRUE(read_whole_file(csv, text, error)) << error;
   ASSERT_EQ(text.rfind("t_s," + names + "\n", 0), 0u) << text.substr(0, 200);
   EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 50);
 }
